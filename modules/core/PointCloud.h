@@ -1,0 +1,27 @@
+#pragma once
+// A scan as read from disk: points (float, mm once units are resolved), optional
+// normals, optional faces (mesh formats), and any extra per-vertex properties
+// the file carried (kept so that a PLY round trip loses nothing).
+#include "core/Types.h"
+#include <map>
+#include <string>
+#include <vector>
+
+namespace sf {
+
+enum class Units { Millimetres, Metres };
+inline const char* unitsName(Units u) { return u == Units::Metres ? "m" : "mm"; }
+
+struct PointCloud {
+  std::vector<Vec3> points;
+  std::vector<Vec3> normals;                           // empty or one per point
+  std::vector<Triangle> faces;                         // empty for pure point clouds
+  std::map<std::string, std::vector<float>> extra;     // name -> one value per point
+  std::string sourcePath;                              // where it was read from
+  Units sourceUnits = Units::Millimetres;              // units of the file on disk
+
+  size_t size() const { return points.size(); }
+  bool empty() const { return points.empty(); }
+};
+
+}  // namespace sf

@@ -1,0 +1,35 @@
+#pragma once
+// Everything known about one body as it moves through the pipeline. Each step
+// reads the fields it needs and fills its own; nothing else is shared.
+#include "core/BodyFrame.h"
+#include "core/BodyMesh.h"
+#include "core/ContourStack.h"
+#include "core/Landmarks.h"
+#include "core/Measurements.h"
+#include "core/PartLabels.h"
+#include "core/PointCloud.h"
+#include "core/RingStack.h"
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sf {
+
+struct BodyState {
+  std::string name;                    // scan stem, for messages and outputs
+  PointCloud scan;                     // as loaded, in mm, scan frame
+  std::vector<Vec3> bodyPoints;        // scan points in the body frame (after align)
+  std::optional<BodyFrame> frame;
+  std::optional<Landmarks> landmarks;
+  std::optional<PartLabels> labels;
+  std::optional<ContourStack> contours;
+  std::optional<RingStack> rings;
+  std::optional<BodyMesh> mesh;        // body frame
+  std::optional<Measurements> measurements;
+
+  std::vector<std::string> warnings;   // shown to the user, stored in the report
+  std::map<std::string, double> timingsMs;  // step id -> wall time
+};
+
+}  // namespace sf

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# README command (2): set up, build, and run the whole test suite under Xvfb.
+# Extra arguments go to ctest (e.g. -L rendering, -R Ply).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+preset=${SF_PRESET:-release}
+scripts/build.sh "$preset"
+export QT_QPA_PLATFORM=xcb
+xvfb-run -a -s "-screen 0 1920x1080x24" ctest --preset "$preset" "$@"

@@ -1,0 +1,7 @@
+# unit/<module>/ mirrors modules/; integration/ reads ../shared/data in place.
+sf_add_subdirectories(unit)
+if(EXISTS "${SF_SHARED_DATA_DIR}/population")
+  add_subdirectory(integration)
+else()
+  message(WARNING "No ground-truth data at ${SF_SHARED_DATA_DIR}: integration tests not built")
+endif()
