@@ -1,0 +1,129 @@
+#include "measure/BodyMeasurer.h"
+#include "core/Error.h"
+#include <algorithm>
+#include <cmath>
+
+namespace sf {
+namespace {
+
+[[noreturn]] void levelNotFound(const std::string& what) {
+  throw Error(ErrorKind::BadInput, "cannot find the " + what + " (is this a standing body "
+              "in the body frame with part labels?)", {}, "measure");
+}
+
+bool landmarkUsable(const Landmarks* landmarks) { return landmarks && landmarks->valid; }
+
+}  // namespace
+
+BodyMeasurer::BodyMeasurer(const BodySections& body, const MeasureOptions& options)
+    : body_(body), options_(options) {}
+
+double BodyMeasurer::crotchHeight(const Landmarks* landmarks) const {
+  if (landmarkUsable(landmarks)) return landmarks->crotch.position.z();
+  const auto lowest = body_.lowestPoint(partBit(Part::Torso));
+  if (!lowest) levelNotFound("crotch (no torso points)");
+  return lowest->z();
+}
+
+Vec3 BodyMeasurer::bustPoint(double chestLow, double chestHigh) const {
+  // The breasts sit off the midline; a protruding belly peaks near it.
+  const auto p = body_.extremeY(partBit(Part::Torso), chestLow, chestHigh, -1,
+                                options_.bustMinAbsX);
+  if (!p) levelNotFound("bust point (no torso points in the chest)");
+  return *p;
+}
+
+std::vector<ProfileSample> BodyMeasurer::frontProfile(const Vec3& bust) const {
+  std::vector<ProfileSample> profile;
+  const double step = options_.profileStep;
+  const int samples = int(options_.foldSearchDepth / step) + 1;
+  profile.reserve(samples);
+  for (int k = 0; k < samples; ++k) {
+    const double z = bust.z() - k * step;
+    if (const auto y = body_.frontY(z, bust.x())) profile.push_back({z, *y});
+  }
+  return profile;
+}
+
+double BodyMeasurer::underbustLevel(const Vec3& bust) const {
+  const std::vector<ProfileSample> profile = frontProfile(bust);
+  const auto fold = FoldFinder(options_.foldStencil).find(profile);
+  if (!fold) levelNotFound("inframammary fold (no concave bend below the bust point)");
+  return profile[*fold].z;
+}
+
+Level BodyMeasurer::searchGirth(double low, double high, bool smallest) const {
+  if (!(high > low)) levelNotFound("girth search range");
+  auto better = [&](const Level& a, const Level& b) {
+    return smallest ? a.girth < b.girth : a.girth > b.girth;
+  };
+  double step = options_.levelSearchStep;
+  Level best = levelAt(low);
+  for (double z = low; z <= high + 1e-9; z += step) {
+    const Level l = levelAt(z);
+    if (better(l, best)) best = l;
+  }
+  // Refine round the coarse best, ten times finer each round.
+  while (step > 0.05) {
+    const double centre = best.z;
+    const double from = std::max(low, centre - step), to = std::min(high, centre + step);
+    step /= 10.0;
+    for (double z = from; z <= to + 1e-9; z += step) {
+      const Level l = levelAt(z);
+      if (better(l, best)) best = l;
+    }
+  }
+  if (!(best.girth > 0)) levelNotFound("girth (empty sections)");
+  return best;
+}
+
+Level BodyMeasurer::waist(double low, double high) const { return searchGirth(low, high, true); }
+Level BodyMeasurer::maxGirth(double low, double high) const { return searchGirth(low, high, false); }
+
+Vec3 BodyMeasurer::buttockPoint(double low, double high) const {
+  const auto p = body_.extremeY(kTrunkMask, low, high, +1);
+  if (!p) levelNotFound("buttock point");
+  return *p;
+}
+
+Measurements BodyMeasurer::measure(const Landmarks* landmarks) const {
+  if (!body_.hasPart(Part::Torso))
+    throw Error(ErrorKind::BadInput, "the body has no torso points", {}, "measure",
+                "measure needs part labels (run segment first)");
+  Measurements m;
+  m.set("stature", body_.highestZ() - body_.lowestZ(), body_.highestZ());
+
+  const double crotch = crotchHeight(landmarks);
+  m.set("crotch_height", crotch - body_.lowestZ(), crotch);
+  double chestTop;
+  if (landmarkUsable(landmarks)) {
+    const double left = landmarks->leftArmpit.position.z();
+    const double right = landmarks->rightArmpit.position.z();
+    m.set("armpit_left_height", left - body_.lowestZ(), left);
+    m.set("armpit_right_height", right - body_.lowestZ(), right);
+    chestTop = 0.5 * (left + right);
+  } else {
+    // Without landmarks: armpits sit about 53% of the way from crotch to crown.
+    chestTop = crotch + 0.53 * (body_.highestZ() - crotch);
+  }
+  if (!(chestTop > crotch)) levelNotFound("chest (armpits not above the crotch)");
+
+  // The breast area: the upper part of the trunk below the armpits (on the 30
+  // ground-truth bodies the bust point lies 8-17% of the armpit-crotch span
+  // below the armpits, a protruding belly from 33% on).
+  const Vec3 bust = bustPoint(chestTop - options_.breastAreaDepth * (chestTop - crotch), chestTop);
+  m.set("bust", body_.girth(bust.z()), bust.z());
+  const double underbust = underbustLevel(bust);
+  m.set("underbust", body_.girth(underbust), underbust);
+
+  const double hipLow = crotch + options_.hipStartAboveCrotch;
+  const Level w = waist(hipLow, bust.z());
+  m.set("waist", w.girth, w.z);
+  const Vec3 buttock = buttockPoint(hipLow, w.z);
+  m.set("hip", body_.girth(buttock.z()), buttock.z());
+  const Level hipMax = maxGirth(hipLow, w.z);
+  m.set("hip_max", hipMax.girth, hipMax.z);
+  return m;
+}
+
+}  // namespace sf

@@ -1,0 +1,47 @@
+#pragma once
+// Applies the size definitions to any BodySections (mesh or cloud). Each
+// definition is one method so that tests and tools can inspect the levels.
+#include "core/Landmarks.h"
+#include "core/Measurements.h"
+#include "measure/BodySections.h"
+#include "measure/FoldFinder.h"
+#include "measure/Measure.h"
+
+namespace sf {
+
+struct Level {
+  double z = 0;      // height of the section, mm
+  double girth = 0;  // convex-hull perimeter there, mm
+};
+
+class BodyMeasurer {
+public:
+  BodyMeasurer(const BodySections& body, const MeasureOptions& options);
+
+  // All sizes; throws sf::Error(BadInput) when a level cannot be found.
+  Measurements measure(const Landmarks* landmarks) const;
+
+  // Crotch height: the landmark if valid, else the lowest torso point.
+  double crotchHeight(const Landmarks* landmarks) const;
+  // Most anterior torso point of the breast area (between chestLow and chestHigh).
+  Vec3 bustPoint(double chestLow, double chestHigh) const;
+  // Front profile of the sagittal section x = bust.x, from the bust point down.
+  std::vector<ProfileSample> frontProfile(const Vec3& bust) const;
+  double underbustLevel(const Vec3& bust) const;
+  // Minimum girth between low and high.
+  Level waist(double low, double high) const;
+  // Most posterior trunk point between low and high.
+  Vec3 buttockPoint(double low, double high) const;
+  // Maximum girth between low and high.
+  Level maxGirth(double low, double high) const;
+
+private:
+  // Coarse-to-fine 1D search of the extreme girth in [low, high].
+  Level searchGirth(double low, double high, bool smallest) const;
+  Level levelAt(double z) const { return {z, body_.girth(z)}; }
+
+  const BodySections& body_;
+  MeasureOptions options_;
+};
+
+}  // namespace sf

@@ -1,0 +1,52 @@
+#include "measure/CloudSections.h"
+#include "core/Error.h"
+#include <algorithm>
+#include <numeric>
+
+namespace sf {
+
+CloudSections::CloudSections(const std::vector<Vec3>& points, const std::vector<uint8_t>& labels,
+                             double slabHalfWidth, double profileHalfWidth)
+    : BodySections(points, labels), slabHalfWidth_(slabHalfWidth),
+      profileHalfWidth_(profileHalfWidth) {
+  if (labels.size() != points.size())
+    throwBadInput({}, "measure: " + std::to_string(labels.size()) + " part labels for " +
+                          std::to_string(points.size()) + " points");
+  std::vector<uint32_t> order;
+  order.reserve(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+    if (labels[i] < kPartCount && !(kArmsMask & partBit(Part(labels[i]))))
+      order.push_back(uint32_t(i));
+  std::sort(order.begin(), order.end(),
+            [&](uint32_t a, uint32_t b) { return points[a].z() < points[b].z(); });
+  sortedZ_.reserve(order.size());
+  sortedXY_.reserve(order.size());
+  for (uint32_t i : order) {
+    sortedZ_.push_back(points[i].z());
+    sortedXY_.emplace_back(points[i].x(), points[i].y());
+  }
+}
+
+std::pair<size_t, size_t> CloudSections::slab(double h) const {
+  const auto lo = std::lower_bound(sortedZ_.begin(), sortedZ_.end(), float(h - slabHalfWidth_));
+  const auto hi = std::upper_bound(lo, sortedZ_.end(), float(h + slabHalfWidth_));
+  return {size_t(lo - sortedZ_.begin()), size_t(hi - sortedZ_.begin())};
+}
+
+std::vector<Vec2> CloudSections::section(double h) const {
+  const auto [lo, hi] = slab(h);
+  return std::vector<Vec2>(sortedXY_.begin() + lo, sortedXY_.begin() + hi);
+}
+
+std::optional<double> CloudSections::frontY(double h, double xPlane) const {
+  const auto [lo, hi] = slab(h);
+  std::optional<double> best;
+  for (size_t i = lo; i < hi; ++i) {
+    const Vec2& p = sortedXY_[i];
+    if (std::abs(p.x() - xPlane) > profileHalfWidth_) continue;
+    if (!best || p.y() < *best) best = p.y();
+  }
+  return best;
+}
+
+}  // namespace sf

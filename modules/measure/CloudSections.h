@@ -1,0 +1,28 @@
+#pragma once
+// Horizontal sections of a labelled point cloud: the arms-excluded points in a
+// thin slab round the plane, projected onto it. Points are sorted by height
+// once, so a slab is two binary searches.
+#include "measure/BodySections.h"
+
+namespace sf {
+
+class CloudSections : public BodySections {
+public:
+  // slabHalfWidth: points with |z - h| <= it belong to the section at h.
+  // profileHalfWidth: points with |x - xPlane| <= it belong to the sagittal section.
+  // Throws sf::Error(BadInput) when labels and points differ in count.
+  CloudSections(const std::vector<Vec3>& points, const std::vector<uint8_t>& labels,
+                double slabHalfWidth, double profileHalfWidth);
+
+  std::vector<Vec2> section(double h) const override;
+  std::optional<double> frontY(double h, double xPlane) const override;
+
+private:
+  std::pair<size_t, size_t> slab(double h) const;
+
+  double slabHalfWidth_, profileHalfWidth_;
+  std::vector<float> sortedZ_;   // non-arm points, ascending z
+  std::vector<Vec2> sortedXY_;   // the same points' x, y
+};
+
+}  // namespace sf

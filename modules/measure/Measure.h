@@ -1,0 +1,51 @@
+#pragma once
+// The measure step: body sizes in the body frame (mm, Z up, floor z = 0, faces
+// -Y, +X = subject's left) from a mesh with a part per vertex or from a point
+// cloud with a part per point. Definitions: docs/METHOD.md "Size definitions"
+// and the ground truth's README ("Measurements"); every girth is the
+// horizontal convex-hull perimeter of the arms-excluded section.
+#include "core/Landmarks.h"
+#include "core/Measurements.h"
+#include "core/Types.h"
+#include "measure/MeshSections.h"
+#include <vector>
+
+namespace sf {
+
+struct MeasureOptions {
+  // Mesh: which triangles are arm and left out of girths.
+  ArmTriangleRule armRule = ArmTriangleRule::MajorityArm;
+  // Cloud: half thickness of the slab of points taken as a section, mm.
+  double slabHalfWidth = 1.0;
+  // Cloud: half width of the strip round the sagittal plane for the profile, mm.
+  double profileHalfWidth = 3.0;
+  // Front profile sampling step below the bust point, mm.
+  double profileStep = 0.5;
+  // Chord length of the bend measure on the front profile, mm (8 mm reproduces
+  // the ground truth's folds; shorter chords catch facet-level kinks).
+  double foldStencil = 8.0;
+  // The breast area searched for the bust point: from the armpit level down by
+  // this fraction of the armpit-crotch distance, and at least bustMinAbsX mm
+  // from the midline.
+  double breastAreaDepth = 0.22;
+  double bustMinAbsX = 30.0;
+  // How far below the bust point the inframammary fold is searched, mm.
+  double foldSearchDepth = 120.0;
+  // Coarse step of the waist / hip_max level searches, mm (refined to 0.05 mm).
+  double levelSearchStep = 5.0;
+  // The hip region starts this far above the crotch, mm.
+  double hipStartAboveCrotch = 20.0;
+};
+
+// Throws sf::Error(BadInput) on inconsistent input (sizes, indices), a body
+// without a torso, or levels that cannot be found. landmarks may be null (or
+// not valid): the crotch height then comes from the lowest torso point and the
+// armpit heights are not reported.
+Measurements measureMesh(const std::vector<Vec3>& vertices, const std::vector<Triangle>& faces,
+                         const std::vector<uint8_t>& vertexPart, const Landmarks* landmarks,
+                         const MeasureOptions& options = {});
+
+Measurements measureCloud(const std::vector<Vec3>& points, const std::vector<uint8_t>& labels,
+                          const Landmarks* landmarks, const MeasureOptions& options = {});
+
+}  // namespace sf

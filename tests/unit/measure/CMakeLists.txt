@@ -1,0 +1,8 @@
+sf_add_test(test_measure
+  SOURCES TestConvexHull.cpp
+  DEPS sf::measure LABELS unit)
+
+find_package(nlohmann_json 3.11 REQUIRED)
+sf_add_test(test_measure_truth
+  SOURCES TestMeasureGroundTruth.cpp GroundTruthBody.cpp
+  DEPS sf::measure nlohmann_json::nlohmann_json LABELS integration TIMEOUT 600)

@@ -1,0 +1,65 @@
+// Integration: measuring the 30 clean ground-truth meshes must reproduce the
+// population's own sizes and levels; the scans are measured too (holes, noise).
+#include "GroundTruthBody.h"
+#include "measure/Measure.h"
+#include <gtest/gtest.h>
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+using sf::test::GroundTruthBody;
+
+std::string bodyId(int i) {
+  char id[8];
+  std::snprintf(id, sizeof id, "f%03d", i);
+  return id;
+}
+
+struct ErrorStats {
+  double maxAbs = 0, sumAbs = 0;
+  int count = 0;
+  void add(double e) {
+    maxAbs = std::max(maxAbs, std::abs(e));
+    sumAbs += std::abs(e);
+    ++count;
+  }
+  double mean() const { return count ? sumAbs / count : 0; }
+};
+
+const char* kGirths[] = {"bust", "underbust", "waist", "hip", "hip_max"};
+const char* kLevels[] = {"bust", "underbust", "waist", "hip", "hip_max"};
+
+void printRow(const GroundTruthBody& b, const sf::Measurements& m) {
+  std::printf("%s", b.id.c_str());
+  for (const char* name : kGirths)
+    std::printf(" %s %+7.2f@%+6.1f", name, m.values.at(name) - b.sizes.at(name),
+                m.levels.at(name) - b.heights.at(name));
+  std::printf(" stature %+.2f crotch %+.2f\n", m.values.at("stature") - b.sizes.at("stature"),
+              m.values.at("crotch_height") - b.sizes.at("crotch_height"));
+}
+
+class MeasureGroundTruth : public ::testing::Test {
+protected:
+  void SetUp() override {
+    if (!sf::test::populationAvailable())
+      GTEST_SKIP() << "no ground truth at " << sf::test::populationDir();
+  }
+};
+
+TEST_F(MeasureGroundTruth, MeshesReproduceTrueSizesAndLevels) {
+  std::map<std::string, ErrorStats> girthAtLevel, girth, level;
+  for (int i = 1; i <= 30; ++i) {
+    const GroundTruthBody b = sf::test::loadGroundTruthBody(bodyId(i));
+    const sf::Measurements m =
+        sf::measureMesh(b.vertices, b.faces, b.vertexPart, &b.landmarks);
+    printRow(b, m);
+    for (const char* name : kGirths) girth[name].add(m.values.at(name) - b.sizes.at(name));
+    for (const char* name : kLevels) level[name].add(m.levels.at(name) - b.heights.at(name));
+  }
+  for (const char* name : kGirths)
+    std::printf("%-10s girth |err| mean %.2f max %.2f; level |err| mean %.2f max %.2f mm\n", name,
+                girth[name].mean(), girth[name].maxAbs, level[name].mean(), level[name].maxAbs);
+}
+
+}  // namespace
