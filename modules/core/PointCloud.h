@@ -17,6 +17,9 @@ struct PointCloud {
   std::vector<Vec3> normals;                           // empty or one per point
   std::vector<Triangle> faces;                         // empty for pure point clouds
   std::map<std::string, std::vector<float>> extra;     // name -> one value per point
+  // PLY type name ("uchar", "float", ...) of each extra property as read, so a
+  // writer can store it back with the same type; missing entries mean "float".
+  std::map<std::string, std::string> extraTypes;
   std::string sourcePath;                              // where it was read from
   Units sourceUnits = Units::Millimetres;              // units of the file on disk
 

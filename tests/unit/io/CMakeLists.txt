@@ -1,0 +1,7 @@
+sf_add_test(test_io
+  SOURCES
+    IoTestSupport.cpp TestAtomicFile.cpp TestObjFormat.cpp TestPartsFile.cpp TestPcdReader.cpp
+    TestPlyReader.cpp TestPlyWriter.cpp TestScanReader.cpp TestStlFormat.cpp TestUnitDetection.cpp
+    TestXyzReader.cpp
+  DEPS sf::io
+  LABELS unit)
