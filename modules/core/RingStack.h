@@ -32,6 +32,9 @@ struct PartRings {
   Part part = Part::Torso;
   Vec3 axis = Vec3::UnitZ();
   std::vector<Ring> rings;        // bottom (or proximal) first
+  // Levels of the part's first and last points along the axis (the data may
+  // reach past the end rings, e.g. the top of the head); mesh caps reach them.
+  float extentLo = 0.f, extentHi = 0.f;
 };
 
 struct RingStack {

@@ -1,0 +1,236 @@
+#include "resample/Resample.h"
+
+#include "core/Error.h"
+#include "resample/RingFilling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sf {
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+
+struct PolarPoint {
+  float angle;   // radians in [0, 2 pi) from u towards v
+  float radius;  // mm from the slab centre
+};
+
+// One slab seen in its plane: 2D coordinates and the raw (unsmoothed) centre.
+struct PlanarSlab {
+  float level = 0.f;
+  std::vector<Vec2> uv;
+  Vec2 centre = Vec2::Zero();
+};
+
+// Bounding-box centre: unlike the centroid it is not pulled by one-sided holes
+// or by denser coverage on the scanner-facing side.
+Vec2 boxCentre(const std::vector<Vec2>& uv) {
+  Vec2 lo = uv.front(), hi = uv.front();
+  for (const Vec2& p : uv) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return 0.5f * (lo + hi);
+}
+
+std::vector<Vec2> smoothCentres(const std::vector<PlanarSlab>& slabs, float sigma) {
+  std::vector<Vec2> out(slabs.size());
+  const int reach = int(std::ceil(3.f * sigma));
+  for (int i = 0; i < int(slabs.size()); ++i) {
+    Vec2 sum = Vec2::Zero();
+    float wsum = 0.f;
+    for (int j = std::max(0, i - reach); j <= std::min(int(slabs.size()) - 1, i + reach); ++j) {
+      const float d = float(j - i);
+      const float w = sigma > 0.f ? std::exp(-0.5f * d * d / (sigma * sigma)) : (j == i);
+      sum += w * slabs[j].centre;
+      wsum += w;
+    }
+    out[i] = sum / wsum;
+  }
+  return out;
+}
+
+// Per sector (the points nearest to one ray): keep the outer surface layer and
+// report whether the sector holds more than one layer (not star-shaped).
+struct SectorSurface {
+  std::vector<std::vector<PolarPoint>> outer;  // per ray
+  int emptyRays = 0, multiHitRays = 0;
+};
+
+SectorSurface outerLayers(const std::vector<PolarPoint>& polar, int rays, float gapMm) {
+  SectorSurface s;
+  s.outer.resize(rays);
+  const float sector = 2.f * kPi / float(rays);
+  for (const PolarPoint& p : polar) s.outer[int(std::lround(p.angle / sector)) % rays].push_back(p);
+  for (auto& pts : s.outer) {
+    if (pts.empty()) { ++s.emptyRays; continue; }
+    std::sort(pts.begin(), pts.end(),
+              [](const PolarPoint& a, const PolarPoint& b) { return a.radius < b.radius; });
+    size_t start = 0;
+    for (size_t j = 1; j < pts.size(); ++j)
+      if (pts[j].radius - pts[j - 1].radius > gapMm) start = j;
+    if (start > 0) {
+      ++s.multiHitRays;
+      pts.erase(pts.begin(), pts.begin() + long(start));
+    }
+  }
+  return s;
+}
+
+// Weighted local line r(phi) = a + b * (phi - theta) over the window; a is the
+// ray's radius. The line removes the bias of a one-sided window on a slope.
+float rayRadius(const SectorSurface& s, int ray, int rays, const ResampleOptions& o) {
+  const float sector = 2.f * kPi / float(rays);
+  const float window = o.windowDeg * kPi / 180.f;
+  const float sigma = 0.5f * window;
+  const int reach = int(std::ceil(window / sector));
+  const float theta = float(ray) * sector;
+  double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int count = 0;
+  bool before = false, after = false;
+  for (int d = -reach; d <= reach; ++d) {
+    for (const PolarPoint& p : s.outer[((ray + d) % rays + rays) % rays]) {
+      float dphi = p.angle - theta;
+      dphi -= 2.f * kPi * std::round(dphi / (2.f * kPi));
+      if (std::fabs(dphi) > window) continue;
+      before |= dphi <= 0.5f * sector;
+      after |= dphi >= -0.5f * sector;
+      const double w = std::exp(-0.5 * double(dphi * dphi) / double(sigma * sigma));
+      sw += w; sx += w * dphi; sy += w * p.radius; sxx += w * dphi * dphi; sxy += w * dphi * p.radius;
+      ++count;
+    }
+  }
+  // Data on one side only (the edge of a hole): filling from both sides of the
+  // hole and from the neighbouring rings beats extrapolating.
+  if (count < o.minWindowPoints || sw <= 0 || !before || !after) return NAN;
+  const double mx = sx / sw, my = sy / sw;
+  const double vxx = sxx / sw - mx * mx;
+  if (count < 3 || vxx < 1e-6 * window * window) return float(my);
+  const double slope = (sxy / sw - mx * my) / vxx;
+  const double a = my - slope * mx;
+  // A wild extrapolation (all points on one side, steep slope) is worse than the mean.
+  return float(std::fabs(a - my) > 0.25 * my ? my : a);
+}
+
+void checkOptions(const ResampleOptions& o) {
+  if (o.rays < 8) throwBadUsage("resample: at least 8 rays are needed, got " + std::to_string(o.rays));
+  if (!(o.windowDeg > 0.f)) throwBadUsage("resample: the angular window must be > 0 degrees");
+  if (o.minWindowPoints < 1) throwBadUsage("resample: minWindowPoints must be >= 1");
+}
+
+std::vector<PlanarSlab> toPlane(const PartContours& pc, const RayFrame& f,
+                                const std::vector<Vec3>& pts) {
+  std::vector<PlanarSlab> out;
+  out.reserve(pc.slabs.size());
+  for (const Slab& slab : pc.slabs) {
+    if (slab.points.empty()) continue;
+    PlanarSlab ps;
+    ps.level = slab.level;
+    ps.uv.reserve(slab.points.size());
+    for (int32_t i : slab.points) {
+      if (i < 0 || size_t(i) >= pts.size())
+        throwBadInput("", "resample: slab point index " + std::to_string(i) + " outside the " +
+                              std::to_string(pts.size()) + " scan points");
+      const Vec3 d = pts[i] - pc.origin;
+      ps.uv.emplace_back(d.dot(f.u), d.dot(f.v));
+    }
+    ps.centre = boxCentre(ps.uv);
+    out.push_back(std::move(ps));
+  }
+  return out;
+}
+
+PartRings resamplePart(const PartContours& pc, const std::vector<Vec3>& pts,
+                       const ResampleOptions& o) {
+  const RayFrame f = rayFrame(pc.axis, o.reference);
+  PartRings out;
+  out.part = pc.part;
+  out.axis = f.axis;
+  std::vector<PlanarSlab> slabs = toPlane(pc, f, pts);
+  if (slabs.empty()) return out;
+  out.extentLo = slabs.front().level - 0.5f * pc.step;
+  out.extentHi = slabs.back().level + 0.5f * pc.step;
+  const std::vector<Vec2> centres = smoothCentres(slabs, o.centreSigmaSlabs);
+
+  RadiusGrid grid;
+  grid.rays = o.rays;
+  std::vector<RingQuality> quality;
+  std::vector<Vec2> keptCentres;
+  std::vector<float> rawJump;
+  const int minValid = std::max(1, int(std::ceil(o.minValidFraction * float(o.rays))));
+  for (size_t i = 0; i < slabs.size(); ++i) {
+    std::vector<PolarPoint> polar;
+    polar.reserve(slabs[i].uv.size());
+    for (const Vec2& p : slabs[i].uv) {
+      const Vec2 d = p - centres[i];
+      float a = std::atan2(d.y(), d.x());
+      if (a < 0.f) a += 2.f * kPi;
+      polar.push_back({a, d.norm()});
+    }
+    const SectorSurface surface = outerLayers(polar, o.rays, o.starGapMm);
+    std::vector<float> radii(o.rays);
+    int valid = 0;
+    for (int k = 0; k < o.rays; ++k) valid += !std::isnan(radii[k] = rayRadius(surface, k, o.rays, o));
+    if (valid < minValid) continue;  // a few stray points at a part's end: no ring
+    RingQuality q;
+    q.emptyRays = surface.emptyRays;
+    q.multiHitRays = surface.multiHitRays;
+    q.centreJump = i > 0 ? (slabs[i].centre - slabs[i - 1].centre).norm() : 0.f;
+    quality.push_back(q);
+    grid.levels.push_back(slabs[i].level);
+    grid.r.push_back(std::move(radii));
+    keptCentres.push_back(centres[i]);
+  }
+
+  const std::vector<int> outliers = rejectOutliers(grid, o.outlierMm);
+  std::vector<std::vector<uint8_t>> filled;
+  fillMissing(grid, o.fillSearchRings, filled);
+  smoothRadii(grid, o.smoothIterations);
+
+  const float sector = 2.f * kPi / float(o.rays);
+  out.rings.resize(grid.rings());
+  for (int i = 0; i < grid.rings(); ++i) {
+    Ring& ring = out.rings[i];
+    ring.level = grid.levels[i];
+    ring.centre = pc.origin + ring.level * f.axis + keptCentres[i].x() * f.u + keptCentres[i].y() * f.v;
+    ring.samples.resize(o.rays);
+    for (int k = 0; k < o.rays; ++k) {
+      const float a = float(k) * sector;
+      ring.samples[k] = ring.centre + grid.r[i][k] * (std::cos(a) * f.u + std::sin(a) * f.v);
+    }
+    ring.filled = std::move(filled[i]);
+    ring.quality = quality[i];
+    ring.quality.radiusOutliers = outliers[i];
+    ring.quality.filledRays = int(std::count(ring.filled.begin(), ring.filled.end(), uint8_t(1)));
+  }
+  return out;
+}
+
+}  // namespace
+
+RayFrame rayFrame(const Vec3& axis, const Vec3& reference) {
+  RayFrame f;
+  f.axis = axis.normalized();
+  Vec3 u = reference - reference.dot(f.axis) * f.axis;
+  // A reference (nearly) along the axis gives no direction; fall back on a fixed one.
+  for (const Vec3& alt : {Vec3(-Vec3::UnitY()), Vec3(Vec3::UnitZ()), Vec3(Vec3::UnitX())}) {
+    if (u.norm() > 0.2f * reference.norm()) break;
+    u = alt - alt.dot(f.axis) * f.axis;
+  }
+  f.u = u.normalized();
+  f.v = f.axis.cross(f.u);
+  return f;
+}
+
+RingStack resample(const ContourStack& contours, const std::vector<Vec3>& pts,
+                   const ResampleOptions& options) {
+  checkOptions(options);
+  RingStack stack;
+  stack.rays = options.rays;
+  for (int p = 0; p < kPartCount; ++p) stack.parts[p] = resamplePart(contours.parts[p], pts, options);
+  return stack;
+}
+
+}  // namespace sf

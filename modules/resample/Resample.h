@@ -1,0 +1,35 @@
+#pragma once
+// Step 5 (METHOD.md): per slab, N polar samples (72 = every 5 degrees) around a
+// robust slab centre, ray 0 at a body-fixed direction. Works in the body frame.
+#include "core/ContourStack.h"
+#include "core/RingStack.h"
+#include <vector>
+
+namespace sf {
+
+struct ResampleOptions {
+  int rays = 72;                         // samples per ring (360 / rays degrees apart)
+  Vec3 reference = -Vec3::UnitY();       // ray 0 = this projected on the slab plane (front)
+  float windowDeg = 10.f;                // half-width of the angular window per ray
+  int minWindowPoints = 2;               // fewer surface points in the window: ray is filled
+  float starGapMm = 12.f;                // radius gap inside a sector = a second surface
+  float outlierMm = 10.f;                // |r - median of angular neighbours| above: outlier
+  float minValidFraction = 0.25f;        // rings with fewer measured rays are dropped
+  int fillSearchRings = 15;              // rings searched either side to fill a ray
+  float centreSigmaSlabs = 3.f;          // Gaussian smoothing of centres along the part; 0 = off
+  int smoothIterations = 1;              // [1 2 1] passes across angle and rings; 0 = off
+};
+
+// The in-plane frame of a part's rays: u = ray 0, v = axis x u (angles grow from
+// u towards v), so (u, v, axis) is right-handed for every part.
+struct RayFrame {
+  Vec3 u, v, axis;
+};
+RayFrame rayFrame(const Vec3& axis, const Vec3& reference);
+
+// Throws BadUsage for fewer than 8 rays or a non-positive window; BadInput when
+// a slab names a point index outside `pts`.
+RingStack resample(const ContourStack& contours, const std::vector<Vec3>& pts,
+                   const ResampleOptions& options = {});
+
+}  // namespace sf

@@ -1,0 +1,113 @@
+#include "slice/Slice.h"
+
+#include "core/Error.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sf {
+namespace {
+
+std::array<std::vector<int32_t>, kPartCount> pointsPerPart(const std::vector<Vec3>& pts,
+                                                          const PartLabels& labels) {
+  if (labels.labels.size() != pts.size())
+    throwBadInput("", "slice: " + std::to_string(labels.labels.size()) + " labels for " +
+                          std::to_string(pts.size()) + " points");
+  std::array<std::vector<int32_t>, kPartCount> parts;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const uint8_t l = labels.labels[i];
+    if (l >= kPartCount)
+      throwBadInput("", "slice: part label " + std::to_string(l) + " at point " +
+                            std::to_string(i) + " is not 0..5");
+    parts[l].push_back(static_cast<int32_t>(i));
+  }
+  return parts;
+}
+
+Vec3 principalDirection(const std::vector<Vec3>& pts, const std::vector<int32_t>& ids,
+                        Vec3& centroid) {
+  Vec3d mean = Vec3d::Zero();
+  for (int32_t i : ids) mean += pts[i].cast<double>();
+  mean /= double(ids.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (int32_t i : ids) {
+    const Vec3d d = pts[i].cast<double>() - mean;
+    cov += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  centroid = mean.cast<float>();
+  return eig.eigenvectors().col(2).cast<float>().normalized();
+}
+
+// Levels k*step (k integer) along `axis` from `origin`; each slab gathers the
+// points within `half` of its level, so with half = step/2 every point is in one slab.
+void fillSlabs(const std::vector<Vec3>& pts, const std::vector<int32_t>& ids,
+               float half, PartContours& pc) {
+  if (ids.empty()) return;
+  std::vector<float> t(ids.size());
+  float lo = std::numeric_limits<float>::max(), hi = -lo;
+  for (size_t j = 0; j < ids.size(); ++j) {
+    t[j] = (pts[ids[j]] - pc.origin).dot(pc.axis);
+    lo = std::min(lo, t[j]);
+    hi = std::max(hi, t[j]);
+  }
+  const int kLo = int(std::floor((lo - half) / pc.step)) + 1;
+  const int kHi = int(std::ceil((hi + half) / pc.step)) - 1;
+  const int count = std::max(0, kHi - kLo + 1);
+  pc.slabs.assign(count, Slab{});
+  for (int k = 0; k < count; ++k) pc.slabs[k].level = float(kLo + k) * pc.step;
+  for (size_t j = 0; j < ids.size(); ++j) {
+    // Slab k holds level_k - half <= t < level_k + half: with half = step / 2
+    // every point lands in exactly one slab.
+    const int first = std::max(kLo, int(std::floor((t[j] - half) / pc.step)) + 1);
+    const int last = std::min(kHi, int(std::floor((t[j] + half) / pc.step)));
+    for (int k = first; k <= last; ++k) pc.slabs[k - kLo].points.push_back(ids[j]);
+  }
+  // Drop empty slabs at the ends only: inner gaps stay visible to resample.
+  auto isEmpty = [](const Slab& s) { return s.points.empty(); };
+  while (!pc.slabs.empty() && isEmpty(pc.slabs.back())) pc.slabs.pop_back();
+  auto firstFull = std::find_if_not(pc.slabs.begin(), pc.slabs.end(), isEmpty);
+  pc.slabs.erase(pc.slabs.begin(), firstFull);
+}
+
+}  // namespace
+
+Vec3 armAxis(const std::vector<Vec3>& pts, const std::vector<int32_t>& armPoints,
+             const Vec3& armpit, ArmSlicing mode) {
+  if (mode == ArmSlicing::Vertical || armPoints.size() < 10) return -Vec3::UnitZ();
+  Vec3 centroid;
+  Vec3 axis = principalDirection(pts, armPoints, centroid);
+  // Shoulder -> hand: the arm's centroid lies distal of the armpit; without a
+  // landmark fall back on the hand hanging below the shoulder (A-pose).
+  const float towardsHand = armpit.isZero() ? -axis.z() : (centroid - armpit).dot(axis);
+  if (towardsHand < 0.f) axis = -axis;
+  return axis;
+}
+
+ContourStack slice(const std::vector<Vec3>& pts, const PartLabels& labels,
+                   const Landmarks& landmarks, const SliceOptions& options) {
+  if (!(options.step > 0.f)) throwBadUsage("slice: step must be > 0 mm");
+  if (options.gatherHalfWidth < 0.f) throwBadUsage("slice: gather half-width must be >= 0 mm");
+  const float half = options.gatherHalfWidth > 0.f ? options.gatherHalfWidth : 0.5f * options.step;
+  const auto ids = pointsPerPart(pts, labels);
+
+  ContourStack stack;
+  for (int p = 0; p < kPartCount; ++p) {
+    PartContours& pc = stack.parts[p];
+    pc.part = static_cast<Part>(p);
+    pc.step = options.step;
+    pc.origin = Vec3::Zero();
+    pc.axis = Vec3::UnitZ();
+    if (pc.part == Part::LeftArm || pc.part == Part::RightArm) {
+      const Landmark& pit = pc.part == Part::LeftArm ? landmarks.leftArmpit : landmarks.rightArmpit;
+      pc.axis = armAxis(pts, ids[p], pit.position, options.armSlicing);
+      if (options.armSlicing == ArmSlicing::LimbAxis) pc.origin = pit.position;
+    }
+    fillSlabs(pts, ids[p], half, pc);
+  }
+  return stack;
+}
+
+}  // namespace sf

@@ -1,0 +1,32 @@
+#pragma once
+// Step 4 (METHOD.md): cut every body part into slabs of points, `step` mm apart
+// along the part's slicing axis. Works in the body frame.
+#include "core/ContourStack.h"
+#include "core/Landmarks.h"
+#include "core/PartLabels.h"
+#include <vector>
+
+namespace sf {
+
+// How arms are cut. Vertical: horizontal slabs as in the paper (oblique cuts in
+// A-pose). LimbAxis: slabs normal to the arm's own axis (PCA, shoulder -> hand).
+enum class ArmSlicing { Vertical, LimbAxis };
+
+struct SliceOptions {
+  float step = 2.f;                          // mm between slab levels
+  float gatherHalfWidth = 0.f;               // mm either side of a level; 0 = step / 2
+  ArmSlicing armSlicing = ArmSlicing::LimbAxis;
+};
+
+// Slabs per part. Trunk, head and legs use +Z (bottom first); arms use an axis
+// pointing from the shoulder to the hand (-Z when Vertical), proximal first.
+// Throws BadInput when labels and points disagree in size or a label is not 0..5,
+// BadUsage for a step or gather width that is not positive.
+ContourStack slice(const std::vector<Vec3>& pts, const PartLabels& labels,
+                   const Landmarks& landmarks, const SliceOptions& options = {});
+
+// The unit axis an arm is sliced along (exposed for tests and the GUI).
+Vec3 armAxis(const std::vector<Vec3>& pts, const std::vector<int32_t>& armPoints,
+             const Vec3& armpit, ArmSlicing mode);
+
+}  // namespace sf

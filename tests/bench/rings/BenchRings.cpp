@@ -1,0 +1,60 @@
+// Speed of slice + resample + mesh on one population body (ground-truth labels).
+// Budget: the whole pipeline has 1.5 s for a 320k-point scan; these three steps
+// aim at <= 300 ms together.
+#include "PopulationData.h"
+#include "mesh/BuildMesh.h"
+#include "resample/Resample.h"
+#include "slice/Slice.h"
+
+#include <benchmark/benchmark.h>
+
+using namespace sf;
+
+namespace {
+
+const testdata::Body& body() {
+  static const testdata::Body b = testdata::loadBody("f001", false);
+  return b;
+}
+
+// The dense 320k-point scan of the bench folder, same formats.
+const testdata::Body& denseBody() {
+  static const testdata::Body b =
+      testdata::loadBody("dense", false, std::string(SF_SHARED_DATA_DIR) + "/bench/");
+  return b;
+}
+
+void BM_Slice(benchmark::State& s) {
+  const auto& b = body();
+  for (auto _ : s) benchmark::DoNotOptimize(slice(b.points, b.labels, b.landmarks));
+}
+
+void BM_Resample(benchmark::State& s) {
+  const auto& b = body();
+  const ContourStack c = slice(b.points, b.labels, b.landmarks);
+  for (auto _ : s) benchmark::DoNotOptimize(resample(c, b.points));
+}
+
+void BM_Mesh(benchmark::State& s) {
+  const auto& b = body();
+  const RingStack r = resample(slice(b.points, b.labels, b.landmarks), b.points);
+  for (auto _ : s) benchmark::DoNotOptimize(buildMesh(r, b.landmarks));
+}
+
+void runAll(benchmark::State& s, const testdata::Body& b) {
+  for (auto _ : s) {
+    const RingStack r = resample(slice(b.points, b.labels, b.landmarks), b.points);
+    benchmark::DoNotOptimize(buildMesh(r, b.landmarks));
+  }
+}
+void BM_SliceResampleMesh(benchmark::State& s) { runAll(s, body()); }
+void BM_SliceResampleMeshDense320k(benchmark::State& s) { runAll(s, denseBody()); }
+
+}  // namespace
+
+BENCHMARK(BM_Slice)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Resample)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Mesh)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SliceResampleMesh)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SliceResampleMeshDense320k)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();

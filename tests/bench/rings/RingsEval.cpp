@@ -1,0 +1,41 @@
+// Prints the ground-truth figures of slice + resample + mesh for option variants
+// (docs/rings.md). Usage: rings_eval [bodies] [vertical|limb] [smoothIterations]
+#include "RingsEvaluation.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+using namespace sf;
+using namespace sf::testdata;
+
+int main(int argc, char** argv) {
+  const int bodies = argc > 1 ? std::atoi(argv[1]) : 30;
+  RingsOptions o;
+  if (argc > 2) o.slice.armSlicing = std::strcmp(argv[2], "vertical") == 0 ? ArmSlicing::Vertical : ArmSlicing::LimbAxis;
+  if (argc > 3) o.resample.smoothIterations = std::atoi(argv[3]);
+  if (argc > 4) o.resample.windowDeg = float(std::atof(argv[4]));
+  if (argc > 5) o.mesh.ends = std::atoi(argv[5]) ? PartEnds::Landmarks : PartEnds::DataExtent;
+  std::vector<std::vector<int>> nearest;
+  std::vector<Vec3> common;
+  double scan = 0, p95 = 0, truth = 0;
+  std::array<double, kPartCount> perPart{};
+  for (int i = 1; i <= bodies; ++i) {
+    const Body b = loadBody(bodyId(i));
+    if (i == 1) common = b.meshVertices;
+    const auto t0 = std::chrono::steady_clock::now();
+    BodyFigures f = evaluateBody(b, o);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("%s scan %.3f p95 %.3f truth %.3f | rings %d empty %d filled %d multi %d outl %d jump %.2f | arms %.2f %.2f | %.0f ms\n",
+                b.id.c_str(), f.scanMean, f.scanP95, f.truthMean, f.rings, f.emptyRays, f.filledRays,
+                f.multiHitRays, f.outliers, f.meanCentreJump, f.scanMeanPerPart[2], f.scanMeanPerPart[3], ms);
+    scan += f.scanMean; p95 += f.scanP95; truth += f.truthMean;
+    for (int p = 0; p < kPartCount; ++p) perPart[p] += f.scanMeanPerPart[p];
+    nearest.push_back(std::move(f.nearestTruthVertex));
+  }
+  std::printf("MEAN scan %.3f p95 %.3f truth %.3f drift %.3f\nper part scan mean:", scan / bodies,
+              p95 / bodies, truth / bodies, correspondenceDrift(nearest, common));
+  for (int p = 0; p < kPartCount; ++p) std::printf(" %s %.3f", kPartNames[p], perPart[p] / bodies);
+  std::printf("\n");
+}

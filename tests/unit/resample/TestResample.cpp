@@ -1,0 +1,151 @@
+#include "resample/Resample.h"
+
+#include "core/Error.h"
+#include "slice/Slice.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+
+using namespace sf;
+
+namespace {
+
+constexpr float kPi = 3.14159265f;
+
+// A vertical tube whose cross-section at height z has radius radiusAt(theta, z)
+// in the direction theta measured from -Y towards +X (the resample convention),
+// sampled as sparsely as a real scan (~200 points per 2 mm slab).
+struct Tube {
+  Vec3 centre = Vec3(30.f, -20.f, 0.f);
+  float height = 100.f;
+  std::function<float(float, float)> radiusAt;
+  std::function<bool(float)> keep = [](float) { return true; };  // by theta
+
+  std::vector<Vec3> points(int n = 10000, float noise = 0.f) const {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> angle(0.f, 2.f * kPi), zs(0.f, height);
+    std::normal_distribution<float> jitter(0.f, noise > 0.f ? noise : 1.f);
+    std::vector<Vec3> pts;
+    while (int(pts.size()) < n) {
+      const float th = angle(rng), z = zs(rng);
+      if (!keep(th)) continue;
+      const float r = radiusAt(th, z) + (noise > 0.f ? jitter(rng) : 0.f);
+      pts.push_back(centre + Vec3(r * std::sin(th), -r * std::cos(th), z));
+    }
+    return pts;
+  }
+};
+
+float ellipse(float th, float a, float b) {
+  const float dx = std::sin(th), dy = std::cos(th);
+  return 1.f / std::sqrt(dx * dx / (a * a) + dy * dy / (b * b));
+}
+
+RingStack ringsOf(const std::vector<Vec3>& pts, const ResampleOptions& o = {}) {
+  const PartLabels labels{std::vector<uint8_t>(pts.size(), uint8_t(Part::Torso))};
+  return resample(slice(pts, labels, Landmarks{}), pts, o);
+}
+
+const PartRings& torso(const RingStack& r) { return r.parts[int(Part::Torso)]; }
+
+float rayRadius(const Ring& ring, int k) { return (ring.samples[k] - ring.centre).norm(); }
+
+}  // namespace
+
+TEST(Resample, EllipticCylinderRingsHave72RaysStartingAtTheFront) {
+  Tube t;
+  t.radiusAt = [](float th, float) { return ellipse(th, 150.f, 100.f); };
+  const RingStack r = ringsOf(t.points());
+  ASSERT_EQ(r.rays, 72);
+  ASSERT_GE(torso(r).rings.size(), 45u);
+  for (const Ring& ring : torso(r).rings) {
+    ASSERT_EQ(ring.samples.size(), 72u);
+    EXPECT_NEAR(ring.centre.x(), 30.f, 1.5f);
+    EXPECT_NEAR(ring.centre.y(), -20.f, 1.5f);
+    // Ray 0 points to the subject's front (-Y), ray 18 to the subject's left (+X).
+    EXPECT_GT((ring.samples[0] - ring.centre).normalized().dot(-Vec3::UnitY()), 0.999f);
+    EXPECT_GT((ring.samples[18] - ring.centre).normalized().dot(Vec3::UnitX()), 0.999f);
+    for (int k = 0; k < 72; ++k) EXPECT_NEAR(rayRadius(ring, k), ellipse(k * kPi / 36.f, 150.f, 100.f), 1.5f);
+    EXPECT_TRUE(ring.quality.starShaped());
+  }
+}
+
+TEST(Resample, ConeRadiiFollowTheLevelWithNoise) {
+  Tube t;
+  t.radiusAt = [](float, float z) { return 100.f - 0.3f * z; };
+  const RingStack r = ringsOf(t.points(12000, 0.7f));
+  ASSERT_FALSE(torso(r).rings.empty());
+  double err = 0;
+  int n = 0;
+  for (const Ring& ring : torso(r).rings) {
+    for (int k = 0; k < 72; ++k, ++n) err += std::fabs(rayRadius(ring, k) - (100.f - 0.3f * ring.level));
+  }
+  EXPECT_LT(err / n, 0.6);  // below the 0.7 mm noise: the window averages it down
+}
+
+TEST(Resample, RaysOfARemovedSectorAreFilledAndFlagged) {
+  Tube t;
+  t.radiusAt = [](float, float) { return 110.f; };
+  // Remove 40..62 degrees: rays 8..12 (40, 45, 50, 55, 60) have no data.
+  t.keep = [](float th) { return th < 40.f * kPi / 180.f || th > 62.f * kPi / 180.f; };
+  const RingStack r = ringsOf(t.points());
+  ASSERT_FALSE(torso(r).rings.empty());
+  for (const Ring& ring : torso(r).rings) {
+    if (ring.level < 4.f || ring.level > 96.f) continue;  // end slabs have half the points
+    for (int k = 9; k <= 11; ++k) EXPECT_EQ(ring.filled[k], 1) << "ray " << k;
+    EXPECT_EQ(ring.filled[0], 0);
+    EXPECT_EQ(ring.filled[36], 0);
+    EXPECT_GE(ring.quality.emptyRays, 3);
+    EXPECT_GE(ring.quality.filledRays, 3);
+    for (int k = 8; k <= 12; ++k) EXPECT_NEAR(rayRadius(ring, k), 110.f, 1.5f);
+  }
+}
+
+TEST(Resample, TwoLobedSlabIsFlaggedNotStarShaped) {
+  // Two tubes side by side (like two legs in one slab), centre between them:
+  // a ray along X meets the lobe's near and far sides, two radius clusters.
+  std::vector<Vec3> pts;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> angle(0.f, 2.f * kPi), zs(0.f, 40.f);
+  for (int i = 0; i < 8000; ++i) {
+    const float th = angle(rng), x = (i % 2 ? 100.f : -100.f);
+    pts.emplace_back(x + 50.f * std::cos(th), 50.f * std::sin(th), zs(rng));
+  }
+  const RingStack r = ringsOf(pts);
+  ASSERT_FALSE(torso(r).rings.empty());
+  for (const Ring& ring : torso(r).rings) {
+    EXPECT_GT(ring.quality.multiHitRays, 5);
+    EXPECT_FALSE(ring.quality.starShaped());
+  }
+}
+
+TEST(Resample, CentreIsNotPulledByAOneSidedHole) {
+  Tube t;
+  t.radiusAt = [](float, float) { return 100.f; };
+  t.keep = [](float th) { return th < 100.f * kPi / 180.f || th > 170.f * kPi / 180.f; };
+  const RingStack r = ringsOf(t.points());
+  for (const Ring& ring : torso(r).rings) {
+    EXPECT_NEAR(ring.centre.x(), 30.f, 3.f);
+    EXPECT_NEAR(ring.centre.y(), -20.f, 3.f);
+  }
+}
+
+TEST(Resample, RejectsBadOptionsAndIndices) {
+  Tube t;
+  t.radiusAt = [](float, float) { return 100.f; };
+  const auto pts = t.points(500);
+  ResampleOptions o;
+  o.rays = 4;
+  EXPECT_THROW(ringsOf(pts, o), Error);
+  ContourStack c;
+  c.parts[int(Part::Torso)].slabs.push_back(Slab{0.f, {0, 1, 999999}});
+  try {
+    resample(c, pts);
+    FAIL() << "no error for an index past the scan";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+  }
+}
