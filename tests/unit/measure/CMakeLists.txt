@@ -1,5 +1,6 @@
 sf_add_test(test_measure
-  SOURCES TestConvexHull.cpp
+  SOURCES TestConvexHull.cpp TestMeshSections.cpp TestFoldFinder.cpp TestMeasure.cpp
+          SyntheticBodies.cpp
   DEPS sf::measure LABELS unit)
 
 find_package(nlohmann_json 3.11 REQUIRED)

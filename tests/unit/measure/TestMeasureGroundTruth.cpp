@@ -57,9 +57,49 @@ TEST_F(MeasureGroundTruth, MeshesReproduceTrueSizesAndLevels) {
     for (const char* name : kGirths) girth[name].add(m.values.at(name) - b.sizes.at(name));
     for (const char* name : kLevels) level[name].add(m.levels.at(name) - b.heights.at(name));
   }
-  for (const char* name : kGirths)
+  for (const char* name : kGirths) {
     std::printf("%-10s girth |err| mean %.2f max %.2f; level |err| mean %.2f max %.2f mm\n", name,
                 girth[name].mean(), girth[name].maxAbs, level[name].mean(), level[name].maxAbs);
+    EXPECT_LE(girth[name].maxAbs, 1.0) << name;
+    EXPECT_LE(level[name].maxAbs, 1.0) << name;
+  }
+}
+
+// Which triangles are "arm" matters at the armpits (bust level): the majority
+// rule is the one the ground truth used; print both for the record.
+TEST_F(MeasureGroundTruth, ArmTriangleRuleMatchesTruth) {
+  for (auto rule : {sf::ArmTriangleRule::MajorityArm, sf::ArmTriangleRule::AnyArmVertex}) {
+    sf::MeasureOptions options;
+    options.armRule = rule;
+    ErrorStats bust;
+    for (int i = 1; i <= 30; ++i) {
+      const GroundTruthBody b = sf::test::loadGroundTruthBody(bodyId(i));
+      const sf::Measurements m =
+          sf::measureMesh(b.vertices, b.faces, b.vertexPart, &b.landmarks, options);
+      bust.add(m.values.at("bust") - b.sizes.at("bust"));
+    }
+    std::printf("%s rule: bust |err| mean %.3f max %.3f mm\n",
+                rule == sf::ArmTriangleRule::MajorityArm ? "majority" : "any-arm-vertex",
+                bust.mean(), bust.maxAbs);
+    if (rule == sf::ArmTriangleRule::MajorityArm) {
+      EXPECT_LE(bust.maxAbs, 1.0);
+    }
+  }
+}
+
+TEST_F(MeasureGroundTruth, ScansAreMeasuredCloseToTruth) {
+  std::map<std::string, ErrorStats> girth, level;
+  for (int i = 1; i <= 30; ++i) {
+    const GroundTruthBody b = sf::test::loadGroundTruthBody(bodyId(i), true);
+    const sf::Measurements m = sf::measureCloud(b.scanPoints, b.scanParts, &b.landmarks);
+    for (const char* name : kGirths) girth[name].add(m.values.at(name) - b.sizes.at(name));
+    for (const char* name : kLevels) level[name].add(m.levels.at(name) - b.heights.at(name));
+    girth["stature"].add(m.values.at("stature") - b.sizes.at("stature"));
+  }
+  for (const auto& [name, stats] : girth)
+    std::printf("scan %-10s |err| mean %.2f max %.2f; level |err| mean %.2f max %.2f mm\n",
+                name.c_str(), stats.mean(), stats.maxAbs, level[name].mean(), level[name].maxAbs);
+  for (const char* name : kGirths) EXPECT_LE(girth[name].mean(), 9.0) << name;
 }
 
 }  // namespace
