@@ -25,10 +25,11 @@ function(sf_add_module name)
   install(TARGETS sf_${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
-# sf_add_plugin(<name> SOURCES ... [DEPS ...])
+# sf_add_plugin(<name> SOURCES ... [DEPS ...] [OUTPUT_DIR dir] [NO_INSTALL])
 # A Qt step plugin (MODULE library) placed where the plugin manager looks.
+# NO_INSTALL: test-only plugins that must not reach the install tree.
 function(sf_add_plugin name)
-  cmake_parse_arguments(ARG "" "OUTPUT_DIR" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_INSTALL" "OUTPUT_DIR" "SOURCES;DEPS" ${ARGN})
   if(NOT ARG_OUTPUT_DIR)
     set(ARG_OUTPUT_DIR "${CMAKE_BINARY_DIR}/${SF_PLUGIN_SUBDIR}")
   endif()
@@ -37,7 +38,9 @@ function(sf_add_plugin name)
   set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${ARG_OUTPUT_DIR}"
                                            PREFIX "" INSTALL_RPATH "$ORIGIN/../..")
   sf_set_warnings(${name})
-  install(TARGETS ${name} LIBRARY DESTINATION ${SF_PLUGIN_SUBDIR})
+  if(NOT ARG_NO_INSTALL)
+    install(TARGETS ${name} LIBRARY DESTINATION ${SF_PLUGIN_SUBDIR})
+  endif()
 endfunction()
 
 # sf_add_test(<name> SOURCES ... [DEPS ...] [LABELS ...] [TIMEOUT s])

@@ -51,5 +51,7 @@ private:
 // Parses "text" into a value of the spec's type (for CLI flags and project files).
 ParameterValue parseParameterValue(const ParameterSpec& spec, const std::string& text);
 std::string formatParameterValue(const ParameterValue& value);
+// "bool", "int", "double", "choice", "string": for help texts and JSON listings.
+const char* parameterTypeName(ParameterType type);
 
 }  // namespace sf

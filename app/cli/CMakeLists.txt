@@ -1,0 +1,14 @@
+# The `shapefactor` command. A subcommand is one Command<Name>.cpp file plus one
+# line in CommandTable.cpp.
+add_executable(shapefactor
+  main.cpp
+  ArgumentList.h ArgumentList.cpp
+  Command.h CommandContext.cpp
+  CommandTable.h CommandTable.cpp
+  CommandHelp.cpp
+  CommandPlugins.cpp)
+set_target_properties(shapefactor PROPERTIES OUTPUT_NAME shapefactor)
+target_link_libraries(shapefactor PRIVATE sf::pipeline Qt6::Core)
+target_compile_definitions(shapefactor PRIVATE SF_VERSION="${PROJECT_VERSION}")
+sf_set_warnings(shapefactor)
+install(TARGETS shapefactor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

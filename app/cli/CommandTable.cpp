@@ -1,0 +1,26 @@
+#include "CommandTable.h"
+
+namespace sf::cli {
+
+// Each subcommand's file defines its factory; adding one is a declaration here
+// and a line in the table below.
+std::unique_ptr<Command> makeHelpCommand();
+std::unique_ptr<Command> makePluginsCommand();
+
+const std::vector<std::unique_ptr<Command>>& commandTable() {
+  static const std::vector<std::unique_ptr<Command>> table = [] {
+    std::vector<std::unique_ptr<Command>> commands;
+    commands.push_back(makePluginsCommand());
+    commands.push_back(makeHelpCommand());
+    return commands;
+  }();
+  return table;
+}
+
+const Command* findCommand(const std::string& name) {
+  for (const auto& command : commandTable())
+    if (command->name() == name) return command.get();
+  return nullptr;
+}
+
+}  // namespace sf::cli

@@ -1,0 +1,1 @@
+#include "WrongIidPlugin.h"

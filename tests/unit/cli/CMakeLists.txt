@@ -1,0 +1,6 @@
+if(NOT TARGET sf_test_plugins)
+  add_subdirectory("${PROJECT_SOURCE_DIR}/tests/plugins" "${CMAKE_BINARY_DIR}/tests/plugins")
+endif()
+sf_add_test(test_cli SOURCES TestCli.cpp DEPS Qt6::Core LABELS unit)
+target_compile_definitions(test_cli PRIVATE SF_CLI_PATH="$<TARGET_FILE:shapefactor>")
+add_dependencies(test_cli shapefactor sf_test_plugins)

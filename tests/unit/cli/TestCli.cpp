@@ -1,0 +1,111 @@
+// Runs the built `shapefactor` binary as a user would.
+#include <QProcess>
+#include <QProcessEnvironment>
+#include <gtest/gtest.h>
+#include <algorithm>
+
+namespace {
+
+struct Result {
+  int exitCode = -1;
+  std::string out, err;
+};
+
+Result runCli(const QStringList& args, const QString& pluginPath = {}) {
+  QProcess process;
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.insert("SHAPEFACTOR_PLUGIN_PATH", pluginPath);
+  process.setProcessEnvironment(env);
+  process.start(SF_CLI_PATH, args);
+  EXPECT_TRUE(process.waitForFinished(30000)) << "shapefactor did not finish";
+  EXPECT_EQ(process.exitStatus(), QProcess::NormalExit) << "shapefactor crashed";
+  return {process.exitCode(), process.readAllStandardOutput().toStdString(),
+          process.readAllStandardError().toStdString()};
+}
+
+QString testPlugins(const char* name) {
+  return QString(SF_BINARY_DIR) + "/test-plugins/" + name;
+}
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+int lineCount(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(Cli, VersionPrintsTheProjectVersion) {
+  const Result r = runCli({"--version"});
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_EQ(r.out, "shapefactor 0.1.0\n");
+}
+
+TEST(Cli, HelpListsSubcommands) {
+  const Result r = runCli({"--help"});
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_TRUE(has(r.out, "usage: shapefactor")) << r.out;
+  EXPECT_TRUE(has(r.out, "  plugins ")) << r.out;
+  EXPECT_TRUE(has(r.out, "  help ")) << r.out;
+}
+
+TEST(Cli, CommandHelpBothWays) {
+  const Result viaHelp = runCli({"help", "plugins"});
+  const Result viaFlag = runCli({"plugins", "--help"});
+  EXPECT_EQ(viaHelp.exitCode, 0);
+  EXPECT_EQ(viaFlag.exitCode, 0);
+  EXPECT_TRUE(has(viaHelp.out, "usage: shapefactor plugins [--json]")) << viaHelp.out;
+  EXPECT_EQ(viaHelp.out, viaFlag.out);
+}
+
+TEST(Cli, UnknownCommandOrFlagIsOneLineAndExit2) {
+  for (const QStringList& args : {QStringList{"frobnicate"}, QStringList{"--frobnicate"},
+                                  QStringList{"plugins", "--frobnicate"},
+                                  QStringList{"help", "frobnicate"}}) {
+    const Result r = runCli(args);
+    EXPECT_EQ(r.exitCode, 2) << args.join(' ').toStdString();
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    EXPECT_TRUE(has(r.err, "shapefactor: ")) << r.err;
+    EXPECT_TRUE(has(r.err, "frobnicate")) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+}
+
+TEST(Cli, NoArgumentsIsAUsageError) {
+  const Result r = runCli({});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(has(r.err, "usage: shapefactor")) << r.err;
+}
+
+TEST(Cli, PluginsListsTheExampleStepAndItsParameters) {
+  const Result r = runCli({"plugins"}, testPlugins("good"));
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(has(r.out, testPlugins("good").toStdString())) << r.out;
+  EXPECT_TRUE(has(r.out, "step example.translate  [align]")) << r.out;
+  EXPECT_TRUE(has(r.out, "--example.translate.offset_mm=<double>  default 0  range [-10000, "
+                         "10000]  unit mm")) << r.out;
+  EXPECT_TRUE(has(r.out, "--example.translate.axis=<choice>  default z  one of x|y|z")) << r.out;
+  EXPECT_TRUE(has(r.out, "Problems: 0")) << r.out;
+}
+
+TEST(Cli, PluginsJsonHasStepsAndProblems) {
+  const Result r = runCli({"plugins", "--json"},
+                          testPlugins("good") + ":" + testPlugins("broken"));
+  EXPECT_EQ(r.exitCode, 0) << r.err;  // broken plugins are reported, not fatal
+  EXPECT_TRUE(has(r.out, "\"id\": \"example.translate\"")) << r.out;
+  EXPECT_TRUE(has(r.out, "\"name\": \"offset_mm\"")) << r.out;
+  EXPECT_TRUE(has(r.out, "\"unit\": \"mm\"")) << r.out;
+  EXPECT_TRUE(has(r.out, "\"status\": \"incompatible\"")) << r.out;
+  EXPECT_TRUE(has(r.out, "\"status\": \"broken\"")) << r.out;
+}
+
+TEST(Cli, PluginsTextListsProblemsWithReasons) {
+  const Result r = runCli({"plugins"}, testPlugins("broken") + ":" + testPlugins("dup"));
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "incompatible: ")) << r.out;
+  EXPECT_TRUE(has(r.out, "built for interface 0.9, this ShapeFactor needs 1.0")) << r.out;
+  EXPECT_TRUE(has(r.out, "duplicate: ")) << r.out;
+  EXPECT_TRUE(has(r.out, "broken: ")) << r.out;
+}
+
+}  // namespace
