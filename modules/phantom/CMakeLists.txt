@@ -1,0 +1,4 @@
+sf_add_module(phantom
+  SOURCES PhantomSizes.cpp PchipCurve.cpp MeshSlicer.cpp ConvexHullGirth.cpp TorsoShape.cpp
+          TubeShape.cpp SuperEllipsoid.cpp SurfaceMesher.cpp FrontalGap.cpp PhantomBody.cpp
+  PUBLIC_DEPS sf::core)

@@ -1,0 +1,396 @@
+#include "phantom/PhantomBody.h"
+#include "core/Error.h"
+#include "phantom/ConvexHullGirth.h"
+#include "phantom/FrontalGap.h"
+#include "phantom/MeshSlicer.h"
+#include "phantom/SuperEllipsoid.h"
+#include "phantom/SurfaceMesher.h"
+#include "phantom/TorsoShape.h"
+#include "phantom/TubeShape.h"
+#include <algorithm>
+#include <cmath>
+
+namespace sf {
+
+struct PhantomBody::Piece {
+  std::unique_ptr<Solid> solid;
+  Part part;
+};
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kTorsoStep = 4.0, kLimbStep = 5.0;
+constexpr int kTorsoRays = 160, kLegRays = 72, kArmRays = 48;
+constexpr double kHiddenMargin = 0.3;  // mm inside another piece before a point counts as hidden
+
+double radians(double deg) { return deg * kPi / 180.0; }
+
+// Small, seed-driven proportion jitter in [-1, 1] (0 for seed 0).
+class Jitter {
+public:
+  explicit Jitter(uint64_t seed) : state_(seed), enabled_(seed != 0) {}
+  double next() {
+    if (!enabled_) return 0.0;
+    uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);  // splitmix64
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return 2.0 * double(z >> 11) / double(1ull << 53) - 1.0;
+  }
+
+private:
+  uint64_t state_;
+  bool enabled_;
+};
+
+// Heights (mm) and horizontal factors derived from the sizes; proportions are
+// fractions of stature typical of adult women (crotch ~0.465, armpit ~0.75).
+struct Layout {
+  double S, k;  // stature, stature / 1650 (for offsets given in mm at 1650)
+  double crotch, legTop, hip, waist, underbust, bust, chest, upper, shoulder, yoke, top;
+  double armpitTarget;
+  double chestWidth, chestDepth, shoulderJitter, breastSpread, armFactor;
+};
+
+Layout makeLayout(const PhantomSizes& s, uint64_t seed) {
+  Jitter j(seed);
+  Layout l{};
+  l.S = s.stature;
+  l.k = s.stature / 1650.0;
+  l.crotch = (0.465 + 0.008 * j.next()) * l.S;
+  l.legTop = l.crotch + 60 * l.k;
+  l.hip = l.crotch + (0.05 + 0.005 * j.next()) * l.S;
+  l.waist = (0.63 + 0.008 * j.next()) * l.S;
+  l.bust = (0.72 + 0.005 * j.next()) * l.S;
+  l.underbust = l.bust - (0.022 + 0.004 * j.next()) * l.S - 0.1 * (s.bust - s.underbust - 140);
+  l.chest = 0.748 * l.S;
+  l.upper = 0.79 * l.S;
+  l.shoulder = 0.815 * l.S;
+  l.yoke = 0.835 * l.S;
+  l.top = 0.85 * l.S;
+  l.armpitTarget = (0.75 + 0.004 * j.next()) * l.S;
+  l.chestDepth = s.underbust / 760.0;
+  l.chestWidth = 0.5 + 0.5 * l.chestDepth;
+  l.shoulderJitter = 1.0 + 0.03 * j.next();
+  l.breastSpread = 1.0 + 0.05 * j.next();
+  l.armFactor = std::pow(s.bust / 900.0, 0.7);
+  return l;
+}
+
+// Calibrated multipliers of the reference torso profile.
+struct TorsoScales {
+  double hip, waist, underbust, breastDepth;
+};
+
+TorsoControl blend(const TorsoControl& a, const TorsoControl& b, double wa, double z) {
+  const double wb = 1 - wa;
+  return {z, wa * a.halfWidth + wb * b.halfWidth, wa * a.front + wb * b.front,
+          wa * a.back + wb * b.back, wa * a.exponent + wb * b.exponent};
+}
+
+TorsoShape makeTorso(const Layout& l, const PhantomSizes& s, const TorsoScales& c) {
+  const double L = c.hip, W = c.waist, U = c.underbust, Cw = l.chestWidth, Cd = l.chestDepth;
+  const double sj = l.shoulderJitter, N = std::sqrt(Cd);
+  const TorsoControl hip{l.hip, 176 * L, 104 * L, 124 * L, 2.6};
+  const TorsoControl waist{l.waist, 134 * W, 88 * W, 90 * W, 2.3};
+  const TorsoControl under{l.underbust, 138 * U, 95 * U, 95 * U, 2.3};
+  const TorsoControl chest{l.chest, 152 * Cw, 97 * Cd, 100 * Cd, 2.4};
+  const double bustFront = std::max(under.front, chest.front) + 2;
+  std::vector<TorsoControl> controls = {
+      {l.crotch + 8 * l.k, 40 * L, 32 * L, 34 * L, 2.2},   // bottom of the pelvic bowl
+      {l.crotch + 30 * l.k, 118 * L, 78 * L, 88 * L, 2.4},
+      {l.legTop, 172 * L, 100 * L, 118 * L, 2.6},          // encloses the tops of the thighs
+      hip,
+      blend(hip, waist, 0.55, 0.5 * (l.hip + l.waist)),
+      waist,
+      under,
+      {l.bust, 144 * U, bustFront, 0.5 * (under.back + chest.back), 2.3},
+      chest,
+      {l.upper, 165 * Cw * sj, 86 * Cd, 96 * Cd, 2.6},
+      {l.shoulder, 165 * Cw * sj, 72 * Cd, 86 * Cd, 2.8},
+      {0.5 * (l.shoulder + l.yoke), 140 * Cw * sj, 62 * Cd, 75 * Cd, 2.6},  // shoulder slope
+      {l.yoke, 112 * Cw, 55 * Cd, 65 * Cd, 2.4},
+      {l.top, 52 * N, 42 * N, 46 * N, 2.0},
+  };
+  BumpPair breasts;
+  breasts.xOffset = 88 * Cw * l.breastSpread;
+  breasts.halfWidth = std::clamp(75 * Cw * (1 + (s.bust - s.underbust - 140) / 700), 55.0, 110.0);
+  breasts.depth = c.breastDepth;
+  breasts.zPeak = l.bust;
+  breasts.reachBelow = l.bust - l.underbust;
+  breasts.reachAbove = 0.06 * l.S;
+  breasts.front = true;
+  breasts.roundBelow = true;
+  BumpPair buttocks;
+  buttocks.xOffset = 60 * L;
+  buttocks.halfWidth = 100 * L;
+  buttocks.depth = 22 * L;
+  buttocks.zPeak = l.hip;
+  buttocks.reachBelow = l.hip - (l.crotch + 10 * l.k);
+  buttocks.reachAbove = 0.08 * l.S;
+  buttocks.front = false;
+  return TorsoShape(controls, breasts, buttocks, {l.hip, l.waist, l.underbust, l.bust},
+                    kTorsoStep * l.k, kTorsoRays);
+}
+
+double minGirth(const TorsoShape& t, double from, double to) {
+  double bestZ = from, best = 1e300;
+  for (double z = from; z <= to; z += 3.0) {
+    const double g = t.girth(z);
+    if (g < best) best = g, bestZ = z;
+  }
+  for (double z = bestZ - 3; z <= bestZ + 3; z += 0.5) best = std::min(best, t.girth(z));
+  return best;
+}
+
+// Scales the torso until its analytic girths match the request (a few passes:
+// neighbouring controls influence each other through the interpolation).
+TorsoScales calibrateTorso(const Layout& l, const PhantomSizes& s) {
+  TorsoScales c{s.hip / 980.0 * 0.97, s.waist / 720.0, s.underbust / 760.0,
+                0.6 * (s.bust - s.underbust)};
+  double lastDepth = -1, lastBust = 0;
+  for (int pass = 0; pass < 25; ++pass) {
+    const TorsoShape t = makeTorso(l, s, c);
+    const double gb = t.girth(l.bust), gu = t.girth(l.underbust), gh = t.girth(l.hip);
+    const double gw = minGirth(t, l.hip, l.bust);
+    const double worst = std::max({std::fabs(gb / s.bust - 1), std::fabs(gu / s.underbust - 1),
+                                   std::fabs(gh / s.hip - 1), std::fabs(gw / s.waist - 1)});
+    if (worst < 2e-4) return c;
+    double slope = 1.3;  // d(bust girth) / d(breast depth), refined by secant
+    if (lastDepth >= 0 && std::fabs(c.breastDepth - lastDepth) > 1e-6)
+      slope = std::clamp((gb - lastBust) / (c.breastDepth - lastDepth), 0.3, 3.0);
+    lastDepth = c.breastDepth;
+    lastBust = gb;
+    c.breastDepth = std::max(2.0, c.breastDepth + (s.bust - gb) / slope);
+    c.underbust *= s.underbust / gu;
+    c.waist *= s.waist / gw;
+    c.hip *= s.hip / gh;
+  }
+  throw Error(ErrorKind::Internal, "phantom torso calibration did not converge for bust " +
+                                       std::to_string(s.bust) + ", waist " +
+                                       std::to_string(s.waist));
+}
+
+PchipCurve profile(std::vector<double> u, std::vector<double> r, double scale) {
+  for (double& v : r) v *= scale;
+  return PchipCurve(std::move(u), std::move(r));
+}
+
+// Both legs: thighs touching at the crotch, spreading outward, feet forward (-Y).
+void addLegs(const Layout& l, const TorsoShape& torso, double spreadDeg,
+             std::vector<std::unique_ptr<Solid>>& solids, std::vector<Part>& parts) {
+  const TorsoControl& top = torso.controls()[2];
+  const double rt = 0.49 * top.halfWidth, yLeg = 0.25 * (top.back - top.front);
+  const double b = radians(spreadDeg), zEnd = 0.025 * l.S, drop = l.legTop - zEnd;
+  const double length = drop / std::cos(b);
+  std::vector<double> zs = {l.legTop, l.crotch, l.crotch - 0.06 * l.S, 0.34 * l.S, 0.285 * l.S,
+                            0.235 * l.S, 0.15 * l.S, 0.07 * l.S, zEnd};
+  const std::vector<double> r = {1.0, 0.97, 0.90, 0.72, 0.64, 0.67, 0.52, 0.40, 0.40};
+  std::vector<double> u;
+  for (double z : zs) u.push_back((l.legTop - z) / drop);
+  const double hj = 0.97 * rt / std::cos(b) - (l.legTop - l.crotch) * std::tan(b);
+  for (int side : {+1, -1}) {
+    const Vec3d axis(side * std::sin(b), 0, -std::cos(b));
+    const Vec3d start(side * hj, yLeg, l.legTop);
+    solids.push_back(std::make_unique<TubeShape>(start, axis, length, profile(u, r, rt),
+                                                 profile(u, r, rt), false, kLimbStep * l.k,
+                                                 kLegRays));
+    const double footHalfHeight = 0.021 * l.S;
+    const double ankleX = side * (hj + (l.legTop - footHalfHeight) * std::tan(b));
+    const Vec3d centre(ankleX, yLeg - 0.033 * l.S, footHalfHeight);  // sole exactly at z = 0
+    solids.push_back(std::make_unique<SuperEllipsoid>(
+        centre, Vec3d::UnitX(), Vec3d::UnitZ(),
+        Vec3d(0.027 * l.S, footHalfHeight, 0.075 * l.S), 2.5, 33, 48));
+    const Part part = side > 0 ? Part::LeftLeg : Part::RightLeg;
+    parts.push_back(part);
+    parts.push_back(part);
+  }
+}
+
+// Both arms hanging in A-pose from shoulder joints at height zJoint, with hands.
+void addArms(const Layout& l, double abductionDeg, double zJoint,
+             std::vector<std::unique_ptr<Solid>>& solids, std::vector<Part>& parts) {
+  const double a = radians(abductionDeg), rTop = 46 * l.armFactor, length = 0.33 * l.S;
+  const double xJoint = 173 * l.chestWidth * l.shoulderJitter;
+  const std::vector<double> u = {0, 0.15, 0.35, 0.55, 0.62, 0.75, 1.0};
+  const std::vector<double> rx = {1.0, 0.97, 0.86, 0.72, 0.74, 0.70, 0.56};
+  const std::vector<double> ry = {1.0, 0.97, 0.86, 0.72, 0.70, 0.63, 0.45};
+  for (int side : {+1, -1}) {
+    const Vec3d axis(side * std::sin(a), 0, -std::cos(a));
+    const Vec3d joint(side * xJoint, 0.006 * l.S, zJoint);
+    auto arm = std::make_unique<TubeShape>(joint, axis, length, profile(u, rx, rTop),
+                                           profile(u, ry, rTop), true, kLimbStep * l.k, kArmRays);
+    const Vec3d handCentre = joint + (length + 0.045 * l.S) * axis;
+    solids.push_back(std::make_unique<SuperEllipsoid>(
+        handCentre, arm->sideAxis(), Vec3d::UnitY(),
+        Vec3d(0.012 * l.S * std::sqrt(l.armFactor), 0.026 * l.S, 0.054 * l.S), 2.2, 21, 32));
+    solids.push_back(std::move(arm));
+    const Part part = side > 0 ? Part::LeftArm : Part::RightArm;
+    parts.push_back(part);
+    parts.push_back(part);
+  }
+}
+
+void addHeadAndNeck(const Layout& l, std::vector<std::unique_ptr<Solid>>& solids,
+                    std::vector<Part>& parts) {
+  const double rNeck = 0.031 * l.S * std::sqrt(l.chestDepth);
+  const PchipCurve rx({0.0, 1.0}, {rNeck, rNeck}), ry({0.0, 1.0}, {1.05 * rNeck, 1.05 * rNeck});
+  solids.push_back(std::make_unique<TubeShape>(Vec3d(0, 0.006 * l.S, 0.815 * l.S), Vec3d::UnitZ(),
+                                               0.085 * l.S, rx, ry, false, kLimbStep * l.k, 48));
+  const double headHalfHeight = 0.067 * l.S;  // top of the head exactly at the stature
+  solids.push_back(std::make_unique<SuperEllipsoid>(
+      Vec3d(0, -0.004 * l.S, l.S - headHalfHeight), Vec3d::UnitX(), Vec3d::UnitY(),
+      Vec3d(0.045 * l.S, 0.057 * l.S, headHalfHeight), 2.0, 41, 72));
+  parts.push_back(Part::Head);
+  parts.push_back(Part::Head);
+}
+}  // namespace
+
+PhantomBody::~PhantomBody() = default;
+PhantomBody::PhantomBody(PhantomBody&&) noexcept = default;
+PhantomBody& PhantomBody::operator=(PhantomBody&&) noexcept = default;
+
+PhantomBody::PhantomBody(const PhantomSizes& sizes, const PhantomShape& shape)
+    : requested_(sizes), shape_(shape) {
+  validatePhantomSizes(sizes);
+  if (!(shape.armAbductionDeg >= 10 && shape.armAbductionDeg <= 45))
+    throwBadUsage("phantom arm abduction must be 10..45 degrees from vertical");
+  if (!(shape.legSpreadDeg >= 1 && shape.legSpreadDeg <= 12))
+    throwBadUsage("phantom leg spread must be 1..12 degrees from vertical");
+  const Layout layout = makeLayout(sizes, shape.seed);
+  underbustLevel_ = layout.underbust;
+  waistDesignLevel_ = layout.waist;
+  const TorsoScales scales = calibrateTorso(layout, sizes);
+  // The shoulder joints are moved until the armpit gap apex sits at its target height.
+  double zJoint = layout.armpitTarget + 0.047 * layout.S;
+  for (int pass = 0; pass < 4; ++pass) {
+    std::vector<std::unique_ptr<Solid>> solids;
+    std::vector<Part> parts;
+    solids.push_back(std::make_unique<TorsoShape>(makeTorso(layout, sizes, scales)));
+    parts.push_back(Part::Torso);
+    addHeadAndNeck(layout, solids, parts);
+    addArms(layout, shape.armAbductionDeg, zJoint, solids, parts);
+    addLegs(layout, static_cast<const TorsoShape&>(*solids.front()), shape.legSpreadDeg, solids,
+            parts);
+    std::vector<Piece> pieces;
+    for (size_t i = 0; i < solids.size(); ++i) pieces.push_back({std::move(solids[i]), parts[i]});
+    assemble(std::move(pieces));
+    const MeshSlicer slicer(mesh_.vertices, mesh_.faces, mesh_.part);
+    const auto apex = findFrontalGapApex(slicer, Part::Torso, Part::LeftArm, zJoint, 0.55 * layout.S);
+    if (!apex) throw Error(ErrorKind::Internal, "phantom: no gap between the left arm and torso");
+    const double miss = layout.armpitTarget - apex->point.z();
+    shoulderJointZ_ = zJoint;
+    if (std::fabs(miss) < 0.5) break;
+    zJoint += miss;
+  }
+  measure();
+}
+
+void PhantomBody::assemble(std::vector<Piece> pieces) {
+  mesh_ = PhantomMesh();
+  solids_.clear();
+  std::vector<int32_t> faceSolid;
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    const size_t first = appendSurface(pieces[i].solid->surface(), uint8_t(pieces[i].part), mesh_);
+    faceSolid.resize(mesh_.faces.size(), int32_t(i));
+    (void)first;
+    solids_.push_back(std::move(pieces[i].solid));
+  }
+  // A vertex is buried when it lies inside another piece; drop triangles buried whole.
+  std::vector<int32_t> vertexSolid(mesh_.vertices.size(), -1);
+  for (size_t f = 0; f < mesh_.faces.size(); ++f)
+    for (int32_t v : mesh_.faces[f]) vertexSolid[size_t(v)] = faceSolid[f];
+  std::vector<uint8_t> buried(mesh_.vertices.size(), 0);
+  for (size_t v = 0; v < mesh_.vertices.size(); ++v) {
+    const Vec3d p = mesh_.vertices[v].cast<double>();
+    for (size_t s = 0; s < solids_.size() && !buried[v]; ++s)
+      if (int32_t(s) != vertexSolid[v] && solids_[s]->contains(p, kHiddenMargin)) buried[v] = 1;
+  }
+  PhantomMesh kept;
+  std::vector<int32_t> remap(mesh_.vertices.size(), -1);
+  faceSolid_.clear();
+  for (size_t f = 0; f < mesh_.faces.size(); ++f) {
+    const Triangle& t = mesh_.faces[f];
+    if (buried[size_t(t[0])] && buried[size_t(t[1])] && buried[size_t(t[2])]) continue;
+    Triangle out;
+    for (int c = 0; c < 3; ++c) {
+      int32_t& m = remap[size_t(t[c])];
+      if (m < 0) {
+        m = int32_t(kept.vertices.size());
+        kept.vertices.push_back(mesh_.vertices[size_t(t[c])]);
+        kept.part.push_back(mesh_.part[size_t(t[c])]);
+      }
+      out[c] = m;
+    }
+    kept.faces.push_back(out);
+    faceSolid_.push_back(faceSolid[f]);
+  }
+  mesh_ = std::move(kept);
+}
+
+bool PhantomBody::isHidden(const Vec3d& p, size_t face) const {
+  const int32_t own = faceSolid_[face];
+  for (size_t s = 0; s < solids_.size(); ++s)
+    if (int32_t(s) != own && solids_[s]->contains(p, kHiddenMargin)) return true;
+  return false;
+}
+
+void PhantomBody::measure() {
+  const MeshSlicer slicer(mesh_.vertices, mesh_.faces, mesh_.part);
+  const double S = requested_.stature;
+  const double zTop = shoulderJointZ_;  // above it the shoulder outline, not the armpit
+  const auto left = findFrontalGapApex(slicer, Part::Torso, Part::LeftArm, zTop, 0.55 * S);
+  const auto right = findFrontalGapApex(slicer, Part::RightArm, Part::Torso, zTop, 0.55 * S);
+  const auto crotch =
+      findFrontalGapApex(slicer, Part::RightLeg, Part::LeftLeg, 0.55 * S, 0.3 * S);
+  if (!left || !right || !crotch)
+    throw Error(ErrorKind::Internal, "phantom: armpit or crotch gap not found on the mesh");
+  auto landmark = [](const Vec3d& p) {
+    Landmark l;
+    l.position = p.cast<float>();
+    l.confidence = 1.0;
+    return l;
+  };
+  landmarks_.leftArmpit = landmark(left->point);
+  landmarks_.rightArmpit = landmark(right->point);
+  landmarks_.crotch = landmark(crotch->point);
+  landmarks_.neck = landmark(Vec3d(0, 0.006 * S, 0.85 * S));
+  landmarks_.valid = true;
+
+  double zLow = 1e300, zHigh = -1e300, bustY = 1e300, bustZ = 0, buttockY = -1e300, hipZ = 0;
+  const double armpitZ = std::min(left->point.z(), right->point.z());
+  for (size_t v = 0; v < mesh_.vertices.size(); ++v) {
+    const Vec3& p = mesh_.vertices[v];
+    zLow = std::min<double>(zLow, p.z());
+    zHigh = std::max<double>(zHigh, p.z());
+    if (mesh_.part[v] != uint8_t(Part::Torso)) continue;
+    if (p.z() >= underbustLevel_ && p.z() <= armpitZ && p.y() < bustY) bustY = p.y(), bustZ = p.z();
+    if (p.z() >= crotch->point.z() + 20 && p.z() <= waistDesignLevel_ && p.y() > buttockY)
+      buttockY = p.y(), hipZ = p.z();
+  }
+  double waistZ = hipZ, waist = 1e300;
+  for (double z = hipZ; z <= bustZ; z += 2.0) {
+    const double g = convexHullGirth(slicer, z, true);
+    if (g < waist) waist = g, waistZ = z;
+  }
+  for (double z = waistZ - 2; z <= waistZ + 2; z += 0.25) {
+    const double g = convexHullGirth(slicer, z, true);
+    if (g < waist) waist = g, waistZ = z;
+  }
+  measured_.stature = zHigh - zLow;
+  measured_.bust = convexHullGirth(slicer, bustZ, true);
+  measured_.underbust = convexHullGirth(slicer, underbustLevel_, true);
+  measured_.waist = waist;
+  measured_.hip = convexHullGirth(slicer, hipZ, true);
+  measurements_ = Measurements();
+  measurements_.set("stature", measured_.stature);
+  measurements_.set("bust", measured_.bust, bustZ);
+  measurements_.set("underbust", measured_.underbust, underbustLevel_);
+  measurements_.set("waist", measured_.waist, waistZ);
+  measurements_.set("hip", measured_.hip, hipZ);
+  measurements_.set("crotch_height", crotch->point.z(), crotch->point.z());
+  measurements_.set("armpit_left_height", left->point.z(), left->point.z());
+  measurements_.set("armpit_right_height", right->point.z(), right->point.z());
+}
+
+}  // namespace sf

@@ -1,0 +1,22 @@
+#pragma once
+// What a phantom body is asked to be: its sizes (mm, METHOD.md definitions) and
+// the shape options that do not change any size.
+#include <cstdint>
+
+namespace sf {
+
+struct PhantomSizes {
+  double stature = 1650, bust = 900, underbust = 760, waist = 720, hip = 980;
+};
+
+struct PhantomShape {
+  double armAbductionDeg = 22.0;  // arms from vertical in the frontal plane (A-pose)
+  double legSpreadDeg = 4.0;      // each leg from vertical, outward
+  uint64_t seed = 0;              // 0 = the canonical proportions; else small jitter
+};
+
+// Throws sf::Error(BadUsage) when the sizes cannot describe one body (e.g. the
+// waist, the smallest girth between hip and bust, larger than the underbust).
+void validatePhantomSizes(const PhantomSizes& sizes);
+
+}  // namespace sf
