@@ -1,0 +1,151 @@
+#include "landmarks/LandmarkDetector.h"
+#include "core/Error.h"
+#include "landmarks/ApexRefinement.h"
+#include "landmarks/FrontalSilhouette.h"
+#include <opencv2/imgproc.hpp>
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+namespace sf {
+namespace {
+
+struct Gap {
+  double x = 0, z = 0;  // apex in body-frame mm (2D)
+  double depthMm = 0;   // convexity defect depth
+};
+
+std::vector<cv::Point> outerContour(const cv::Mat& mask) {
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  if (contours.empty()) return {};
+  return *std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
+    return cv::contourArea(a) < cv::contourArea(b);
+  });
+}
+
+// Every deep concavity of the outline, with the highest outline point between
+// its two hull ends as the apex (the top of the gap).
+std::vector<Gap> findGaps(const FrontalSilhouette& sil, double minDepthMm) {
+  const std::vector<cv::Point> contour = outerContour(sil.mask());
+  if (contour.size() < 10) return {};
+  std::vector<int> hull;
+  cv::convexHull(contour, hull, false, false);
+  std::vector<cv::Vec4i> defects;
+  if (hull.size() > 3) cv::convexityDefects(contour, hull, defects);
+  std::vector<Gap> gaps;
+  const int n = int(contour.size());
+  for (const cv::Vec4i& d : defects) {
+    const double depth = d[3] / 256.0 * sil.pixelMm();
+    if (depth < minDepthMm) continue;
+    int top = d[0];
+    for (int i = d[0]; i != d[1]; i = (i + 1) % n)
+      if (contour[size_t(i)].y < contour[size_t(top)].y) top = i;
+    const cv::Point p = contour[size_t(top)];
+    gaps.push_back({sil.columnX(p.x), sil.rowZ(p.y), depth});
+  }
+  return gaps;
+}
+
+double medianX(const std::vector<Vec3>& pts) {
+  std::vector<float> xs(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i) xs[i] = pts[i].x();
+  std::nth_element(xs.begin(), xs.begin() + long(xs.size() / 2), xs.end());
+  return xs[xs.size() / 2];
+}
+
+// The deepest gap satisfying the predicate.
+template <class Accept>
+std::optional<Gap> deepest(const std::vector<Gap>& gaps, Accept accept) {
+  std::optional<Gap> best;
+  for (const Gap& g : gaps)
+    if (accept(g) && (!best || g.depthMm > best->depthMm)) best = g;
+  return best;
+}
+
+Landmark toLandmark(const std::vector<Vec3>& pts, const Gap& gap, bool armpit) {
+  const ApexEstimate est = refineApex(pts, gap.x, gap.z, armpit);
+  Landmark lm;
+  lm.position = est.position;
+  // A sharp, deep gap with both vault walls visible is trustworthy.
+  const double depthScore = std::min(1.0, gap.depthMm / 80.0);
+  const double fitScore = est.vaultFitted ? 1.0 : 0.6;
+  const double supportScore = std::min(1.0, est.support / 40.0);
+  lm.confidence = depthScore * fitScore * supportScore;
+  return lm;
+}
+
+void warnIfDoubtful(Landmark& lm, const char* name, double threshold) {
+  if (lm.confidence < threshold)
+    lm.warning = std::string(name) + " found with low confidence (" +
+                 std::to_string(int(lm.confidence * 100)) +
+                 "%): check it, or give it with --landmarks-file";
+}
+
+}  // namespace
+
+Landmark neckLandmark(const std::vector<Vec3>& pts, const Landmarks& lm, double stature,
+                      double share) {
+  const double armpitZ = 0.5 * (lm.leftArmpit.position.z() + lm.rightArmpit.position.z());
+  const double z = armpitZ + share * (stature - armpitZ);
+  const double halfWidth =
+      0.5 * std::abs(lm.leftArmpit.position.x() - lm.rightArmpit.position.x());
+  const double cx = 0.5 * (lm.leftArmpit.position.x() + lm.rightArmpit.position.x());
+  double sx = 0, sy = 0;
+  int n = 0;
+  for (const Vec3& p : pts)
+    if (std::abs(p.z() - z) < 2 && std::abs(p.x() - cx) < 0.5 * halfWidth) {
+      sx += p.x();
+      sy += p.y();
+      ++n;
+    }
+  Landmark neck;
+  neck.position = Vec3(float(n ? sx / n : cx), float(n ? sy / n : 0.0), float(z));
+  neck.confidence = std::min(lm.leftArmpit.confidence, lm.rightArmpit.confidence);
+  return neck;
+}
+
+Landmarks detectLandmarks(const std::vector<Vec3>& pts, double stature,
+                          const LandmarkOptions& opt) {
+  const FrontalSilhouette sil(pts, opt.pixelMm, opt.closeKernelPx);
+  const std::vector<Gap> gaps = findGaps(sil, opt.minGapDepthMm);
+  const double cx = medianX(pts);
+  auto inBand = [&](const Gap& g, double lo, double hi) {
+    return g.z > lo * stature && g.z < hi * stature;
+  };
+  const auto crotch = deepest(gaps, [&](const Gap& g) {
+    return inBand(g, opt.crotchMin, opt.crotchMax) && std::abs(g.x - cx) < 0.1 * stature;
+  });
+  const auto left = deepest(gaps, [&](const Gap& g) {
+    return inBand(g, opt.armpitMin, opt.armpitMax) && g.x > cx;
+  });
+  const auto right = deepest(gaps, [&](const Gap& g) {
+    return inBand(g, opt.armpitMin, opt.armpitMax) && g.x < cx;
+  });
+  if (!crotch)
+    throw Error(ErrorKind::BadInput, "no gap between the legs in the frontal silhouette", {},
+                "landmarks", "legs together or cut off? give the crotch with --landmarks-file");
+  if (!left || !right)
+    throw Error(ErrorKind::BadInput,
+                std::string("no gap between the ") + (!left ? "left" : "right") +
+                    " arm and the torso in the frontal silhouette",
+                {}, "landmarks", "arms pressed to the body or missing? use --landmarks-file");
+
+  Landmarks lm;
+  lm.crotch = toLandmark(pts, *crotch, false);
+  lm.leftArmpit = toLandmark(pts, *left, true);
+  lm.rightArmpit = toLandmark(pts, *right, true);
+  // Armpits of a standing body are at nearly one height.
+  if (std::abs(lm.leftArmpit.position.z() - lm.rightArmpit.position.z()) > 40) {
+    lm.leftArmpit.confidence *= 0.5;
+    lm.rightArmpit.confidence *= 0.5;
+  }
+  warnIfDoubtful(lm.crotch, "crotch", opt.warnBelow);
+  warnIfDoubtful(lm.leftArmpit, "left armpit", opt.warnBelow);
+  warnIfDoubtful(lm.rightArmpit, "right armpit", opt.warnBelow);
+  lm.neck = neckLandmark(pts, lm, stature, opt.neckShare);
+  lm.valid = true;
+  return lm;
+}
+
+}  // namespace sf

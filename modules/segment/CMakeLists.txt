@@ -1,0 +1,1 @@
+sf_add_module(segment SOURCES Segmenter.cpp PUBLIC_DEPS sf::core)

@@ -1,0 +1,65 @@
+#include "segment/Segmenter.h"
+#include "core/Error.h"
+#include <cmath>
+
+namespace sf {
+namespace {
+
+// Signed distance-like values: positive on the limb / head side of each border.
+struct Borders {
+  const Landmarks& lm;
+  const SegmentOptions& o;
+
+  double arm(const Vec3& p, const Landmark& armpit, double side) const {
+    const Vec3& a = armpit.position;
+    return side * (p.x() - a.x()) -
+           (o.armInward * (p.z() - a.z()) + o.armBackward * (p.y() - a.y()) + o.armOffsetMm);
+  }
+  double leg(const Vec3& p) const {
+    const Vec3& c = lm.crotch.position;
+    return (c.z() + o.legLateral * std::abs(p.x() - c.x()) + o.legForward * (p.y() - c.y())) -
+           p.z();
+  }
+  double head(const Vec3& p) const {
+    const Vec3& n = lm.neck.position;
+    return p.z() - (n.z() + o.neckForward * (p.y() - n.y()));
+  }
+};
+
+Part classify(const Vec3& p, const Borders& b) {
+  const Landmarks& lm = b.lm;
+  const double armpitTop = std::max(lm.leftArmpit.position.z(), lm.rightArmpit.position.z());
+  // The head is above the neck border and between the shoulders.
+  if (b.head(p) > 0 && p.z() > armpitTop) {
+    if (b.arm(p, lm.leftArmpit, +1) <= 0 && b.arm(p, lm.rightArmpit, -1) <= 0) return Part::Head;
+  }
+  // Arms: beyond the border plane above the armpit; below it the gap already
+  // separates arm from torso, so beyond the armpit's vertical is enough.
+  for (int s : {+1, -1}) {
+    const Landmark& armpit = s > 0 ? lm.leftArmpit : lm.rightArmpit;
+    const double beyond = s * (p.x() - armpit.position.x());
+    const bool below = p.z() < armpit.position.z() - 60;
+    const bool isArm = below ? beyond > 0 && p.z() > lm.crotch.position.z() - 200 &&
+                                   b.arm(p, armpit, s) > 0
+                             : b.arm(p, armpit, s) > 0;
+    if (isArm) return s > 0 ? Part::LeftArm : Part::RightArm;
+  }
+  if (b.leg(p) > 0) return p.x() > lm.crotch.position.x() ? Part::LeftLeg : Part::RightLeg;
+  return Part::Torso;
+}
+
+}  // namespace
+
+PartLabels segmentBody(const std::vector<Vec3>& pts, const Landmarks& lm,
+                       const SegmentOptions& opt) {
+  if (!lm.valid)
+    throw Error(ErrorKind::BadUsage, "segmentation needs landmarks", {}, "segment");
+  const Borders borders{lm, opt};
+  PartLabels labels;
+  labels.labels.resize(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i)
+    labels.labels[i] = static_cast<uint8_t>(classify(pts[i], borders));
+  return labels;
+}
+
+}  // namespace sf

@@ -1,0 +1,5 @@
+# Helpers shared by the tests that read the ground-truth population.
+add_library(sf_test_support STATIC GroundTruth.cpp)
+target_include_directories(sf_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(sf_test_support PUBLIC sf::io sf::core)
+target_compile_definitions(sf_test_support PRIVATE SF_SHARED_DATA_DIR="${SF_SHARED_DATA_DIR}")
