@@ -47,7 +47,7 @@ std::vector<ProfileSample> BodyMeasurer::frontProfile(const Vec3& bust) const {
 
 double BodyMeasurer::underbustLevel(const Vec3& bust) const {
   const std::vector<ProfileSample> profile = frontProfile(bust);
-  const auto fold = FoldFinder(options_.foldStencil).find(profile);
+  const auto fold = FoldFinder(options_.foldStencil, options_.profileSmoothing).find(profile);
   if (!fold) levelNotFound("inframammary fold (no concave bend below the bust point)");
   return profile[*fold].z;
 }

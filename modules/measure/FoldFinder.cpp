@@ -1,4 +1,5 @@
 #include "measure/FoldFinder.h"
+#include <algorithm>
 #include <cmath>
 
 namespace sf {
@@ -21,7 +22,21 @@ double FoldFinder::bendAt(const std::vector<ProfileSample>& profile, size_t k) c
   return -std::atan2(cross, dot);
 }
 
-std::optional<size_t> FoldFinder::find(const std::vector<ProfileSample>& profile) const {
+std::vector<ProfileSample> FoldFinder::smoothed(const std::vector<ProfileSample>& profile) const {
+  if (smoothing_ <= 0 || profile.size() < 2) return profile;
+  const double step = std::max(std::abs(profile[1].z - profile[0].z), 1e-9);
+  const long w = std::lround(smoothing_ / step), n = long(profile.size());
+  std::vector<ProfileSample> out = profile;
+  for (long k = 0; k < n; ++k) {
+    double sum = 0;
+    for (long d = -w; d <= w; ++d) sum += profile[std::clamp(k + d, 0L, n - 1)].y;
+    out[k].y = sum / double(2 * w + 1);
+  }
+  return out;
+}
+
+std::optional<size_t> FoldFinder::find(const std::vector<ProfileSample>& rawProfile) const {
+  const std::vector<ProfileSample> profile = smoothed(rawProfile);
   std::optional<size_t> best;
   double bestBend = 0.0;
   for (size_t k = 0; k < profile.size(); ++k) {

@@ -15,7 +15,10 @@ class FoldFinder {
 public:
   // stencil: the bend at a sample is the turning angle between the chords to
   // the samples `stencil` mm above and below it; a few mm ignores mesh facets.
-  explicit FoldFinder(double stencil = 2.0) : stencil_(stencil) {}
+  // smoothing: half width (mm) of a moving average applied to y first; 0 for
+  // exact mesh profiles, a few mm for noisy scan profiles.
+  explicit FoldFinder(double stencil = 8.0, double smoothing = 0.0)
+      : stencil_(stencil), smoothing_(smoothing) {}
 
   // Index of the sample with the sharpest concave bend (the profile turns
   // from receding backwards to running down or forwards); empty when the
@@ -25,8 +28,11 @@ public:
   // Signed turning angle (radians, > 0 concave) at sample k; 0 at the ends.
   double bendAt(const std::vector<ProfileSample>& profile, size_t k) const;
 
+  // The profile with y averaged over +-smoothing mm (ends clamped).
+  std::vector<ProfileSample> smoothed(const std::vector<ProfileSample>& profile) const;
+
 private:
-  double stencil_;
+  double stencil_, smoothing_;
 };
 
 }  // namespace sf

@@ -14,7 +14,9 @@ Measurements measureMesh(const std::vector<Vec3>& vertices, const std::vector<Tr
 Measurements measureCloud(const std::vector<Vec3>& points, const std::vector<uint8_t>& labels,
                           const Landmarks* landmarks, const MeasureOptions& options) {
   const CloudSections body(points, labels, options.slabHalfWidth, options.profileHalfWidth);
-  return BodyMeasurer(body, options).measure(landmarks);
+  MeasureOptions cloudOptions = options;
+  cloudOptions.profileSmoothing = options.cloudProfileSmoothing;
+  return BodyMeasurer(body, cloudOptions).measure(landmarks);
 }
 
 }  // namespace sf

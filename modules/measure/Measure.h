@@ -18,12 +18,17 @@ struct MeasureOptions {
   // Cloud: half thickness of the slab of points taken as a section, mm.
   double slabHalfWidth = 1.0;
   // Cloud: half width of the strip round the sagittal plane for the profile, mm.
-  double profileHalfWidth = 3.0;
+  double profileHalfWidth = 10.0;
   // Front profile sampling step below the bust point, mm.
   double profileStep = 0.5;
   // Chord length of the bend measure on the front profile, mm (8 mm reproduces
   // the ground truth's folds; shorter chords catch facet-level kinks).
   double foldStencil = 8.0;
+  // Moving-average half width applied to the front profile before the bend
+  // search, mm: 0 keeps mesh profiles exact; measureCloud uses
+  // cloudProfileSmoothing instead, against scanner noise.
+  double profileSmoothing = 0.0;
+  double cloudProfileSmoothing = 4.0;
   // The breast area searched for the bust point: from the armpit level down by
   // this fraction of the armpit-crotch distance, and at least bustMinAbsX mm
   // from the midline.
