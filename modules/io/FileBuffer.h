@@ -1,8 +1,9 @@
 #pragma once
-// A whole file read into memory once: parsers work on one contiguous block,
-// which is what makes the binary readers a few memcpy calls.
+// A whole file in memory at once: parsers work on one contiguous block, which
+// is what makes the binary readers a few memcpy calls. The file is mapped
+// (mmap, pre-populated) rather than copied: on virtual machines fresh memory
+// is expensive to touch, while the page cache is already there.
 #include <cstddef>
-#include <memory>
 #include <string>
 #include <string_view>
 
@@ -14,15 +15,25 @@ public:
   // unreadable or empty.
   static FileBuffer load(const std::string& path);
 
-  const char* data() const { return data_.get(); }
+  FileBuffer() = default;
+  FileBuffer(FileBuffer&& other) noexcept;
+  FileBuffer& operator=(FileBuffer&& other) noexcept;
+  FileBuffer(const FileBuffer&) = delete;
+  FileBuffer& operator=(const FileBuffer&) = delete;
+  ~FileBuffer();
+
+  const char* data() const { return data_; }
   size_t size() const { return size_; }
-  std::string_view view() const { return {data_.get(), size_}; }
+  std::string_view view() const { return {data_, size_}; }
   const std::string& path() const { return path_; }
 
 private:
+  void release();
+
   std::string path_;
-  std::unique_ptr<char[]> data_;
+  char* data_ = nullptr;
   size_t size_ = 0;
+  bool mapped_ = false;  // else owned with new[] (read() fallback)
 };
 
 }  // namespace sf::io

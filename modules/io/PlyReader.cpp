@@ -1,5 +1,6 @@
 #include "io/PlyReader.h"
 #include "core/Error.h"
+#include "io/PageFaults.h"
 #include "io/PlyHeader.h"
 #include "io/SizeLimits.h"
 #include "io/TextCursor.h"
@@ -255,6 +256,7 @@ void readElement(const std::string& path, Source& source, const PlyElement& el,
   if (el.name == "vertex") {
     plan = planVertex(path, el, opts, target);
     target.cloud.points.resize(el.count);
+    prefaultForWrite(target.cloud.points.data(), el.count * sizeof(Vec3));
     for (auto* column : target.extraColumns) column->resize(el.count);
     for (const auto& p : plan)
       if (p.role == Role::NX) target.cloud.normals.resize(el.count);
