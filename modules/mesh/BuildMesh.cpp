@@ -15,12 +15,18 @@ struct LevelRange {
 LevelRange partRange(const PartRings& pr, const Landmarks& lm, PartEnds ends) {
   LevelRange r{pr.rings.front().level, pr.rings.back().level};
   if (ends != PartEnds::Landmarks || !lm.valid) return r;
-  // Vertical parts only (axis +Z, level = z); arms keep their data extent.
+  // The level of a landmark on the part's axis, measured from the first ring.
+  auto levelOf = [&](const Vec3& p) { return pr.rings.front().level + (p - pr.rings.front().centre).dot(pr.axis); };
+  const bool hasNeck = !lm.neck.position.isZero();
   switch (pr.part) {
-    case Part::LeftLeg: case Part::RightLeg: r.hi = lm.crotch.position.z(); break;
-    case Part::Torso: r = {lm.crotch.position.z(), lm.neck.position.z()}; break;
-    case Part::Head: r.lo = lm.neck.position.z(); break;
-    default: break;
+    case Part::LeftLeg: case Part::RightLeg: r.hi = levelOf(lm.crotch.position); break;
+    case Part::Torso:
+      r.lo = levelOf(lm.crotch.position);
+      if (hasNeck) r.hi = levelOf(lm.neck.position);
+      break;
+    case Part::Head: if (hasNeck) r.lo = levelOf(lm.neck.position); break;
+    case Part::LeftArm: r.lo = levelOf(lm.leftArmpit.position); break;
+    case Part::RightArm: r.lo = levelOf(lm.rightArmpit.position); break;
   }
   // Never extrapolate past the data: clamp to the resampled rings.
   r.lo = std::clamp(r.lo, pr.rings.front().level, pr.rings.back().level);

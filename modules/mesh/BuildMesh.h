@@ -14,7 +14,8 @@ namespace sf {
 // Where a part's first and last mesh rings go.
 enum class PartEnds {
   DataExtent,  // first and last resampled ring of the part
-  Landmarks,   // legs: floor..crotch, torso: crotch..neck, head: neck..top (arms: extent)
+  Landmarks,   // legs: floor..crotch, torso: crotch..neck, head: neck..top, arms:
+               // armpit plane..hand tip (a zero neck position means "no neck": extent)
 };
 
 struct MeshOptions {

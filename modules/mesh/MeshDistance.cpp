@@ -79,14 +79,37 @@ MeshDistance::MeshDistance(std::vector<Vec3> vertices, std::vector<Triangle> fac
     hi[f] = a.cwiseMax(b).cwiseMax(c);
   }
   if (cellMm <= 0.f) {
+    // A triangle and a half across a cell: few triangles per cell, few empty shells.
+    double extent = 0;
+    for (size_t f = 0; f < faces_.size(); ++f) extent += (hi[f] - lo[f]).maxCoeff();
+    cellMm = std::max(1.f, 1.5f * float(extent / double(faces_.size())));
     Vec3 bmin = vertices_.front(), bmax = bmin;
     for (const Vec3& v : vertices_) { bmin = bmin.cwiseMin(v); bmax = bmax.cwiseMax(v); }
+    // Keep the grid below ~4M cells whatever the mesh.
     const Vec3 size = (bmax - bmin).cwiseMax(Vec3::Constant(1.f));
-    // About 2 triangles per cell over the box volume.
-    cellMm = std::max(1.f, std::cbrt(size.prod() * 2.f / float(faces_.size())));
+    cellMm = std::max(cellMm, std::cbrt(size.prod() / 4e6f));
   }
   buildGrid(faceGrid_, int(faces_.size()), cellMm, lo, hi);
   buildGrid(vertexGrid_, nv, cellMm, vertices_, vertices_);
+}
+
+namespace {
+
+// Distance from p to the box of cell c (0 inside).
+float boxDistanceImpl(const Vec3& origin, float cell, const Eigen::Vector3i& c, const Vec3& p) {
+  float d2 = 0.f;
+  for (int i = 0; i < 3; ++i) {
+    const float lo = origin[i] + float(c[i]) * cell, hi = lo + cell;
+    const float d = p[i] < lo ? lo - p[i] : (p[i] > hi ? p[i] - hi : 0.f);
+    d2 += d * d;
+  }
+  return std::sqrt(d2);
+}
+
+}  // namespace
+
+float MeshDistance::boxDistance(const Grid& g, const Eigen::Vector3i& c, const Vec3& p) {
+  return boxDistanceImpl(g.origin, g.cell, c, p);
 }
 
 template <class Visit>
@@ -100,6 +123,7 @@ void MeshDistance::search(const Grid& g, const Vec3& p, float& best, Visit visit
         for (int x = a.x(); x <= b.x(); ++x) {
           // Only the new shell: cells at Chebyshev distance s from c.
           if (std::max({std::abs(x - c.x()), std::abs(y - c.y()), std::abs(z - c.z())}) != s) continue;
+          if (boxDistance(g, {x, y, z}, p) > best) continue;  // nothing in it can be closer
           const int cell = g.index({x, y, z});
           for (int j = g.start[cell]; j < g.start[cell + 1]; ++j) visit(g.items[j]);
         }

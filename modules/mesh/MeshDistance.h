@@ -33,6 +33,7 @@ private:
     int index(const Eigen::Vector3i& c) const { return (c.z() * dims.y() + c.y()) * dims.x() + c.x(); }
   };
   // Visits cells in growing shells around p until no closer item can remain.
+  static float boxDistance(const Grid& g, const Eigen::Vector3i& c, const Vec3& p);
   template <class Visit> void search(const Grid& g, const Vec3& p, float& best, Visit visit) const;
   void buildGrid(Grid& g, int itemCount, float cell, const std::vector<Vec3>& lo,
                  const std::vector<Vec3>& hi);

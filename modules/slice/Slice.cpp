@@ -72,6 +72,43 @@ void fillSlabs(const std::vector<Vec3>& pts, const std::vector<int32_t>& ids,
   pc.slabs.erase(pc.slabs.begin(), firstFull);
 }
 
+// The part whose slabs a point joins (see SliceOptions::reassignAtJunctions).
+struct Junctions {
+  Vec3 crotch, neck;
+  std::array<Vec3, 2> armpit;      // left, right
+  std::array<Vec3, 2> armAxis;     // shoulder -> hand
+  bool hasNeck = false;
+
+  Part slicedWith(const Vec3& p, Part label) const {
+    const bool belowCrotch = p.z() < crotch.z();
+    switch (label) {
+      case Part::LeftLeg: case Part::RightLeg:
+        return belowCrotch ? label : Part::Torso;
+      case Part::LeftArm: case Part::RightArm: {
+        const int side = label == Part::LeftArm ? 0 : 1;
+        return (p - armpit[side]).dot(armAxis[side]) < 0.f ? Part::Torso : label;
+      }
+      case Part::Head:
+        return hasNeck && p.z() < neck.z() ? Part::Torso : label;
+      case Part::Torso:
+        // Torso points never join an arm: below the armpit a wide hip lies
+        // lateral of it and past its plane, yet is no part of the arm.
+        if (belowCrotch) return p.x() >= crotch.x() ? Part::LeftLeg : Part::RightLeg;
+        return label;
+    }
+    return label;
+  }
+};
+
+void reassign(const std::vector<Vec3>& pts, const Junctions& j,
+              std::array<std::vector<int32_t>, kPartCount>& ids) {
+  std::array<std::vector<int32_t>, kPartCount> out;
+  for (int p = 0; p < kPartCount; ++p)
+    for (int32_t i : ids[p]) out[int(j.slicedWith(pts[i], Part(p)))].push_back(i);
+  for (auto& v : out) std::sort(v.begin(), v.end());
+  ids = std::move(out);
+}
+
 }  // namespace
 
 Vec3 armAxis(const std::vector<Vec3>& pts, const std::vector<int32_t>& armPoints,
@@ -91,7 +128,7 @@ ContourStack slice(const std::vector<Vec3>& pts, const PartLabels& labels,
   if (!(options.step > 0.f)) throwBadUsage("slice: step must be > 0 mm");
   if (options.gatherHalfWidth < 0.f) throwBadUsage("slice: gather half-width must be >= 0 mm");
   const float half = options.gatherHalfWidth > 0.f ? options.gatherHalfWidth : 0.5f * options.step;
-  const auto ids = pointsPerPart(pts, labels);
+  auto ids = pointsPerPart(pts, labels);
 
   ContourStack stack;
   for (int p = 0; p < kPartCount; ++p) {
@@ -105,8 +142,17 @@ ContourStack slice(const std::vector<Vec3>& pts, const PartLabels& labels,
       pc.axis = armAxis(pts, ids[p], pit.position, options.armSlicing);
       if (options.armSlicing == ArmSlicing::LimbAxis) pc.origin = pit.position;
     }
-    fillSlabs(pts, ids[p], half, pc);
   }
+  if (options.reassignAtJunctions && landmarks.valid) {
+    Junctions j;
+    j.crotch = landmarks.crotch.position;
+    j.neck = landmarks.neck.position;
+    j.hasNeck = !landmarks.neck.position.isZero();
+    j.armpit = {landmarks.leftArmpit.position, landmarks.rightArmpit.position};
+    j.armAxis = {stack.parts[int(Part::LeftArm)].axis, stack.parts[int(Part::RightArm)].axis};
+    reassign(pts, j, ids);
+  }
+  for (int p = 0; p < kPartCount; ++p) fillSlabs(pts, ids[p], half, stack.parts[p]);
   return stack;
 }
 

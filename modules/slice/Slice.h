@@ -16,6 +16,15 @@ struct SliceOptions {
   float step = 2.f;                          // mm between slab levels
   float gatherHalfWidth = 0.f;               // mm either side of a level; 0 = step / 2
   ArmSlicing armSlicing = ArmSlicing::LimbAxis;
+  // Labels follow skin weights, so a leg reaches above the crotch on the hip and
+  // an arm over the shoulder: slabs there are crescents, not cross-sections.
+  // When set (and landmarks are valid), points past a junction plane are sliced
+  // with the part on the other side: leg points above the crotch level and arm
+  // points proximal of the plane through the armpit (normal to the arm axis)
+  // with the torso; torso points below the crotch level with the leg on their
+  // side (x of the crotch splits left and right). Head points below the neck
+  // level go to the torso.
+  bool reassignAtJunctions = true;
 };
 
 // Slabs per part. Trunk, head and legs use +Z (bottom first); arms use an axis

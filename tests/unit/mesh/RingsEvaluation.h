@@ -24,6 +24,7 @@ struct BodyFigures {
   BodyMesh mesh;
   double scanMean = 0, scanP95 = 0;        // scan points -> body mesh, mm
   double truthMean = 0;                    // body-mesh vertices -> truth mesh, mm
+  std::array<double, kPartCount> truthMeanPerPart{};
   std::array<double, kPartCount> scanMeanPerPart{};
   std::vector<int> nearestTruthVertex;     // per body-mesh vertex
   int rings = 0, emptyRays = 0, filledRays = 0, multiHitRays = 0, outliers = 0;
@@ -68,31 +69,42 @@ inline BodyFigures evaluateBody(const Body& b, const RingsOptions& o) {
 
   const MeshDistance truth(b.meshVertices, b.meshFaces);
   double t = 0;
+  std::array<int, kPartCount> perPart{};
   f.nearestTruthVertex.resize(f.mesh.vertices.size());
   for (size_t v = 0; v < f.mesh.vertices.size(); ++v) {
-    t += truth.distance(f.mesh.vertices[v]);
+    const double dv = truth.distance(f.mesh.vertices[v]);
+    t += dv;
+    f.truthMeanPerPart[f.mesh.part[v]] += dv;
+    ++perPart[f.mesh.part[v]];
     f.nearestTruthVertex[v] = truth.nearestVertex(f.mesh.vertices[v]);
   }
+  for (int p = 0; p < kPartCount; ++p) f.truthMeanPerPart[p] /= std::max(1, perPart[p]);
   f.truthMean = t / double(f.mesh.vertices.size());
   return f;
 }
 
 // Mean over body-mesh vertices of the RMS spread, on one common truth body, of
 // the truth vertices the same body-mesh vertex maps to on every body.
-inline double correspondenceDrift(const std::vector<std::vector<int>>& nearest,
-                                  const std::vector<Vec3>& commonTruth) {
-  if (nearest.empty()) return 0;
+inline std::vector<double> driftPerVertex(const std::vector<std::vector<int>>& nearest,
+                                          const std::vector<Vec3>& commonTruth) {
+  if (nearest.empty()) return {};
   const size_t nv = nearest.front().size();
-  double total = 0;
+  std::vector<double> out(nv);
   for (size_t v = 0; v < nv; ++v) {
     Vec3d mean = Vec3d::Zero();
     for (const auto& body : nearest) mean += commonTruth[body[v]].cast<double>();
     mean /= double(nearest.size());
     double ss = 0;
     for (const auto& body : nearest) ss += (commonTruth[body[v]].cast<double>() - mean).squaredNorm();
-    total += std::sqrt(ss / double(nearest.size()));
+    out[v] = std::sqrt(ss / double(nearest.size()));
   }
-  return total / double(nv);
+  return out;
+}
+
+inline double correspondenceDrift(const std::vector<std::vector<int>>& nearest,
+                                  const std::vector<Vec3>& commonTruth) {
+  const std::vector<double> d = driftPerVertex(nearest, commonTruth);
+  return d.empty() ? 0 : std::accumulate(d.begin(), d.end(), 0.0) / double(d.size());
 }
 
 }  // namespace sf::testdata

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -103,4 +104,45 @@ TEST(Slice, RejectsMismatchedLabelsAndBadSteps) {
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::BadUsage);
   }
+}
+
+namespace {
+
+bool inSlabs(const PartContours& pc, int32_t index) {
+  for (const Slab& s : pc.slabs)
+    if (std::find(s.points.begin(), s.points.end(), index) != s.points.end()) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST(Slice, PointsPastAJunctionAreSlicedWithThePartBeyondIt) {
+  Landmarks lm;
+  lm.crotch.position = Vec3(0, 0, 750);
+  lm.leftArmpit.position = Vec3(150, 0, 1200);
+  lm.rightArmpit.position = Vec3(-150, 0, 1200);
+  lm.valid = true;
+  // A hanging left arm (so its axis is well defined) plus single probe points.
+  std::vector<Vec3> pts = cylinder(Vec3(170, 0, 1200), Vec3(0.4f, 0, -0.9f), 35.f, 550.f, 3000);
+  PartLabels labels{std::vector<uint8_t>(pts.size(), uint8_t(Part::LeftArm))};
+  auto probe = [&](const Vec3& p, Part label) {
+    pts.push_back(p);
+    labels.labels.push_back(uint8_t(label));
+    return int32_t(pts.size() - 1);
+  };
+  const int32_t hip = probe({160, 0, 800}, Part::LeftLeg);          // leg label above the crotch
+  const int32_t buttock = probe({-60, 80, 730}, Part::Torso);       // torso label below it, right side
+  const int32_t shoulder = probe({150, 0, 1260}, Part::LeftArm);    // over the shoulder, proximal
+  const int32_t hipSide = probe({190, 0, 900}, Part::Torso);        // wide hip, lateral of the armpit
+  const ContourStack c = slice(pts, labels, lm);
+  EXPECT_TRUE(inSlabs(c.parts[int(Part::Torso)], hip));
+  EXPECT_TRUE(inSlabs(c.parts[int(Part::RightLeg)], buttock));
+  EXPECT_TRUE(inSlabs(c.parts[int(Part::Torso)], shoulder));
+  EXPECT_TRUE(inSlabs(c.parts[int(Part::Torso)], hipSide));
+  SliceOptions keep;
+  keep.reassignAtJunctions = false;
+  const ContourStack k = slice(pts, labels, lm, keep);
+  EXPECT_TRUE(inSlabs(k.parts[int(Part::LeftLeg)], hip));
+  EXPECT_TRUE(inSlabs(k.parts[int(Part::Torso)], buttock));
+  EXPECT_TRUE(inSlabs(k.parts[int(Part::LeftArm)], shoulder));
 }
