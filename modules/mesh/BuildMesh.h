@@ -22,7 +22,7 @@ struct MeshOptions {
   // head, torso, left arm, right arm, left leg, right leg: about 2 mm apart on a
   // 1650 mm body (head ~250, torso ~650, arms ~700, legs ~750 mm long).
   std::array<int, kPartCount> ringsPerPart = {125, 325, 350, 350, 375, 375};
-  PartEnds ends = PartEnds::DataExtent;
+  PartEnds ends = PartEnds::Landmarks;
 };
 
 // Vertex layout: BodyMesh.h. Every body gets the same vertex count and faces for

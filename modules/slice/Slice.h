@@ -14,7 +14,10 @@ enum class ArmSlicing { Vertical, LimbAxis };
 
 struct SliceOptions {
   float step = 2.f;                          // mm between slab levels
-  float gatherHalfWidth = 0.f;               // mm either side of a level; 0 = step / 2
+  // mm either side of a level; 0 = step / 2 (each point in one slab). Scans are
+  // sparse (~1-3 points per 5-degree sector of a limb slab): 2 mm (a 4 mm window,
+  // slabs overlap) halves the rays without data (docs/rings.md).
+  float gatherHalfWidth = 2.f;
   ArmSlicing armSlicing = ArmSlicing::LimbAxis;
   // Labels follow skin weights, so a leg reaches above the crotch on the hip and
   // an arm over the shoulder: slabs there are crescents, not cross-sections.

@@ -1,6 +1,6 @@
 // Prints the ground-truth figures of slice + resample + mesh for option variants
 // (docs/rings.md). Usage: rings_eval [bodies] [vertical|limb] [smoothIterations]
-// [windowDeg] [landmarkEnds 0|1] [gatherHalfWidth] [reassignAtJunctions 0|1]
+// [windowDeg] [landmarkEnds 0|1] [gatherHalfWidth] [reassignAtJunctions 0|1] [noNeck 0|1]
 #include "RingsEvaluation.h"
 
 #include <chrono>
@@ -20,13 +20,15 @@ int main(int argc, char** argv) {
   if (argc > 5) o.mesh.ends = std::atoi(argv[5]) ? PartEnds::Landmarks : PartEnds::DataExtent;
   if (argc > 6) o.slice.gatherHalfWidth = float(std::atof(argv[6]));
   if (argc > 7) o.slice.reassignAtJunctions = std::atoi(argv[7]) != 0;
+  const bool noNeck = argc > 8 && std::atoi(argv[8]) != 0;  // as if there were no neck landmark
   std::vector<std::vector<int>> nearest;
   std::vector<Vec3> common;
   double scan = 0, p95 = 0, truth = 0;
   std::array<double, kPartCount> perPart{}, truthPerPart{};
   BodyMesh layout;
   for (int i = 1; i <= bodies; ++i) {
-    const Body b = loadBody(bodyId(i));
+    Body b = loadBody(bodyId(i));
+    if (noNeck) b.landmarks.neck.position = Vec3::Zero();
     if (i == 1) common = b.meshVertices;
     const auto t0 = std::chrono::steady_clock::now();
     BodyFigures f = evaluateBody(b, o);

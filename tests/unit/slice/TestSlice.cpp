@@ -32,7 +32,9 @@ PartLabels allAs(Part p, size_t n) { return PartLabels{std::vector<uint8_t>(n, u
 
 TEST(Slice, TorsoSlabsEveryStepHoldEachPointOnceWithinHalfAStep) {
   const auto pts = cylinder(Vec3(0, 0, 800), Vec3::UnitZ(), 120.f, 100.f, 20000);
-  const ContourStack c = slice(pts, allAs(Part::Torso, pts.size()), Landmarks{});
+  SliceOptions o;
+  o.gatherHalfWidth = 0.f;  // half a step
+  const ContourStack c = slice(pts, allAs(Part::Torso, pts.size()), Landmarks{}, o);
   const PartContours& torso = c.parts[int(Part::Torso)];
   EXPECT_TRUE(torso.axis.isApprox(Vec3::UnitZ()));
   ASSERT_GE(torso.slabs.size(), 50u);
@@ -55,6 +57,7 @@ TEST(Slice, WiderGatherWindowPutsPointsInSeveralSlabs) {
   size_t total = 0;
   for (const Slab& s : c.parts[int(Part::LeftLeg)].slabs) {
     for (int32_t i : s.points) EXPECT_LE(std::fabs(pts[i].z() - s.level), 2.0001f);
+    EXPECT_GT(s.points.size(), 0u);
     total += s.points.size();
   }
   EXPECT_GT(total, size_t(1.8 * double(pts.size())));
@@ -76,7 +79,7 @@ TEST(Slice, LimbAxisFollowsAnObliqueArmFromShoulderToHand) {
   for (int32_t i : mid.points) {
     const Vec3 d = pts[i] - shoulder;
     EXPECT_NEAR((d - d.dot(dir) * dir).norm(), 40.f, 0.01f);
-    EXPECT_NEAR(d.dot(arm.axis), mid.level, 1.0001f);
+    EXPECT_NEAR(d.dot(arm.axis), mid.level, SliceOptions{}.gatherHalfWidth + 1e-4f);
   }
   SliceOptions vertical;
   vertical.armSlicing = ArmSlicing::Vertical;
