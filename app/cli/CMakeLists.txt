@@ -6,9 +6,10 @@ add_executable(shapefactor
   Command.h CommandContext.cpp
   CommandTable.h CommandTable.cpp
   CommandHelp.cpp
-  CommandPlugins.cpp)
+  CommandPlugins.cpp
+  CommandProcess.cpp ScanBatch.h ScanBatch.cpp)
 set_target_properties(shapefactor PROPERTIES OUTPUT_NAME shapefactor)
-target_link_libraries(shapefactor PRIVATE sf::pipeline Qt6::Core)
+target_link_libraries(shapefactor PRIVATE sf::pipeline sf::report Qt6::Core)
 target_compile_definitions(shapefactor PRIVATE SF_VERSION="${PROJECT_VERSION}")
 sf_set_warnings(shapefactor)
 install(TARGETS shapefactor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -6,10 +6,12 @@ namespace sf::cli {
 // and a line in the table below.
 std::unique_ptr<Command> makeHelpCommand();
 std::unique_ptr<Command> makePluginsCommand();
+std::unique_ptr<Command> makeProcessCommand();
 
 const std::vector<std::unique_ptr<Command>>& commandTable() {
   static const std::vector<std::unique_ptr<Command>> table = [] {
     std::vector<std::unique_ptr<Command>> commands;
+    commands.push_back(makeProcessCommand());
     commands.push_back(makePluginsCommand());
     commands.push_back(makeHelpCommand());
     return commands;

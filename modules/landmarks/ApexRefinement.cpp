@@ -14,6 +14,11 @@ constexpr double kStripHalfWidth = 3.0;          // sagittal strip, mm
 constexpr double kBinMm = 3.0;                   // y bins of the vault's lower boundary
 constexpr double kWallMm = 25.0;                 // walls used for the parabola
 constexpr double kMaxDrop = 15.0;                // the vault fit may lower z at most this
+// The vault vertex overshoots a flat-bottomed vault and the lowest visible
+// point undershoots a hidden one: blend them. Wedge lines are noisier than the
+// column plateau but unbiased by the hole: blend those too (docs/landmarks.md).
+constexpr double kVaultWeight = 0.75;
+constexpr double kWedgeWeight = 0.5;
 
 struct Column { double x, lowZ; };
 
@@ -131,7 +136,7 @@ ApexEstimate refineApex(const std::vector<Vec3>& pts, double x2d, double z2d, bo
   if (auto v = vaultVertex(strip, topZ)) {
     est.vaultFitted = true;
     y = (*v)[0];
-    z = 0.5 * (std::max((*v)[1], topZ - kMaxDrop) + topZ);
+    z = kVaultWeight * std::max((*v)[1], topZ - kMaxDrop) + (1 - kVaultWeight) * topZ;
   } else {
     double minY = 1e30, maxY = -1e30;
     for (const Vec3& p : strip)
@@ -141,7 +146,7 @@ ApexEstimate refineApex(const std::vector<Vec3>& pts, double x2d, double z2d, bo
   if (useWedge) {
     if (auto wx = wedgeApexX(near, x, topZ); wx && std::abs(*wx - x) < 15) {
       est.wedgeFitted = true;
-      x = 0.5 * (x + *wx);
+      x = kWedgeWeight * *wx + (1 - kWedgeWeight) * x;
     }
   }
   est.position = Vec3(float(x), float(y), float(z));

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 
 namespace {
 
@@ -37,6 +38,12 @@ BodyResult evaluate(const std::string& id) {
   auto err = [&](const sf::Landmark& l, const char* name) {
     return double((frame.toScan(l.position) - gt.landmarksScanMm.at(name)).norm());
   };
+  if (std::getenv("SF_DEBUG_LANDMARKS")) {
+    for (auto [l, name] : {std::pair{&lm.crotch, "crotch"}, {&lm.leftArmpit, "armpit_left"}, {&lm.rightArmpit, "armpit_right"}}) {
+      const sf::Vec3 d = l->position - frame.toBody(gt.landmarksScanMm.at(name));
+      std::printf("  %s d %.1f %.1f %.1f conf %.2f\n", name, d.x(), d.y(), d.z(), l->confidence);
+    }
+  }
   r.crotch = err(lm.crotch, "crotch");
   r.left = err(lm.leftArmpit, "armpit_left");
   r.right = err(lm.rightArmpit, "armpit_right");

@@ -1,0 +1,152 @@
+#include "report/BodyReport.h"
+#include "core/Error.h"
+#include "io/AtomicFile.h"
+#include "io/PartsFile.h"
+#include "io/PlyWriter.h"
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <algorithm>
+
+namespace sf {
+namespace {
+
+QJsonArray array3(const Vec3& v) { return {double(v.x()), double(v.y()), double(v.z())}; }
+
+QJsonArray matrixJson(const Mat4d& m) {
+  QJsonArray rows;
+  for (int r = 0; r < 4; ++r) rows.append(QJsonArray{m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+  return rows;
+}
+
+QJsonObject landmarkJson(const BodyState& s) {
+  const Landmarks& lm = *s.landmarks;
+  const BodyFrame& f = *s.frame;
+  QJsonObject out{{"left_armpit", array3(f.toScan(lm.leftArmpit.position))},
+                  {"right_armpit", array3(f.toScan(lm.rightArmpit.position))},
+                  {"crotch", array3(f.toScan(lm.crotch.position))},
+                  {"neck", array3(f.toScan(lm.neck.position))}};
+  return out;
+}
+
+QJsonObject confidenceJson(const Landmarks& lm) {
+  return {{"left_armpit", lm.leftArmpit.confidence},
+          {"right_armpit", lm.rightArmpit.confidence},
+          {"crotch", lm.crotch.confidence},
+          {"manual", lm.crotch.manual}};
+}
+
+// Each level as the scan-frame point where the horizontal section crosses the
+// body's vertical axis, plus its height above the floor.
+QJsonObject levelsJson(const BodyState& s) {
+  QJsonObject out;
+  for (const auto& [name, height] : s.measurements->levels) {
+    const Vec3 onAxis(0.f, 0.f, float(height));
+    out[QString::fromStdString(name)] =
+        QJsonObject{{"height", height}, {"point", array3(s.frame->toScan(onAxis))}};
+  }
+  return out;
+}
+
+QJsonObject qualityJson(const RingStack& rings) {
+  QJsonObject perPart;
+  int total = 0, empty = 0, filled = 0, multi = 0, outliers = 0;
+  float worstJump = 0;
+  for (int p = 0; p < kPartCount; ++p) {
+    const PartRings& part = rings.parts[size_t(p)];
+    int partFilled = 0;
+    for (const Ring& r : part.rings) {
+      empty += r.quality.emptyRays;
+      filled += r.quality.filledRays;
+      partFilled += r.quality.filledRays;
+      multi += r.quality.multiHitRays > 0;
+      outliers += r.quality.radiusOutliers;
+      worstJump = std::max(worstJump, r.quality.centreJump);
+    }
+    total += int(part.rings.size());
+    perPart[kPartNames[size_t(p)]] = QJsonObject{
+        {"rings", int(part.rings.size())},
+        {"filled_ray_share",
+         part.rings.empty() ? 0.0 : double(partFilled) / double(part.rings.size() * size_t(rings.rays))}};
+  }
+  return {{"rings", total},           {"rays_per_ring", rings.rays},
+          {"empty_rays", empty},      {"filled_rays", filled},
+          {"non_star_rings", multi},  {"radius_outliers", outliers},
+          {"max_centre_jump_mm", double(worstJump)}, {"parts", perPart}};
+}
+
+}  // namespace
+
+PointCloud bodyMeshInScanFrame(const BodyState& s) {
+  if (!s.mesh || !s.frame) throw Error(ErrorKind::Internal, "no body mesh to write", s.name);
+  PointCloud cloud;
+  cloud.points.reserve(s.mesh->vertices.size());
+  for (const Vec3& v : s.mesh->vertices) cloud.points.push_back(s.frame->toScan(v));
+  cloud.faces = s.mesh->faces;
+  cloud.extra["part"] = std::vector<float>(s.mesh->part.begin(), s.mesh->part.end());
+  cloud.extraTypes["part"] = "uchar";
+  return cloud;
+}
+
+std::string bodyReportJson(const BodyState& s) {
+  QJsonObject root{{"scan", QString::fromStdString(s.scan.sourcePath)},
+                   {"units", unitsName(s.scan.sourceUnits)}};
+  if (s.frame) {
+    root["scan_to_body"] = matrixJson(s.frame->scanToBody);
+    root["stature_estimate"] = s.frame->stature;
+  }
+  if (s.landmarks && s.frame) {
+    root["landmarks"] = landmarkJson(s);
+    root["landmark_confidence"] = confidenceJson(*s.landmarks);
+  }
+  if (s.measurements) {
+    QJsonObject m;
+    for (const auto& [name, value] : s.measurements->values) m[QString::fromStdString(name)] = value;
+    root["measurements"] = m;
+    if (s.frame) root["levels"] = levelsJson(s);
+  }
+  if (s.labels) {
+    QJsonArray counts;
+    for (size_t c : s.labels->counts()) counts.append(double(c));
+    QJsonArray names;
+    for (const char* n : kPartNames) names.append(n);
+    root["parts"] = QJsonObject{{"names", names}, {"counts", counts}};
+  }
+  if (s.mesh) {
+    QJsonArray rings;
+    for (int r : s.mesh->ringsPerPart) rings.append(r);
+    root["mesh"] = QJsonObject{{"vertices", int(s.mesh->vertices.size())},
+                               {"faces", int(s.mesh->faces.size())},
+                               {"rays", s.mesh->rays},
+                               {"rings_per_part", rings}};
+  }
+  if (s.rings) root["quality"] = qualityJson(*s.rings);
+  QJsonArray warnings;
+  for (const std::string& w : s.warnings) warnings.append(QString::fromStdString(w));
+  root["warnings"] = warnings;
+  QJsonObject timings;
+  double total = 0;
+  for (const auto& [step, ms] : s.timingsMs) {
+    timings[QString::fromStdString(step)] = ms;
+    total += ms;
+  }
+  timings["total"] = total;
+  root["timings_ms"] = timings;
+  return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
+}
+
+BodyOutputs bodyOutputPaths(const std::string& dir, const std::string& stem, bool labels) {
+  const std::string base = dir + "/" + stem;
+  return {base + ".body.ply", base + ".report.json", labels ? base + ".parts" : std::string()};
+}
+
+void writeBodyOutputs(const BodyState& s, const BodyOutputs& out) {
+  for (const std::string* path : {&out.mesh, &out.report, &out.parts})
+    if (!path->empty()) io::ensureNotSameFile(s.scan.sourcePath, *path);
+  io::writePly(out.mesh, bodyMeshInScanFrame(s));
+  if (!out.parts.empty()) io::writeParts(out.parts, s.labels->labels);
+  // The report last: its presence marks a finished body (batch skipping).
+  io::writeTextAtomically(out.report, bodyReportJson(s));
+}
+
+}  // namespace sf

@@ -1,0 +1,25 @@
+#pragma once
+// What `shapefactor process` writes for one body (DESIGN.md contract):
+// <stem>.body.ply (the consistent-topology mesh in the scan's own frame, mm,
+// uchar 'part' per vertex), <stem>.report.json and optionally <stem>.parts.
+#include "pipeline/BodyState.h"
+#include <string>
+
+namespace sf {
+
+// The body mesh mapped back into the input scan's frame (mm), with 'part'.
+PointCloud bodyMeshInScanFrame(const BodyState& state);
+
+// The report: landmarks and levels in the scan frame (mm), scan_to_body,
+// units, measurements, part counts, ring-quality summary, warnings, timings.
+std::string bodyReportJson(const BodyState& state);
+
+struct BodyOutputs {
+  std::string mesh, report, parts;  // paths; parts empty unless written
+};
+BodyOutputs bodyOutputPaths(const std::string& outDir, const std::string& stem, bool labels);
+
+// Writes every output atomically (never over the input scan).
+void writeBodyOutputs(const BodyState& state, const BodyOutputs& outputs);
+
+}  // namespace sf

@@ -1,0 +1,46 @@
+#include "AlignPlugin.h"
+#include "align/Align.h"
+#include "core/Error.h"
+
+namespace sf::plugins {
+namespace {
+
+class AlignStep : public Step {
+public:
+  StepInfo info() const override {
+    return {"align.pca", "align", "PCA body frame",
+            "Up = largest spread (head up), depth = smallest (toes forward), floor at z = 0."};
+  }
+  ParameterSchema parameters() const override {
+    return {{"snap_to_axis_deg", ParameterType::Double, 2.0, 0, 45, "deg",
+             "Take a scanner axis as exactly vertical when PCA's up is this close to it"},
+            {"floor_points", ParameterType::Int, 10, 1, 10000, "points",
+             "The floor is the mean height of this many lowest points"},
+            {"head_cap_mm", ParameterType::Double, 30.0, 5, 200, "mm",
+             "Top band fitted to restore the crown the scanner missed"}};
+  }
+
+protected:
+  void checkInputs(const BodyState& s) const override {
+    if (s.scan.empty()) throwBadUsage("align needs a loaded scan");
+  }
+  void execute(BodyState& s, const ParameterSet& p) const override {
+    const auto schema = parameters();
+    AlignOptions o;
+    o.snapToAxisDeg = p.getDouble(schema, "snap_to_axis_deg");
+    o.floorPoints = p.getInt(schema, "floor_points");
+    o.headCapMm = p.getDouble(schema, "head_cap_mm");
+    BodyFrame frame = alignBody(s.scan.points, o);
+    frame.unitScale = s.scan.sourceUnits == Units::Metres ? 1000.0 : 1.0;
+    s.bodyPoints = toBodyFrame(frame, s.scan.points);
+    s.frame = frame;
+  }
+};
+
+}  // namespace
+
+std::vector<std::shared_ptr<const Step>> AlignPlugin::steps() const {
+  return {std::make_shared<AlignStep>()};
+}
+
+}  // namespace sf::plugins

@@ -1,0 +1,47 @@
+#include "LoadPlugin.h"
+#include "core/Error.h"
+#include "io/ScanReader.h"
+
+namespace sf::plugins {
+namespace {
+
+class LoadStep : public Step {
+public:
+  StepInfo info() const override {
+    return {"load.file", "load", "Load scan file",
+            "Reads PLY, OBJ, STL, XYZ/CSV/TXT or PCD; resolves millimetres or metres."};
+  }
+  ParameterSchema parameters() const override {
+    return {{"units", ParameterType::Choice, std::string("auto"), 0, 0, "",
+             "Units of the file: auto detects them from the height of a standing body",
+             {"auto", "mm", "m"}},
+            {"min_points", ParameterType::Int, 300, 1, 1e9, "points",
+             "Fewer points than this cannot be a body scan"},
+            {"max_points", ParameterType::Int, 50'000'000, 1000, 2e9, "points",
+             "Refuse files declaring more points (memory bound)"}};
+  }
+
+protected:
+  void checkInputs(const BodyState& s) const override {
+    if (s.scan.sourcePath.empty()) throwBadUsage("no scan file given to load");
+  }
+  void execute(BodyState& s, const ParameterSet& p) const override {
+    const auto schema = parameters();
+    io::ReadOptions opts;
+    const std::string units = p.getString(schema, "units");
+    opts.units = units == "mm"  ? io::UnitsChoice::Millimetres
+                 : units == "m" ? io::UnitsChoice::Metres
+                                : io::UnitsChoice::Auto;
+    opts.minPoints = size_t(p.getInt(schema, "min_points"));
+    opts.maxPoints = size_t(p.getInt(schema, "max_points"));
+    s.scan = io::readScan(s.scan.sourcePath, opts);
+  }
+};
+
+}  // namespace
+
+std::vector<std::shared_ptr<const Step>> LoadPlugin::steps() const {
+  return {std::make_shared<LoadStep>()};
+}
+
+}  // namespace sf::plugins

@@ -1,0 +1,42 @@
+#include "MeasurePlugin.h"
+#include "core/Error.h"
+#include "measure/Measure.h"
+
+namespace sf::plugins {
+namespace {
+
+class MeasureStep : public Step {
+public:
+  StepInfo info() const override {
+    return {"measure.tape", "measure", "Tape measures",
+            "Stature, bust, underbust, waist, hip girths (convex-hull perimeters, arms "
+            "excluded), crotch and armpit heights."};
+  }
+  ParameterSchema parameters() const override {
+    return {{"source", ParameterType::Choice, std::string("mesh"), 0, 0, "",
+             "Measure the body mesh (smooth, hole-free) or the labelled scan points",
+             {"mesh", "cloud"}}};
+  }
+
+protected:
+  void checkInputs(const BodyState& s) const override {
+    if (!s.mesh && !s.labels) throwBadUsage("measure needs a body mesh or part labels");
+  }
+  void execute(BodyState& s, const ParameterSet& p) const override {
+    const bool useMesh = s.mesh && p.getString(parameters(), "source") == "mesh";
+    const Landmarks* lm = s.landmarks ? &*s.landmarks : nullptr;
+    Measurements m = useMesh ? measureMesh(s.mesh->vertices, s.mesh->faces, s.mesh->part, lm)
+                             : measureCloud(s.bodyPoints, s.labels->labels, lm);
+    // The mesh's top cap sits below the crown the scanner missed; align restored it.
+    if (s.frame && s.frame->stature > 0) m.set("stature", s.frame->stature, s.frame->stature);
+    s.measurements = m;
+  }
+};
+
+}  // namespace
+
+std::vector<std::shared_ptr<const Step>> MeasurePlugin::steps() const {
+  return {std::make_shared<MeasureStep>()};
+}
+
+}  // namespace sf::plugins
