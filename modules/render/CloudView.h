@@ -1,0 +1,40 @@
+#pragma once
+// The scan as points in the body frame, coloured by part, height or distance
+// to the body mesh, with landmark spheres and their names.
+#include "core/Landmarks.h"
+#include "core/Types.h"
+#include <optional>
+#include <vector>
+
+class vtkActor;
+class vtkRenderer;
+
+namespace sf::render {
+
+enum class CloudColoring { Part, Height, Distance };
+
+struct CloudViewInput {
+  const std::vector<Vec3>* points = nullptr;      // body frame, mm (required)
+  const std::vector<uint8_t>* parts = nullptr;    // one Part per point (for Part colouring)
+  const std::vector<float>* distances = nullptr;  // one per point, mm (for Distance colouring;
+                                                  // see mesh/MeshDistance.h)
+  const Landmarks* landmarks = nullptr;           // optional glyphs
+};
+
+struct CloudViewOptions {
+  CloudColoring coloring = CloudColoring::Part;
+  float pointSize = 2.f;
+  bool showLandmarks = true;
+  bool showLandmarkNames = true;
+  float landmarkRadiusMm = 12.f;
+  std::optional<std::array<double, 2>> range;  // Height/Distance colour range; auto if unset
+  bool showScalarBar = true;                   // for Height/Distance colouring
+};
+
+// Adds fresh actors to `renderer`; returns the point actor (owned by the renderer).
+// Throws BadUsage if points are missing or the chosen colouring lacks its
+// per-point data (or its size differs from the points').
+vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
+                       const CloudViewOptions& options = {});
+
+}  // namespace sf::render
