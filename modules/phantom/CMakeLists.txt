@@ -1,4 +1,5 @@
 sf_add_module(phantom
   SOURCES PhantomSizes.cpp PchipCurve.cpp MeshSlicer.cpp ConvexHullGirth.cpp TorsoShape.cpp
           TubeShape.cpp SuperEllipsoid.cpp SurfaceMesher.cpp FrontalGap.cpp PhantomBody.cpp
+          PhantomScan.cpp PopulationSampler.cpp
   PUBLIC_DEPS sf::core)

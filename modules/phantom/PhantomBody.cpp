@@ -47,7 +47,7 @@ private:
 // fractions of stature typical of adult women (crotch ~0.465, armpit ~0.75).
 struct Layout {
   double S, k;  // stature, stature / 1650 (for offsets given in mm at 1650)
-  double crotch, legTop, hip, waist, underbust, bust, chest, upper, shoulder, yoke, top;
+  double crotch, legTop, hip, waist, underbust, bust, upper, shoulder, yoke, top;
   double armpitTarget;
   double chestWidth, chestDepth, shoulderJitter, breastSpread, armFactor;
 };
@@ -63,7 +63,6 @@ Layout makeLayout(const PhantomSizes& s, uint64_t seed) {
   l.waist = (0.63 + 0.008 * j.next()) * l.S;
   l.bust = (0.72 + 0.005 * j.next()) * l.S;
   l.underbust = l.bust - (0.022 + 0.004 * j.next()) * l.S - 0.1 * (s.bust - s.underbust - 140);
-  l.chest = 0.748 * l.S;
   l.upper = 0.79 * l.S;
   l.shoulder = 0.815 * l.S;
   l.yoke = 0.835 * l.S;
@@ -80,6 +79,7 @@ Layout makeLayout(const PhantomSizes& s, uint64_t seed) {
 // Calibrated multipliers of the reference torso profile.
 struct TorsoScales {
   double hip, waist, underbust, breastDepth;
+  double bustLevel, hipLevel;  // where the bust point and buttock point end up
 };
 
 TorsoControl blend(const TorsoControl& a, const TorsoControl& b, double wa, double z) {
@@ -94,11 +94,12 @@ TorsoShape makeTorso(const Layout& l, const PhantomSizes& s, const TorsoScales& 
   const TorsoControl hip{l.hip, 176 * L, 104 * L, 124 * L, 2.6};
   const TorsoControl waist{l.waist, 134 * W, 88 * W, 90 * W, 2.3};
   const TorsoControl under{l.underbust, 138 * U, 95 * U, 95 * U, 2.3};
-  const TorsoControl chest{l.chest, 152 * Cw, 97 * Cd, 100 * Cd, 2.4};
+  const TorsoControl chest{l.armpitTarget - 12 * l.k, 146 * Cw, 97 * Cd, 100 * Cd, 2.4};
   const double bustFront = std::max(under.front, chest.front) + 2;
+  // The pelvic bowl ends flat at the crotch height: the crotch gap apex.
   std::vector<TorsoControl> controls = {
-      {l.crotch + 8 * l.k, 40 * L, 32 * L, 34 * L, 2.2},   // bottom of the pelvic bowl
-      {l.crotch + 30 * l.k, 118 * L, 78 * L, 88 * L, 2.4},
+      {l.crotch, 42 * L, 60 * L, 70 * L, 2.2},
+      {l.crotch + 22 * l.k, 118 * L, 84 * L, 94 * L, 2.4},
       {l.legTop, 172 * L, 100 * L, 118 * L, 2.6},          // encloses the tops of the thighs
       hip,
       blend(hip, waist, 0.55, 0.5 * (l.hip + l.waist)),
@@ -106,7 +107,9 @@ TorsoShape makeTorso(const Layout& l, const PhantomSizes& s, const TorsoScales& 
       under,
       {l.bust, 144 * U, bustFront, 0.5 * (under.back + chest.back), 2.3},
       chest,
-      {l.upper, 165 * Cw * sj, 86 * Cd, 96 * Cd, 2.6},
+      // The side of the chest flares steeply into the arm just above the armpit.
+      {l.armpitTarget + 15 * l.k, 160 * Cw * sj, 92 * Cd, 98 * Cd, 2.5},
+      {l.upper, 168 * Cw * sj, 86 * Cd, 96 * Cd, 2.6},
       {l.shoulder, 165 * Cw * sj, 72 * Cd, 86 * Cd, 2.8},
       {0.5 * (l.shoulder + l.yoke), 140 * Cw * sj, 62 * Cd, 75 * Cd, 2.6},  // shoulder slope
       {l.yoke, 112 * Cw, 55 * Cd, 65 * Cd, 2.4},
@@ -129,7 +132,8 @@ TorsoShape makeTorso(const Layout& l, const PhantomSizes& s, const TorsoScales& 
   buttocks.reachBelow = l.hip - (l.crotch + 10 * l.k);
   buttocks.reachAbove = 0.08 * l.S;
   buttocks.front = false;
-  return TorsoShape(controls, breasts, buttocks, {l.hip, l.waist, l.underbust, l.bust},
+  return TorsoShape(controls, breasts, buttocks,
+                    {l.hip, l.waist, l.underbust, l.bust, c.bustLevel, c.hipLevel},
                     kTorsoStep * l.k, kTorsoRays);
 }
 
@@ -143,16 +147,38 @@ double minGirth(const TorsoShape& t, double from, double to) {
   return best;
 }
 
+// Height in [from, to] of the ring point furthest along `sign` * Y (the bust
+// point: sign -1, most anterior; the buttock point: sign +1, most posterior).
+double extremeLevel(const TorsoShape& t, double from, double to, double sign) {
+  auto reach = [&](double z) {
+    double best = -1e300;
+    for (const Vec3d& p : t.ring(z, kTorsoRays)) best = std::max(best, sign * p.y());
+    return best;
+  };
+  double bestZ = from, best = -1e300;
+  for (double z = from; z <= to; z += 1.0) {
+    const double r = reach(z);
+    if (r > best) best = r, bestZ = z;
+  }
+  for (double z = bestZ - 1; z <= bestZ + 1; z += 0.05) {
+    const double r = reach(z);
+    if (r > best) best = r, bestZ = z;
+  }
+  return bestZ;
+}
+
 // Scales the torso until its analytic girths match the request (a few passes:
 // neighbouring controls influence each other through the interpolation).
 TorsoScales calibrateTorso(const Layout& l, const PhantomSizes& s) {
   TorsoScales c{s.hip / 980.0 * 0.97, s.waist / 720.0, s.underbust / 760.0,
-                0.6 * (s.bust - s.underbust)};
+                0.6 * (s.bust - s.underbust), l.bust, l.hip};
   double lastDepth = -1, lastBust = 0;
   for (int pass = 0; pass < 25; ++pass) {
     const TorsoShape t = makeTorso(l, s, c);
-    const double gb = t.girth(l.bust), gu = t.girth(l.underbust), gh = t.girth(l.hip);
-    const double gw = minGirth(t, l.hip, l.bust);
+    c.bustLevel = extremeLevel(t, l.underbust + 1, l.armpitTarget, -1.0);
+    c.hipLevel = extremeLevel(t, l.crotch + 25, l.waist - 5, +1.0);
+    const double gb = t.girth(c.bustLevel), gu = t.girth(l.underbust), gh = t.girth(c.hipLevel);
+    const double gw = minGirth(t, c.hipLevel, c.bustLevel);
     const double worst = std::max({std::fabs(gb / s.bust - 1), std::fabs(gu / s.underbust - 1),
                                    std::fabs(gh / s.hip - 1), std::fabs(gw / s.waist - 1)});
     if (worst < 2e-4) return c;
@@ -180,7 +206,9 @@ PchipCurve profile(std::vector<double> u, std::vector<double> r, double scale) {
 void addLegs(const Layout& l, const TorsoShape& torso, double spreadDeg,
              std::vector<std::unique_ptr<Solid>>& solids, std::vector<Part>& parts) {
   const TorsoControl& top = torso.controls()[2];
-  const double rt = 0.49 * top.halfWidth, yLeg = 0.25 * (top.back - top.front);
+  // The thighs stay a little apart, so the gap below the flat bowl bottom opens at once.
+  const double rt = 0.48 * top.halfWidth, yLeg = 0.25 * (top.back - top.front);
+  const double innerGap = 0.006 * l.S;
   const double b = radians(spreadDeg), zEnd = 0.025 * l.S, drop = l.legTop - zEnd;
   const double length = drop / std::cos(b);
   std::vector<double> zs = {l.legTop, l.crotch, l.crotch - 0.06 * l.S, 0.34 * l.S, 0.285 * l.S,
@@ -188,7 +216,7 @@ void addLegs(const Layout& l, const TorsoShape& torso, double spreadDeg,
   const std::vector<double> r = {1.0, 0.97, 0.90, 0.72, 0.64, 0.67, 0.52, 0.40, 0.40};
   std::vector<double> u;
   for (double z : zs) u.push_back((l.legTop - z) / drop);
-  const double hj = 0.97 * rt / std::cos(b) - (l.legTop - l.crotch) * std::tan(b);
+  const double hj = innerGap + 0.97 * rt / std::cos(b) - (l.legTop - l.crotch) * std::tan(b);
   for (int side : {+1, -1}) {
     const Vec3d axis(side * std::sin(b), 0, -std::cos(b));
     const Vec3d start(side * hj, yLeg, l.legTop);
@@ -210,11 +238,12 @@ void addLegs(const Layout& l, const TorsoShape& torso, double spreadDeg,
 // Both arms hanging in A-pose from shoulder joints at height zJoint, with hands.
 void addArms(const Layout& l, double abductionDeg, double zJoint,
              std::vector<std::unique_ptr<Solid>>& solids, std::vector<Part>& parts) {
-  const double a = radians(abductionDeg), rTop = 46 * l.armFactor, length = 0.33 * l.S;
+  const double a = radians(abductionDeg), rTop = 50 * l.armFactor, length = 0.33 * l.S;
   const double xJoint = 173 * l.chestWidth * l.shoulderJitter;
-  const std::vector<double> u = {0, 0.15, 0.35, 0.55, 0.62, 0.75, 1.0};
-  const std::vector<double> rx = {1.0, 0.97, 0.86, 0.72, 0.74, 0.70, 0.56};
-  const std::vector<double> ry = {1.0, 0.97, 0.86, 0.72, 0.70, 0.63, 0.45};
+  // Round shoulder (deltoid) tapering quickly into the upper arm, elbow, forearm, wrist.
+  const std::vector<double> u = {0, 0.12, 0.35, 0.55, 0.62, 0.75, 1.0};
+  const std::vector<double> rx = {1.0, 0.86, 0.80, 0.66, 0.68, 0.64, 0.52};
+  const std::vector<double> ry = {1.0, 0.86, 0.80, 0.66, 0.64, 0.58, 0.42};
   for (int side : {+1, -1}) {
     const Vec3d axis(side * std::sin(a), 0, -std::cos(a));
     const Vec3d joint(side * xJoint, 0.006 * l.S, zJoint);
@@ -263,7 +292,8 @@ PhantomBody::PhantomBody(const PhantomSizes& sizes, const PhantomShape& shape)
   const TorsoScales scales = calibrateTorso(layout, sizes);
   // The shoulder joints are moved until the armpit gap apex sits at its target height.
   double zJoint = layout.armpitTarget + 0.047 * layout.S;
-  for (int pass = 0; pass < 4; ++pass) {
+  double lastJoint = 0, lastApex = 0;
+  for (int pass = 0; pass < 5; ++pass) {
     std::vector<std::unique_ptr<Solid>> solids;
     std::vector<Part> parts;
     solids.push_back(std::make_unique<TorsoShape>(makeTorso(layout, sizes, scales)));
@@ -280,8 +310,14 @@ PhantomBody::PhantomBody(const PhantomSizes& sizes, const PhantomShape& shape)
     if (!apex) throw Error(ErrorKind::Internal, "phantom: no gap between the left arm and torso");
     const double miss = layout.armpitTarget - apex->point.z();
     shoulderJointZ_ = zJoint;
-    if (std::fabs(miss) < 0.5) break;
-    zJoint += miss;
+    if (std::fabs(miss) < 1.0) break;
+    // Secant step: the apex follows the joint less than 1:1 (the chest side slopes).
+    double gain = 1.0;
+    if (pass > 0 && std::fabs(zJoint - lastJoint) > 1e-6)
+      gain = std::clamp((apex->point.z() - lastApex) / (zJoint - lastJoint), 0.2, 2.0);
+    lastJoint = zJoint;
+    lastApex = apex->point.z();
+    zJoint += miss / gain;
   }
   measure();
 }
@@ -290,10 +326,17 @@ void PhantomBody::assemble(std::vector<Piece> pieces) {
   mesh_ = PhantomMesh();
   solids_.clear();
   std::vector<int32_t> faceSolid;
+  boxes_.clear();
   for (size_t i = 0; i < pieces.size(); ++i) {
-    const size_t first = appendSurface(pieces[i].solid->surface(), uint8_t(pieces[i].part), mesh_);
+    const SolidSurface surface = pieces[i].solid->surface();
+    appendSurface(surface, uint8_t(pieces[i].part), mesh_);
     faceSolid.resize(mesh_.faces.size(), int32_t(i));
-    (void)first;
+    Eigen::AlignedBox3d box;
+    for (const Ring3& ring : surface.rings)
+      for (const Vec3d& p : ring) box.extend(p);
+    if (surface.hasStartPole) box.extend(surface.startPole);
+    if (surface.hasEndPole) box.extend(surface.endPole);
+    boxes_.push_back(box);
     solids_.push_back(std::move(pieces[i].solid));
   }
   // A vertex is buried when it lies inside another piece; drop triangles buried whole.
@@ -304,7 +347,7 @@ void PhantomBody::assemble(std::vector<Piece> pieces) {
   for (size_t v = 0; v < mesh_.vertices.size(); ++v) {
     const Vec3d p = mesh_.vertices[v].cast<double>();
     for (size_t s = 0; s < solids_.size() && !buried[v]; ++s)
-      if (int32_t(s) != vertexSolid[v] && solids_[s]->contains(p, kHiddenMargin)) buried[v] = 1;
+      if (int32_t(s) != vertexSolid[v] && insideSolid(s, p)) buried[v] = 1;
   }
   PhantomMesh kept;
   std::vector<int32_t> remap(mesh_.vertices.size(), -1);
@@ -331,8 +374,12 @@ void PhantomBody::assemble(std::vector<Piece> pieces) {
 bool PhantomBody::isHidden(const Vec3d& p, size_t face) const {
   const int32_t own = faceSolid_[face];
   for (size_t s = 0; s < solids_.size(); ++s)
-    if (int32_t(s) != own && solids_[s]->contains(p, kHiddenMargin)) return true;
+    if (int32_t(s) != own && insideSolid(s, p)) return true;
   return false;
+}
+
+bool PhantomBody::insideSolid(size_t s, const Vec3d& p) const {
+  return boxes_[s].contains(p) && solids_[s]->contains(p, kHiddenMargin);
 }
 
 void PhantomBody::measure() {

@@ -41,11 +41,13 @@ private:
   struct Piece;
   void assemble(std::vector<Piece> pieces);
   void measure();
+  bool insideSolid(size_t solid, const Vec3d& p) const;
 
   PhantomSizes requested_, measured_;
   PhantomShape shape_;
   PhantomMesh mesh_;
   std::vector<std::unique_ptr<Solid>> solids_;
+  std::vector<Eigen::AlignedBox3d> boxes_;  // of each solid, to skip most inside tests
   std::vector<int32_t> faceSolid_;
   Measurements measurements_;
   Landmarks landmarks_;

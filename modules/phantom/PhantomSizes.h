@@ -10,7 +10,7 @@ struct PhantomSizes {
 };
 
 struct PhantomShape {
-  double armAbductionDeg = 22.0;  // arms from vertical in the frontal plane (A-pose)
+  double armAbductionDeg = 24.0;  // arms from vertical in the frontal plane (A-pose)
   double legSpreadDeg = 4.0;      // each leg from vertical, outward
   uint64_t seed = 0;              // 0 = the canonical proportions; else small jitter
 };

@@ -29,6 +29,10 @@ size_t appendSurface(const SolidSurface& s, uint8_t part, PhantomMesh& mesh) {
   const int n = int(s.rings.front().size());
   const size_t firstFace = mesh.faces.size();
   std::vector<int32_t> ringStart;
+  const size_t newVertices = s.rings.size() * size_t(n) + 2;
+  mesh.vertices.reserve(mesh.vertices.size() + newVertices);
+  mesh.part.reserve(mesh.part.size() + newVertices);
+  mesh.faces.reserve(mesh.faces.size() + 2 * newVertices);
   for (const Ring3& ring : s.rings) {
     if (int(ring.size()) != n) throw Error(ErrorKind::Internal, "phantom rings differ in size");
     ringStart.push_back(int32_t(mesh.vertices.size()));
