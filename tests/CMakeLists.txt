@@ -8,3 +8,6 @@ else()
 endif()
 # bench/<name>/: Google Benchmark programs (built when SF_BUILD_BENCHMARKS is ON).
 sf_add_subdirectories(bench)
+if(SF_BUILD_GUI)
+  add_subdirectory(gui)
+endif()

@@ -1,0 +1,74 @@
+#pragma once
+// A Qt6 QOpenGLWidget that hosts a VTK renderer through
+// vtkGenericOpenGLRenderWindow (VTK's own Qt widget is Qt5-only on Debian; the
+// call sequence follows docs/QT6-VTK.md). Scene content is added by the render
+// module's builders to renderer(); this class only draws, forwards input and
+// takes screenshots.
+#include <QImage>
+#include <QOpenGLWidget>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+
+namespace sf::studio {
+
+class VtkView : public QOpenGLWidget {
+  Q_OBJECT
+public:
+  explicit VtkView(QWidget* parent = nullptr);
+  ~VtkView() override;
+
+  vtkRenderer* renderer() const { return renderer_; }
+  vtkGenericOpenGLRenderWindow* renderWindow() const { return window_; }
+  vtkGenericRenderWindowInteractor* interactor() const { return interactor_; }
+
+  // Removes every actor (scene builders then add fresh ones).
+  void clearScene();
+  // Camera presets ("front", "side", "back", "iso"); unknown names reset.
+  void setCameraPreset(const QString& name);
+  void resetCamera();
+  // Schedules a redraw after the scene or camera changed.
+  void requestRender();
+  // The widget's current image (renders first if needed).
+  QImage screenshot();
+
+signals:
+  // Emitted for a left click that did not drag (display coords, Y down).
+  void clicked(QPoint position);
+
+protected:
+  void initializeGL() override;
+  void resizeGL(int w, int h) override;
+  void paintGL() override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+  void keyReleaseEvent(QKeyEvent* event) override;
+  void enterEvent(QEnterEvent* event) override;
+  void leaveEvent(QEvent* event) override;
+
+private:
+  void installWindowObservers();
+  void onMakeCurrent();
+  void onIsCurrent(void* callData);
+  void onFrame();
+  void releaseGraphics();
+  void forwardMouse(QMouseEvent* event, unsigned long vtkEvent, bool doubleClick = false);
+  void forwardKey(QKeyEvent* event, bool press);
+  void blitToQtFramebuffer();
+
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
+  vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
+  vtkSmartPointer<vtkRenderer> renderer_;
+  bool inPaint_ = false;
+  bool renderNeeded_ = true;
+  bool initialized_ = false;
+  QPoint pressPosition_;
+  bool dragged_ = false;
+};
+
+}  // namespace sf::studio

@@ -1,0 +1,61 @@
+#include "GuiTestSupport.h"
+
+#include "SurfaceFormat.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <QTest>
+#include <QWidget>
+#include <cstdlib>
+
+namespace sf::studio::test {
+
+void ensureApplication() {
+  if (QApplication::instance()) return;
+  // GLX through xcb is the integration Debian's VTK works with (docs/QT6-VTK.md).
+  qputenv("QT_QPA_PLATFORM", "xcb");
+  setDefaultSurfaceFormat();
+  static int argc = 1;
+  static char name[] = "sf_gui_tests";
+  static char* argv[] = {name, nullptr};
+  new QApplication(argc, argv);  // lives until the process exits
+  QApplication::setOrganizationName("ShapeFactorTests");
+  QApplication::setApplicationName("studio-tests");
+}
+
+bool showAndWait(QWidget* widget) {
+  widget->show();
+  const bool exposed = QTest::qWaitForWindowExposed(widget, 10000);
+  QTest::qWait(200);
+  return exposed;
+}
+
+double foregroundShare(const QImage& image, QColor background, int tolerance) {
+  const QImage rgb = image.convertToFormat(QImage::Format_RGB32);
+  if (rgb.isNull() || rgb.width() == 0) return 0.0;
+  size_t differing = 0;
+  for (int y = 0; y < rgb.height(); ++y) {
+    const QRgb* row = reinterpret_cast<const QRgb*>(rgb.constScanLine(y));
+    for (int x = 0; x < rgb.width(); ++x) {
+      const int dr = std::abs(qRed(row[x]) - background.red());
+      const int dg = std::abs(qGreen(row[x]) - background.green());
+      const int db = std::abs(qBlue(row[x]) - background.blue());
+      differing += std::max({dr, dg, db}) > tolerance;
+    }
+  }
+  return double(differing) / (double(rgb.width()) * rgb.height());
+}
+
+QString outputPath(const QString& fileName) {
+  const QString dir = QString(SF_BINARY_DIR) + "/tests/gui/output";
+  QDir().mkpath(dir);
+  return dir + "/" + fileName;
+}
+
+QString sampleScanPath() {
+  const QString population = QString(SF_SHARED_DATA_DIR) + "/population/f001.scan.ply";
+  return QFileInfo::exists(population) ? population : QString();
+}
+
+}  // namespace sf::studio::test
