@@ -63,6 +63,9 @@ void checkPart(const PartRings& pr, int rays, int p) {
 
 std::vector<Triangle> ringMeshFaces(const std::array<int, kPartCount>& ringsPerPart, int rays) {
   std::vector<Triangle> faces;
+  size_t count = 0;
+  for (int n : ringsPerPart) count += size_t(2 * rays) * size_t(std::max(n - 1, 0) + 1);
+  faces.reserve(count);
   int offset = 0;
   for (int p = 0; p < kPartCount; ++p) {
     const int n = ringsPerPart[p];
@@ -89,6 +92,10 @@ BodyMesh buildMesh(const RingStack& stack, const Landmarks& landmarks, const Mes
   BodyMesh mesh;
   mesh.rays = rays;
   mesh.ringsPerPart = options.ringsPerPart;
+  size_t vertexCount = 0;
+  for (int n : options.ringsPerPart) vertexCount += size_t(std::max(n, 0)) * size_t(rays) + 2;
+  mesh.vertices.reserve(vertexCount);
+  mesh.part.reserve(vertexCount);
   int offset = 0;
   for (int p = 0; p < kPartCount; ++p) {
     const int n = options.ringsPerPart[p];

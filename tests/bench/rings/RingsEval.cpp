@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   std::vector<Vec3> common;
   double scan = 0, p95 = 0, truth = 0;
   std::array<double, kPartCount> perPart{}, truthPerPart{};
+  double armRings = 0, armFilled = 0, armMulti = 0;
   BodyMesh layout;
   for (int i = 1; i <= bodies; ++i) {
     Body b = loadBody(bodyId(i));
@@ -40,6 +41,11 @@ int main(int argc, char** argv) {
     for (int p = 0; p < kPartCount; ++p) perPart[p] += f.scanMeanPerPart[p];
     for (int p = 0; p < kPartCount; ++p) truthPerPart[p] += f.truthMeanPerPart[p];
     if (i == 1) layout = f.mesh;
+    for (int p : {2, 3}) {
+      armRings += f.ringsPerPart[p];
+      armFilled += f.filledPerPart[p];
+      armMulti += f.multiHitPerPart[p];
+    }
     nearest.push_back(std::move(f.nearestTruthVertex));
   }
   std::printf("MEAN scan %.3f p95 %.3f truth %.3f drift %.3f\nper part scan mean:", scan / bodies,
@@ -51,6 +57,8 @@ int main(int argc, char** argv) {
   std::array<double, kPartCount> driftSum{};
   std::array<int, kPartCount> driftCount{};
   for (size_t v = 0; v < drift.size(); ++v) { driftSum[layout.part[v]] += drift[v]; ++driftCount[layout.part[v]]; }
+  std::printf("\narm rings: filled rays per ring %.2f, non-star rays per ring %.2f",
+              armFilled / armRings, armMulti / armRings);
   std::printf("\nper part drift:");
   for (int p = 0; p < kPartCount; ++p) std::printf(" %s %.3f", kPartNames[p], driftSum[p] / driftCount[p]);
   std::printf("\n");

@@ -28,6 +28,7 @@ struct BodyFigures {
   std::array<double, kPartCount> scanMeanPerPart{};
   std::vector<int> nearestTruthVertex;     // per body-mesh vertex
   int rings = 0, emptyRays = 0, filledRays = 0, multiHitRays = 0, outliers = 0;
+  std::array<int, kPartCount> ringsPerPart{}, filledPerPart{}, multiHitPerPart{};
   double meanCentreJump = 0;
 };
 
@@ -45,6 +46,10 @@ inline BodyFigures evaluateBody(const Body& b, const RingsOptions& o) {
   double jump = 0;
   for (const PartRings& pr : r.parts)
     for (const Ring& ring : pr.rings) {
+      const int p = int(pr.part);
+      ++f.ringsPerPart[p];
+      f.filledPerPart[p] += ring.quality.filledRays;
+      f.multiHitPerPart[p] += ring.quality.multiHitRays;
       ++f.rings;
       f.emptyRays += ring.quality.emptyRays;
       f.filledRays += ring.quality.filledRays;

@@ -149,3 +149,15 @@ TEST(Resample, RejectsBadOptionsAndIndices) {
     EXPECT_EQ(e.kind(), ErrorKind::BadInput);
   }
 }
+
+TEST(Resample, RayFrameOfAnObliqueArmStartsAtTheFrontAndIsRightHanded) {
+  const Vec3 axis = Vec3(0.4f, 0.f, -0.9f).normalized();
+  const RayFrame f = rayFrame(axis, -Vec3::UnitY());
+  EXPECT_GT(f.u.dot(-Vec3::UnitY()), 0.999f);
+  EXPECT_NEAR(f.u.dot(axis), 0.f, 1e-6f);
+  EXPECT_TRUE(f.u.cross(f.v).isApprox(f.axis, 1e-5f));
+  // A reference along the axis has no projection: a fixed fallback still gives a frame.
+  const RayFrame g = rayFrame(Vec3::UnitY(), Vec3::UnitY());
+  EXPECT_NEAR(g.u.norm(), 1.f, 1e-5f);
+  EXPECT_NEAR(g.u.dot(g.axis), 0.f, 1e-5f);
+}
