@@ -3,3 +3,4 @@ sf_add_module(phantom
           TubeShape.cpp SuperEllipsoid.cpp SurfaceMesher.cpp FrontalGap.cpp PhantomBody.cpp
           PhantomScan.cpp PopulationSampler.cpp
   PUBLIC_DEPS sf::core)
+sf_add_benchmark(bench_phantom SOURCES bench/BenchPhantom.cpp DEPS sf::phantom)

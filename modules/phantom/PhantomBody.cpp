@@ -13,8 +13,9 @@
 namespace sf {
 
 struct PhantomBody::Piece {
-  std::unique_ptr<Solid> solid;
+  std::shared_ptr<const Solid> solid;
   Part part;
+  std::shared_ptr<const SolidSurface> surface;  // computed once, reused across passes
 };
 
 namespace {
@@ -293,17 +294,29 @@ PhantomBody::PhantomBody(const PhantomSizes& sizes, const PhantomShape& shape)
   // The shoulder joints are moved until the armpit gap apex sits at its target height.
   double zJoint = layout.armpitTarget + 0.047 * layout.S;
   double lastJoint = 0, lastApex = 0;
-  for (int pass = 0; pass < 5; ++pass) {
+  std::vector<Piece> fixedPieces;  // everything but the arms
+  {
     std::vector<std::unique_ptr<Solid>> solids;
     std::vector<Part> parts;
     solids.push_back(std::make_unique<TorsoShape>(makeTorso(layout, sizes, scales)));
     parts.push_back(Part::Torso);
     addHeadAndNeck(layout, solids, parts);
-    addArms(layout, shape.armAbductionDeg, zJoint, solids, parts);
     addLegs(layout, static_cast<const TorsoShape&>(*solids.front()), shape.legSpreadDeg, solids,
             parts);
-    std::vector<Piece> pieces;
-    for (size_t i = 0; i < solids.size(); ++i) pieces.push_back({std::move(solids[i]), parts[i]});
+    for (size_t i = 0; i < solids.size(); ++i) {
+      auto surface = std::make_shared<const SolidSurface>(solids[i]->surface());
+      fixedPieces.push_back({std::move(solids[i]), parts[i], std::move(surface)});
+    }
+  }
+  for (int pass = 0; pass < 5; ++pass) {
+    std::vector<std::unique_ptr<Solid>> arms;
+    std::vector<Part> armParts;
+    addArms(layout, shape.armAbductionDeg, zJoint, arms, armParts);
+    std::vector<Piece> pieces = fixedPieces;
+    for (size_t i = 0; i < arms.size(); ++i) {
+      auto surface = std::make_shared<const SolidSurface>(arms[i]->surface());
+      pieces.push_back({std::move(arms[i]), armParts[i], std::move(surface)});
+    }
     assemble(std::move(pieces));
     const MeshSlicer slicer(mesh_.vertices, mesh_.faces, mesh_.part);
     const auto apex = findFrontalGapApex(slicer, Part::Torso, Part::LeftArm, zJoint, 0.55 * layout.S);
@@ -328,7 +341,7 @@ void PhantomBody::assemble(std::vector<Piece> pieces) {
   std::vector<int32_t> faceSolid;
   boxes_.clear();
   for (size_t i = 0; i < pieces.size(); ++i) {
-    const SolidSurface surface = pieces[i].solid->surface();
+    const SolidSurface& surface = *pieces[i].surface;
     appendSurface(surface, uint8_t(pieces[i].part), mesh_);
     faceSolid.resize(mesh_.faces.size(), int32_t(i));
     Eigen::AlignedBox3d box;
@@ -350,6 +363,10 @@ void PhantomBody::assemble(std::vector<Piece> pieces) {
       if (int32_t(s) != vertexSolid[v] && insideSolid(s, p)) buried[v] = 1;
   }
   PhantomMesh kept;
+  kept.vertices.reserve(mesh_.vertices.size());
+  kept.part.reserve(mesh_.vertices.size());
+  kept.faces.reserve(mesh_.faces.size());
+  faceSolid_.reserve(mesh_.faces.size());
   std::vector<int32_t> remap(mesh_.vertices.size(), -1);
   faceSolid_.clear();
   for (size_t f = 0; f < mesh_.faces.size(); ++f) {

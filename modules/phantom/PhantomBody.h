@@ -46,7 +46,7 @@ private:
   PhantomSizes requested_, measured_;
   PhantomShape shape_;
   PhantomMesh mesh_;
-  std::vector<std::unique_ptr<Solid>> solids_;
+  std::vector<std::shared_ptr<const Solid>> solids_;
   std::vector<Eigen::AlignedBox3d> boxes_;  // of each solid, to skip most inside tests
   std::vector<int32_t> faceSolid_;
   Measurements measurements_;

@@ -39,7 +39,7 @@ struct Occluder {
   // Simple scanner visibility rules, by where the point is and where it faces.
   bool hides(const Vec3d& p, const Vec3d& n, uint8_t part) const {
     if (n.z() < -0.8) return true;                                // facing the floor: soles, under breasts
-    if (part == uint8_t(Part::Head) && n.z() < -0.3) return true;  // under the chin
+    if (part == uint8_t(Part::Head) && n.z() < -0.6) return true;  // under the chin
     if (p.z() > stature - 0.015 * stature && n.z() > 0.85) return true;  // top of the head
     const double vault = 0.03 * stature;  // deep in the armpit / crotch only sideways-facing skin
     for (const Vec3d* apex : {&leftArmpit, &rightArmpit, &crotch})
