@@ -87,11 +87,14 @@ Landmark toScan(Landmark l, const Mat4d& m) {
 }  // namespace
 
 PhantomScan makePhantomScan(const PhantomSizes& sizes, const ScanOptions& o) {
+  return makePhantomScan(PhantomBody(sizes, o.shape), o);
+}
+
+PhantomScan makePhantomScan(const PhantomBody& body, const ScanOptions& o) {
   if (o.points < 1000 || o.points > 5000000)
     throwBadUsage("phantom scan points must be 1000..5000000, got " + std::to_string(o.points));
   if (!(o.noiseSigma >= 0 && o.noiseSigma <= 20))
     throwBadUsage("phantom scan noise sigma must be 0..20 mm");
-  const PhantomBody body(sizes, o.shape);
   const PhantomMesh& mesh = body.mesh();
   const Landmarks& lm = body.landmarks();
   const Occluder occluder{lm.leftArmpit.position.cast<double>(), lm.rightArmpit.position.cast<double>(),
@@ -128,7 +131,7 @@ PhantomScan makePhantomScan(const PhantomSizes& sizes, const ScanOptions& o) {
   scan.cloud.sourcePath = "phantom";
   scan.cloud.sourceUnits = o.metres ? Units::Metres : Units::Millimetres;
 
-  truth.requested = sizes;
+  truth.requested = body.requested();
   truth.measured = body.measuredSizes();
   truth.measurements = body.measurements();
   truth.landmarksBody = lm;

@@ -43,7 +43,11 @@ struct PhantomScan {
   PhantomTruth truth;
 };
 
+class PhantomBody;
+
 // Throws sf::Error(BadUsage) for inconsistent sizes or options.
 PhantomScan makePhantomScan(const PhantomSizes& sizes, const ScanOptions& options = {});
+// Another scan of an already built body (options.shape is then not used).
+PhantomScan makePhantomScan(const PhantomBody& body, const ScanOptions& options);
 
 }  // namespace sf

@@ -1,4 +1,5 @@
 #include "core/Error.h"
+#include "phantom/PhantomBody.h"
 #include "phantom/PhantomScan.h"
 #include <gtest/gtest.h>
 #include <cmath>
@@ -78,8 +79,9 @@ TEST(PhantomScan, ScannerHolesAtSolesArmpitsAndCrotch) {
   seen.points = all.points = 60000;
   seen.noiseSigma = all.noiseSigma = 0;
   all.occlusion = false;
-  const sf::PhantomScan a = sf::makePhantomScan(sf::PhantomSizes{}, seen);
-  const sf::PhantomScan b = sf::makePhantomScan(sf::PhantomSizes{}, all);
+  const sf::PhantomBody body(sf::PhantomSizes{});
+  const sf::PhantomScan a = sf::makePhantomScan(body, seen);
+  const sf::PhantomScan b = sf::makePhantomScan(body, all);
   auto soles = [](const sf::PhantomScan& s) {
     int n = 0;
     for (const sf::Vec3& p : s.truth.bodyPoints) n += p.z() < 1.0f;
@@ -100,23 +102,23 @@ TEST(PhantomScan, SameSeedSameScanOtherSeedOtherScan) {
   sf::ScanOptions o;
   o.points = 5000;
   const sf::PhantomScan a = sf::makePhantomScan(sf::PhantomSizes{}, o);
-  const sf::PhantomScan b = sf::makePhantomScan(sf::PhantomSizes{}, o);
+  const sf::PhantomScan b = sf::makePhantomScan(sf::PhantomSizes{}, o);  // built anew
   o.seed = 2;
-  const sf::PhantomScan c = sf::makePhantomScan(sf::PhantomSizes{}, o);
+  const sf::PhantomScan c = sf::makePhantomScan(sf::PhantomBody(sf::PhantomSizes{}), o);
   EXPECT_EQ(a.cloud.points, b.cloud.points);
   EXPECT_EQ(a.truth.labels.labels, b.truth.labels.labels);
   EXPECT_NE(a.cloud.points, c.cloud.points);
 }
 
 TEST(PhantomScan, NoiseHasTheRequestedSpread) {
-  // Points of the flat sole region are absent; use the head top-down profile instead:
-  // the noise-free and noisy clouds of one seed differ only by the added noise.
+  // The noise-free and noisy clouds of one seed differ only by the added noise.
   sf::ScanOptions clean, noisy;
   clean.points = noisy.points = 5000;
   clean.noiseSigma = 0;
   noisy.noiseSigma = 2.0;
-  const sf::PhantomScan a = sf::makePhantomScan(sf::PhantomSizes{}, clean);
-  const sf::PhantomScan b = sf::makePhantomScan(sf::PhantomSizes{}, noisy);
+  const sf::PhantomBody body(sf::PhantomSizes{});
+  const sf::PhantomScan a = sf::makePhantomScan(body, clean);
+  const sf::PhantomScan b = sf::makePhantomScan(body, noisy);
   ASSERT_EQ(a.cloud.size(), b.cloud.size());
   double sum2 = 0;
   for (size_t i = 0; i < a.cloud.size(); ++i) sum2 += (b.cloud.points[i] - a.cloud.points[i]).squaredNorm();

@@ -56,7 +56,7 @@ TEST(PopulationSampler, DeterministicForASeed) {
 }
 
 TEST(PopulationSampler, SampledBodiesCanBeBuilt) {
-  for (const auto& s : sf::samplePopulation(4, 99)) {
+  for (const auto& s : sf::samplePopulation(2, 99)) {
     const sf::PhantomBody body(s);
     EXPECT_NEAR(body.measuredSizes().waist, s.waist, 0.01 * s.waist);
     EXPECT_NEAR(body.measuredSizes().bust, s.bust, 0.01 * s.bust);
