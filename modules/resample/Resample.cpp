@@ -133,9 +133,11 @@ std::vector<PlanarSlab> toPlane(const PartContours& pc, const RayFrame& f,
       if (i < 0 || size_t(i) >= pts.size())
         throwBadInput("", "resample: slab point index " + std::to_string(i) + " outside the " +
                               std::to_string(pts.size()) + " scan points");
+      if (!pts[i].allFinite()) continue;  // no angle for a NaN point
       const Vec3 d = pts[i] - pc.origin;
       ps.uv.emplace_back(d.dot(f.u), d.dot(f.v));
     }
+    if (ps.uv.empty()) continue;
     ps.centre = boxCentre(ps.uv);
     out.push_back(std::move(ps));
   }

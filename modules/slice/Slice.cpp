@@ -21,6 +21,7 @@ std::array<std::vector<int32_t>, kPartCount> pointsPerPart(const std::vector<Vec
     if (l >= kPartCount)
       throwBadInput("", "slice: part label " + std::to_string(l) + " at point " +
                             std::to_string(i) + " is not 0..5");
+    if (!pts[i].allFinite()) continue;  // a NaN point has no level: it is in no slab
     parts[l].push_back(static_cast<int32_t>(i));
   }
   return parts;
@@ -53,6 +54,11 @@ void fillSlabs(const std::vector<Vec3>& pts, const std::vector<int32_t>& ids,
     lo = std::min(lo, t[j]);
     hi = std::max(hi, t[j]);
   }
+  // A stray point kilometres away would ask for millions of slabs.
+  if ((hi - lo) / pc.step > 2e5f)
+    throwBadInput("", std::string("slice: part ") + partName(pc.part) + " spans " +
+                          std::to_string(hi - lo) + " mm along its axis",
+                  "check the units and remove far outliers");
   const int kLo = int(std::floor((lo - half) / pc.step)) + 1;
   const int kHi = int(std::ceil((hi + half) / pc.step)) - 1;
   const int count = std::max(0, kHi - kLo + 1);

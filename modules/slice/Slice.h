@@ -32,8 +32,9 @@ struct SliceOptions {
 
 // Slabs per part. Trunk, head and legs use +Z (bottom first); arms use an axis
 // pointing from the shoulder to the hand (-Z when Vertical), proximal first.
-// Throws BadInput when labels and points disagree in size or a label is not 0..5,
-// BadUsage for a step or gather width that is not positive.
+// Non-finite points are in no slab. Throws BadInput when labels and points
+// disagree in size, a label is not 0..5 or a part spans more than 2e5 steps;
+// BadUsage for a step that is not positive or a negative gather width.
 ContourStack slice(const std::vector<Vec3>& pts, const PartLabels& labels,
                    const Landmarks& landmarks, const SliceOptions& options = {});
 

@@ -99,6 +99,16 @@ TEST(Slice, RejectsMismatchedLabelsAndBadSteps) {
   PartLabels bad = allAs(Part::Torso, pts.size());
   bad.labels[3] = 9;
   EXPECT_THROW(slice(pts, bad, Landmarks{}), Error);
+  std::vector<Vec3> far = pts;
+  far.push_back(Vec3(0, 0, 5e6f));  // 5 km: a units or outlier problem, not a body
+  EXPECT_THROW(slice(far, allAs(Part::Torso, far.size()), Landmarks{}), Error);
+  std::vector<Vec3> withNan = pts;
+  withNan.push_back(Vec3(NAN, 0, 10));
+  size_t sliced = 0;
+  const ContourStack nanStack = slice(withNan, allAs(Part::Torso, withNan.size()), Landmarks{});
+  for (const Slab& s : nanStack.parts[int(Part::Torso)].slabs)
+    for (int32_t i : s.points) sliced += (i == int32_t(withNan.size() - 1));
+  EXPECT_EQ(sliced, 0u);
   SliceOptions o;
   o.step = 0.f;
   try {
