@@ -7,11 +7,13 @@ namespace sf::cli {
 std::unique_ptr<Command> makeHelpCommand();
 std::unique_ptr<Command> makePluginsCommand();
 std::unique_ptr<Command> makeProcessCommand();
+std::unique_ptr<Command> makeRenderCommand();
 
 const std::vector<std::unique_ptr<Command>>& commandTable() {
   static const std::vector<std::unique_ptr<Command>> table = [] {
     std::vector<std::unique_ptr<Command>> commands;
     commands.push_back(makeProcessCommand());
+    commands.push_back(makeRenderCommand());
     commands.push_back(makePluginsCommand());
     commands.push_back(makeHelpCommand());
     return commands;

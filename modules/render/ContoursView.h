@@ -32,7 +32,7 @@ struct ContoursViewOptions {
   float lineWidth = 2.f;
   bool showSlabPoints = true;
   double slabPointOpacity = 0.15;
-  std::optional<RingRef> highlight;            // drawn thick, in white-outlined magenta
+  std::optional<RingRef> highlight;            // drawn thick, in magenta
   bool showScalarBar = true;
 };
 

@@ -1,0 +1,133 @@
+#include "render/CloudView.h"
+
+#include "core/Error.h"
+#include "render/ColorMap.h"
+#include "render/VtkData.h"
+
+#include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
+#include <vtkLookupTable.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+
+namespace sf::render {
+namespace {
+
+vtkSmartPointer<vtkUnsignedCharArray> partColorArray(const std::vector<uint8_t>& parts) {
+  auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colors->SetName("part_color");
+  colors->SetNumberOfComponents(3);
+  colors->SetNumberOfTuples(vtkIdType(parts.size()));
+  unsigned char* out = colors->GetPointer(0);
+  std::array<std::array<unsigned char, 3>, 256> byPart{};
+  for (auto& c : byPart) c = {128, 128, 128};  // unknown labels: grey
+  for (int p = 0; p < kPartCount; ++p)
+    for (int k = 0; k < 3; ++k) byPart[p][k] = static_cast<unsigned char>(partColors()[p][k] * 255.0 + 0.5);
+  for (size_t i = 0; i < parts.size(); ++i)
+    for (int k = 0; k < 3; ++k) out[3 * i + k] = byPart[parts[i]][k];
+  return colors;
+}
+
+std::vector<float> heights(const std::vector<Vec3>& points) {
+  std::vector<float> z(points.size());
+  for (size_t i = 0; i < points.size(); ++i) z[i] = points[i].z();
+  return z;
+}
+
+void requireSameCount(const void* data, size_t count, size_t points, const char* what) {
+  if (!data) throwBadUsage(std::string("render: colouring by ") + what + " needs per-point " + what);
+  if (count != points)
+    throwBadUsage(std::string("render: ") + std::to_string(count) + " " + what + " values for " +
+                  std::to_string(points) + " points");
+}
+
+// Colours the cloud's points by a scalar through a viridis table; adds the bar.
+void colorByScalar(vtkRenderer* renderer, vtkPolyData* poly, vtkPolyDataMapper* mapper,
+                   const std::vector<float>& values, const char* title,
+                   const CloudViewOptions& options) {
+  poly->GetPointData()->SetScalars(toFloatArray(values, title));
+  const std::array<double, 2> range = options.range ? *options.range : finiteRange(values);
+  vtkSmartPointer<vtkLookupTable> table;
+  table.TakeReference(newLookupTable(ColorMapKind::Viridis, range[0], range[1]));
+  mapper->SetLookupTable(table);
+  mapper->SetScalarRange(range[0], range[1]);
+  mapper->SetScalarModeToUsePointData();
+  mapper->ScalarVisibilityOn();
+  if (options.showScalarBar) addScalarBar(renderer, table, title);
+}
+
+void addLandmark(vtkRenderer* renderer, const Landmark& landmark, const char* name,
+                 const CloudViewOptions& options) {
+  auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+  sphere->SetCenter(landmark.position.x(), landmark.position.y(), landmark.position.z());
+  sphere->SetRadius(options.landmarkRadiusMm);
+  sphere->SetThetaResolution(16);
+  sphere->SetPhiResolution(12);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  // Low confidence shows orange instead of magenta, so doubtful detections stand out.
+  if (landmark.confidence < 0.5) actor->GetProperty()->SetColor(1.0, 0.55, 0.0);
+  else actor->GetProperty()->SetColor(0.9, 0.1, 0.8);
+  renderer->AddActor(actor);
+  if (!options.showLandmarkNames) return;
+  auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+  label->SetInput(name);
+  label->SetPosition(landmark.position.x(), landmark.position.y() - 2 * options.landmarkRadiusMm,
+                     landmark.position.z() + 1.5 * options.landmarkRadiusMm);
+  label->GetTextProperty()->SetFontSize(14);
+  label->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
+  label->GetTextProperty()->SetJustificationToCentered();
+  renderer->AddActor(label);
+}
+
+}  // namespace
+
+vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
+                       const CloudViewOptions& options) {
+  requireInput(renderer, "renderer");
+  requireInput(input.points, "the point cloud");
+  if (input.points->empty()) throwBadUsage("render: the point cloud is empty");
+  const std::vector<Vec3>& points = *input.points;
+  vtkSmartPointer<vtkPolyData> poly = newVertexPolyData(points);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(poly);
+  switch (options.coloring) {
+    case CloudColoring::Part:
+      requireSameCount(input.parts, input.parts ? input.parts->size() : 0, points.size(), "part");
+      poly->GetPointData()->SetScalars(partColorArray(*input.parts));
+      mapper->SetColorModeToDirectScalars();
+      mapper->ScalarVisibilityOn();
+      break;
+    case CloudColoring::Height:
+      colorByScalar(renderer, poly, mapper, heights(points), "height (mm)", options);
+      break;
+    case CloudColoring::Distance:
+      requireSameCount(input.distances, input.distances ? input.distances->size() : 0,
+                       points.size(), "distance");
+      colorByScalar(renderer, poly, mapper, *input.distances, "distance to mesh (mm)", options);
+      break;
+  }
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetPointSize(options.pointSize);
+  actor->GetProperty()->SetLighting(false);  // points have no normals: show the exact colours
+  renderer->AddActor(actor);
+  if (options.showLandmarks && input.landmarks && input.landmarks->valid) {
+    const Landmarks& l = *input.landmarks;
+    addLandmark(renderer, l.leftArmpit, "left armpit", options);
+    addLandmark(renderer, l.rightArmpit, "right armpit", options);
+    addLandmark(renderer, l.crotch, "crotch", options);
+    if (l.neck.confidence > 0) addLandmark(renderer, l.neck, "neck", options);
+  }
+  return actor;
+}
+
+}  // namespace sf::render

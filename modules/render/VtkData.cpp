@@ -1,0 +1,139 @@
+#include "render/VtkData.h"
+
+#include "core/Error.h"
+
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkLookupTable.h>
+#include <vtkPoints.h>
+#include <vtkActor.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextProperty.h>
+
+#include <cstring>
+
+namespace sf::render {
+
+vtkSmartPointer<vtkPoints> toVtkPoints(const std::vector<Vec3>& points) {
+  auto result = vtkSmartPointer<vtkPoints>::New();
+  result->SetDataTypeToFloat();
+  result->SetNumberOfPoints(vtkIdType(points.size()));
+  copyIntoVtkPoints(points, result);
+  return result;
+}
+
+void copyIntoVtkPoints(const std::vector<Vec3>& points, vtkPoints* target) {
+  if (target->GetNumberOfPoints() != vtkIdType(points.size()))
+    throwBadUsage("render: vertex count changed (" + std::to_string(points.size()) + " vs " +
+                  std::to_string(target->GetNumberOfPoints()) + ")");
+  auto* data = vtkFloatArray::SafeDownCast(target->GetData());
+  if (!data) throw Error(ErrorKind::Internal, "render: points are not float");
+  static_assert(sizeof(Vec3) == 3 * sizeof(float), "Vec3 must be three packed floats");
+  if (!points.empty()) std::memcpy(data->GetPointer(0), points.data(), points.size() * sizeof(Vec3));
+  target->Modified();
+}
+
+namespace {
+
+// Offsets 0..n*k step k and the given connectivity, without a per-cell insert loop.
+vtkSmartPointer<vtkCellArray> uniformCells(vtkIdType cellCount, int perCell,
+                                           vtkSmartPointer<vtkIdTypeArray> connectivity) {
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  offsets->SetNumberOfValues(cellCount + 1);
+  for (vtkIdType i = 0; i <= cellCount; ++i) offsets->SetValue(i, i * perCell);
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(offsets, connectivity);
+  return cells;
+}
+
+}  // namespace
+
+vtkSmartPointer<vtkPolyData> newVertexPolyData(const std::vector<Vec3>& points) {
+  const vtkIdType n = vtkIdType(points.size());
+  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  connectivity->SetNumberOfValues(n);
+  for (vtkIdType i = 0; i < n; ++i) connectivity->SetValue(i, i);
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(toVtkPoints(points));
+  poly->SetVerts(uniformCells(n, 1, connectivity));
+  return poly;
+}
+
+vtkSmartPointer<vtkPolyData> newTrianglePolyData(const std::vector<Vec3>& vertices,
+                                                 const std::vector<Triangle>& faces) {
+  const vtkIdType n = vtkIdType(faces.size());
+  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  connectivity->SetNumberOfValues(3 * n);
+  for (vtkIdType f = 0; f < n; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int32_t v = faces[size_t(f)][size_t(k)];
+      if (v < 0 || size_t(v) >= vertices.size())
+        throwBadUsage("render: face " + std::to_string(f) + " names vertex " + std::to_string(v) +
+                      " of " + std::to_string(vertices.size()));
+      connectivity->SetValue(3 * f + k, v);
+    }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(toVtkPoints(vertices));
+  poly->SetPolys(uniformCells(n, 3, connectivity));
+  return poly;
+}
+
+vtkSmartPointer<vtkFloatArray> toFloatArray(const std::vector<float>& values, const char* name) {
+  auto array = vtkSmartPointer<vtkFloatArray>::New();
+  array->SetName(name);
+  array->SetNumberOfValues(vtkIdType(values.size()));
+  if (!values.empty()) std::memcpy(array->GetPointer(0), values.data(), values.size() * sizeof(float));
+  return array;
+}
+
+void addScalarBar(vtkRenderer* renderer, vtkLookupTable* table, const std::string& title) {
+  auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
+  bar->SetLookupTable(table);
+  bar->SetTitle(title.c_str());
+  bar->SetNumberOfLabels(5);
+  bar->SetOrientationToVertical();
+  bar->SetPosition(0.86, 0.1);
+  bar->SetWidth(0.12);
+  bar->SetHeight(0.8);
+  bar->UnconstrainedFontSizeOn();
+  for (vtkTextProperty* text : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()}) {
+    text->SetColor(0.1, 0.1, 0.1);
+    text->ShadowOff();
+    text->ItalicOff();
+    text->SetFontSize(14);
+  }
+  bar->GetTitleTextProperty()->BoldOn();
+  bar->SetLabelFormat("%.3g");
+  renderer->AddActor2D(bar);
+}
+
+// Smooth shading: normals are computed per vertex, without splitting at sharp
+// edges (the mesh topology must stay the one of the input, for fast updates).
+vtkSmartPointer<vtkActor> newShadedMeshActor(vtkSmartPointer<vtkPolyData> mesh) {
+  auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
+  normals->SetInputData(mesh);
+  normals->SplittingOff();
+  normals->ConsistencyOff();  // the body mesh is consistently oriented already
+  normals->AutoOrientNormalsOff();
+  normals->ComputeCellNormalsOff();
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputConnection(normals->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetInterpolationToPhong();
+  // Lit from both sides so an inward-wound mesh does not render black.
+  actor->GetProperty()->BackfaceCullingOff();
+  return actor;
+}
+
+void requireInput(const void* pointer, const char* what) {
+  if (!pointer) throwBadUsage(std::string("render: ") + what + " is missing");
+}
+
+}  // namespace sf::render
