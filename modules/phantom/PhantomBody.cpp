@@ -229,7 +229,7 @@ void addLegs(const Layout& l, const TorsoShape& torso, double spreadDeg,
     const Vec3d centre(ankleX, yLeg - 0.033 * l.S, footHalfHeight);  // sole exactly at z = 0
     solids.push_back(std::make_unique<SuperEllipsoid>(
         centre, Vec3d::UnitX(), Vec3d::UnitZ(),
-        Vec3d(0.027 * l.S, footHalfHeight, 0.075 * l.S), 2.5, 33, 48));
+        Vec3d(0.027 * l.S, footHalfHeight, 0.075 * l.S), 4.0, 33, 48));  // boxy: sides reach the floor
     const Part part = side > 0 ? Part::LeftLeg : Part::RightLeg;
     parts.push_back(part);
     parts.push_back(part);

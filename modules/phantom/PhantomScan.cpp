@@ -38,9 +38,11 @@ struct Occluder {
   double stature;
   // Simple scanner visibility rules, by where the point is and where it faces.
   bool hides(const Vec3d& p, const Vec3d& n, uint8_t part) const {
-    if (n.z() < -0.8) return true;                                // facing the floor: soles, under breasts
+    // Facing the floor (soles, under the breasts); scanners still catch the rim of the sole.
+    const bool foot = part == uint8_t(Part::LeftLeg) || part == uint8_t(Part::RightLeg);
+    if (n.z() < (foot ? -0.93 : -0.8)) return true;
     if (part == uint8_t(Part::Head) && n.z() < -0.6) return true;  // under the chin
-    if (p.z() > stature - 0.015 * stature && n.z() > 0.85) return true;  // top of the head
+    if (p.z() > stature - 0.005 * stature && n.z() > 0.97) return true;  // crown of the head
     const double vault = 0.03 * stature;  // deep in the armpit / crotch only sideways-facing skin
     for (const Vec3d* apex : {&leftArmpit, &rightArmpit, &crotch})
       if ((p - *apex).norm() < vault && std::fabs(n.y()) < 0.6) return true;
