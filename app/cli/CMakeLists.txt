@@ -7,9 +7,12 @@ add_executable(shapefactor
   CommandTable.h CommandTable.cpp
   CommandHelp.cpp
   CommandPlugins.cpp
-  CommandProcess.cpp ScanBatch.h ScanBatch.cpp)
-set_target_properties(shapefactor PROPERTIES OUTPUT_NAME shapefactor)
-target_link_libraries(shapefactor PRIVATE sf::pipeline sf::report Qt6::Core)
+  CommandProcess.cpp ScanBatch.h ScanBatch.cpp
+  CommandDemo.cpp CommandMeasure.cpp
+  CommandFit.cpp CommandMorph.cpp CommandEvaluate.cpp BodyMeshFile.h BodyMeshFile.cpp)
+target_link_libraries(shapefactor PRIVATE sf::shapefactor)
+set_target_properties(shapefactor PROPERTIES OUTPUT_NAME shapefactor AUTOMOC OFF)
+target_link_libraries(shapefactor PRIVATE sf::pipeline sf::report sf::phantom sf::io sf::measure Qt6::Core)
 target_compile_definitions(shapefactor PRIVATE SF_VERSION="${PROJECT_VERSION}")
 sf_set_warnings(shapefactor)
 # Figures: `render` is always listed; with the render module (SF_BUILD_GUI) it works.

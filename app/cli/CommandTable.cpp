@@ -8,12 +8,18 @@ std::unique_ptr<Command> makeHelpCommand();
 std::unique_ptr<Command> makePluginsCommand();
 std::unique_ptr<Command> makeProcessCommand();
 std::unique_ptr<Command> makeRenderCommand();
+std::unique_ptr<Command> makeDemoCommand();
+std::unique_ptr<Command> makeMeasureCommand();
+std::unique_ptr<Command> makeFitCommand(), makeMorphCommand(), makeEvaluateCommand();
 
 const std::vector<std::unique_ptr<Command>>& commandTable() {
   static const std::vector<std::unique_ptr<Command>> table = [] {
     std::vector<std::unique_ptr<Command>> commands;
     commands.push_back(makeProcessCommand());
     commands.push_back(makeRenderCommand());
+    commands.push_back(makeMeasureCommand());
+    for (auto make : {makeFitCommand, makeMorphCommand, makeEvaluateCommand}) commands.push_back(make());
+    commands.push_back(makeDemoCommand());
     commands.push_back(makePluginsCommand());
     commands.push_back(makeHelpCommand());
     return commands;

@@ -22,9 +22,10 @@ public:
       schema.push_back({kRingParams[p], ParameterType::Int, d.ringsPerPart[size_t(p)], 2, 5000,
                         "rings", std::string("Rings of the ") + kPartNames[size_t(p)] +
                                      " (the same on every body of a population)"});
-    schema.push_back({"ends", ParameterType::Choice, std::string("data"), 0, 0, "",
-                      "Part ends: the extent of the data, or landmark levels",
-                      {"data", "landmarks"}});
+    schema.push_back({"ends", ParameterType::Choice,
+                      std::string(d.ends == PartEnds::Landmarks ? "landmarks" : "data"), 0, 0, "",
+                      "Part ends: landmark levels (crotch, armpits, neck) or the extent of the data",
+                      {"landmarks", "data"}});
     return schema;
   }
 

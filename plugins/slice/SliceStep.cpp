@@ -13,12 +13,18 @@ public:
             "vertical)."};
   }
   ParameterSchema parameters() const override {
-    return {{"step_mm", ParameterType::Double, 2.0, 0.5, 50, "mm", "Distance between slabs"},
-            {"gather_mm", ParameterType::Double, 0.0, 0, 50, "mm",
-             "Half thickness of a slab; 0 = half the step"},
-            {"arm_slicing", ParameterType::Choice, std::string("limb_axis"), 0, 0, "",
-             "Cut arms across their own axis or horizontally as in the paper",
-             {"limb_axis", "vertical"}}};
+    const SliceOptions d;
+    return {{"step_mm", ParameterType::Double, double(d.step), 0.5, 50, "mm", "Distance between slabs"},
+            {"gather_mm", ParameterType::Double, double(d.gatherHalfWidth), 0, 50, "mm",
+             "Half thickness of the point layer gathered per slab; 0 = half the step"},
+            {"arm_slicing", ParameterType::Choice,
+             std::string(d.armSlicing == ArmSlicing::LimbAxis ? "limb_axis" : "vertical"), 0, 0, "",
+             "Cut arms across their own axis (better rings, docs/rings.md) or horizontally as in "
+             "the paper",
+             {"limb_axis", "vertical"}},
+            {"reassign_at_junctions", ParameterType::Bool, d.reassignAtJunctions, 0, 0, "",
+             "Slice the hip and shoulder points with the torso so rings do not cut through the "
+             "body"}};
   }
 
 protected:
@@ -32,6 +38,7 @@ protected:
     o.gatherHalfWidth = float(p.getDouble(schema, "gather_mm"));
     o.armSlicing = p.getString(schema, "arm_slicing") == "vertical" ? ArmSlicing::Vertical
                                                                     : ArmSlicing::LimbAxis;
+    o.reassignAtJunctions = p.getBool(schema, "reassign_at_junctions");
     s.contours = slice(s.bodyPoints, *s.labels, *s.landmarks, o);
   }
 };

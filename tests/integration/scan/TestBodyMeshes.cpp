@@ -1,0 +1,145 @@
+// The whole scan pipeline (real plugins) on all 30 ground-truth scans: the
+// issue's figures for topology, correspondence, fidelity and sizes.
+#include "GroundTruth.h"
+#include "PipelineRunner.h"
+#include "mesh/MeshDistance.h"
+#include <gtest/gtest.h>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+namespace {
+
+using sf::Vec3;
+
+struct Body {
+  std::string id;
+  sf::BodyMesh mesh;                  // body frame
+  std::vector<int> nearestTruthVertex;  // per body-mesh vertex
+  double scanToMeshMean = 0, scanToMeshP95 = 0, meshToTruthMean = 0;
+  std::map<std::string, double> sizeError;  // measured - truth, mm
+};
+
+double percentile(std::vector<float> v, double q) {
+  if (v.empty()) return 0;
+  const size_t k = std::min(v.size() - 1, size_t(q * double(v.size())));
+  std::nth_element(v.begin(), v.begin() + long(k), v.end());
+  return v[k];
+}
+
+double mean(const std::vector<float>& v) {
+  double s = 0;
+  for (float x : v) s += x;
+  return v.empty() ? 0 : s / double(v.size());
+}
+
+std::vector<Vec3> toBody(const sf::BodyFrame& f, const std::vector<Vec3>& scan) {
+  std::vector<Vec3> out;
+  out.reserve(scan.size());
+  for (const Vec3& p : scan) out.push_back(f.toBody(p));
+  return out;
+}
+
+Body evaluate(const sf::test::PipelineRunner& runner, const std::string& id) {
+  const sf::test::GroundTruth gt = sf::test::loadGroundTruth(id);
+  const sf::BodyState s = runner.run(sf::test::populationDir() + "/" + id + ".scan.ply");
+  Body b{id, *s.mesh};
+  const sf::PointCloud truthMesh = sf::test::loadGroundTruthMesh(id);
+  const sf::MeshDistance truth(toBody(*s.frame, truthMesh.points), truthMesh.faces);
+  const sf::MeshDistance ours(b.mesh.vertices, b.mesh.faces);
+  const std::vector<float> scanDist = ours.distances(s.bodyPoints);
+  b.scanToMeshMean = mean(scanDist);
+  b.scanToMeshP95 = percentile(scanDist, 0.95);
+  b.meshToTruthMean = mean(truth.distances(b.mesh.vertices));
+  b.nearestTruthVertex.reserve(b.mesh.vertices.size());
+  for (const Vec3& v : b.mesh.vertices) b.nearestTruthVertex.push_back(truth.nearestVertex(v));
+  for (const char* size : {"stature", "bust", "underbust", "waist", "hip", "crotch_height"})
+    b.sizeError[size] = s.measurements->get(size).value_or(0) - gt.measurements.at(size);
+  return b;
+}
+
+// Mean over body-mesh vertices of the RMS spread, on one common truth body,
+// of the truth vertices the 30 bodies map that vertex to.
+double correspondenceDrift(const std::vector<Body>& bodies, const std::vector<Vec3>& common) {
+  const size_t n = bodies.front().nearestTruthVertex.size();
+  double total = 0;
+  for (size_t v = 0; v < n; ++v) {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const Body& b : bodies) centre += common[size_t(b.nearestTruthVertex[v])].cast<double>();
+    centre /= double(bodies.size());
+    double sq = 0;
+    for (const Body& b : bodies)
+      sq += (common[size_t(b.nearestTruthVertex[v])].cast<double>() - centre).squaredNorm();
+    total += std::sqrt(sq / double(bodies.size()));
+  }
+  return total / double(n);
+}
+
+}  // namespace
+
+TEST(ScanPipeline, PopulationFiguresTopologyCorrespondenceFidelitySizes) {
+  const auto ids = sf::test::populationIds();
+  ASSERT_EQ(ids.size(), 30u) << "ground truth missing at " << sf::test::populationDir();
+  const sf::test::PipelineRunner runner;
+  std::vector<Body> bodies(ids.size());
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i = next++; i < ids.size(); i = next++) bodies[i] = evaluate(runner, ids[i]);
+  };
+  std::thread helper(work);
+  work();
+  helper.join();
+
+  int sameTopology = 0;
+  std::vector<float> scanMean, scanP95, truthMean;
+  std::map<std::string, std::vector<double>> errors;
+  for (const Body& b : bodies) {
+    sameTopology += b.mesh.sameTopology(bodies.front().mesh);
+    scanMean.push_back(float(b.scanToMeshMean));
+    scanP95.push_back(float(b.scanToMeshP95));
+    truthMean.push_back(float(b.meshToTruthMean));
+    for (const auto& [size, e] : b.sizeError) errors[size].push_back(e);
+    std::printf("%s scan->mesh %.2f (p95 %.2f) mesh->truth %.2f | bust %+.1f under %+.1f waist %+.1f "
+                "hip %+.1f stature %+.1f crotch %+.1f\n",
+                b.id.c_str(), b.scanToMeshMean, b.scanToMeshP95, b.meshToTruthMean,
+                b.sizeError.at("bust"), b.sizeError.at("underbust"), b.sizeError.at("waist"),
+                b.sizeError.at("hip"), b.sizeError.at("stature"), b.sizeError.at("crotch_height"));
+  }
+  const sf::test::GroundTruth first = sf::test::loadGroundTruth(ids.front());
+  std::vector<Vec3> common;
+  for (const Vec3& p : sf::test::loadGroundTruthMesh(ids.front()).points)
+    common.push_back(sf::test::scanToCanonical(first, p));
+  const double drift = correspondenceDrift(bodies, common);
+
+  std::printf("topology identical: %d/30, %zu vertices, %zu faces\n", sameTopology,
+              bodies.front().mesh.vertices.size(), bodies.front().mesh.faces.size());
+  std::printf("correspondence drift: %.2f mm\n", drift);
+  std::printf("fidelity: scan->mesh mean %.2f mm (p95 %.2f), mesh->truth mean %.2f mm\n",
+              mean(scanMean), mean(scanP95), mean(truthMean));
+  auto meanAbs = [](const std::vector<double>& v) {
+    double s = 0;
+    for (double e : v) s += std::abs(e);
+    return s / double(v.size());
+  };
+  auto maxAbs = [](const std::vector<double>& v) {
+    double m = 0;
+    for (double e : v) m = std::max(m, std::abs(e));
+    return m;
+  };
+  for (const auto& [size, v] : errors)
+    std::printf("size %-13s mean |err| %.2f mm, max %.2f mm\n", size.c_str(), meanAbs(v), maxAbs(v));
+
+  EXPECT_EQ(sameTopology, 30);
+  EXPECT_LE(drift, 10.0);
+  EXPECT_LE(mean(scanMean), 2.0);
+  EXPECT_LE(mean(scanP95), 5.0);
+  EXPECT_LE(mean(truthMean), 3.0);
+  for (const char* size : {"bust", "underbust", "waist", "hip"}) {
+    EXPECT_LE(meanAbs(errors[size]), 4.0) << size;
+    EXPECT_LE(maxAbs(errors[size]), 9.0) << size;
+  }
+  EXPECT_LE(meanAbs(errors["stature"]), 3.0);
+  EXPECT_LE(meanAbs(errors["crotch_height"]), 3.0);
+}
