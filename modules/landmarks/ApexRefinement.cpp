@@ -14,11 +14,6 @@ constexpr double kStripHalfWidth = 3.0;          // sagittal strip, mm
 constexpr double kBinMm = 3.0;                   // y bins of the vault's lower boundary
 constexpr double kWallMm = 25.0;                 // walls used for the parabola
 constexpr double kMaxDrop = 15.0;                // the vault fit may lower z at most this
-// The vault vertex overshoots a flat-bottomed vault and the lowest visible
-// point undershoots a hidden one: blend them. Wedge lines are noisier than the
-// column plateau but unbiased by the hole: blend those too (docs/landmarks.md).
-constexpr double kVaultWeight = 0.75;
-constexpr double kWedgeWeight = 0.5;
 
 struct Column { double x, lowZ; };
 
@@ -112,7 +107,8 @@ std::optional<double> wedgeApexX(const std::vector<Vec3>& near, double x, double
 
 }  // namespace
 
-ApexEstimate refineApex(const std::vector<Vec3>& pts, double x2d, double z2d, bool useWedge) {
+ApexEstimate refineApex(const std::vector<Vec3>& pts, double x2d, double z2d,
+                        const ApexBlend& blend) {
   ApexEstimate est;
   const std::vector<Vec3> near = neighbourhood(pts, x2d, z2d);
   const std::vector<Column> prof = columnProfile(near, x2d, z2d);
@@ -136,17 +132,17 @@ ApexEstimate refineApex(const std::vector<Vec3>& pts, double x2d, double z2d, bo
   if (auto v = vaultVertex(strip, topZ)) {
     est.vaultFitted = true;
     y = (*v)[0];
-    z = kVaultWeight * std::max((*v)[1], topZ - kMaxDrop) + (1 - kVaultWeight) * topZ;
+    z = blend.vaultWeight * std::max((*v)[1], topZ - kMaxDrop) + (1 - blend.vaultWeight) * topZ;
   } else {
     double minY = 1e30, maxY = -1e30;
     for (const Vec3& p : strip)
       if (p.z() < topZ + 3) { minY = std::min(minY, double(p.y())); maxY = std::max(maxY, double(p.y())); }
     if (maxY >= minY) y = 0.5 * (minY + maxY);
   }
-  if (useWedge) {
+  if (blend.wedgeWeight > 0) {
     if (auto wx = wedgeApexX(near, x, topZ); wx && std::abs(*wx - x) < 15) {
       est.wedgeFitted = true;
-      x = kWedgeWeight * *wx + (1 - kWedgeWeight) * x;
+      x = blend.wedgeWeight * *wx + (1 - blend.wedgeWeight) * x;
     }
   }
   est.position = Vec3(float(x), float(y), float(z));

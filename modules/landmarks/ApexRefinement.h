@@ -20,7 +20,13 @@ struct ApexEstimate {
   int support = 0;           // points in the sagittal strip
 };
 
+// How the estimates are blended for one kind of gap.
+struct ApexBlend {
+  double vaultWeight = 0.5;  // z: share of the vault vertex against the lowest visible point
+  double wedgeWeight = 0.0;  // x: share of the wedge-line intersection (0 = not used)
+};
+
 ApexEstimate refineApex(const std::vector<Vec3>& bodyPoints, double x2d, double z2d,
-                        bool useWedgeSides);
+                        const ApexBlend& blend);
 
 }  // namespace sf

@@ -63,8 +63,8 @@ std::optional<Gap> deepest(const std::vector<Gap>& gaps, Accept accept) {
   return best;
 }
 
-Landmark toLandmark(const std::vector<Vec3>& pts, const Gap& gap, bool armpit) {
-  const ApexEstimate est = refineApex(pts, gap.x, gap.z, armpit);
+Landmark toLandmark(const std::vector<Vec3>& pts, const Gap& gap, const ApexBlend& blend) {
+  const ApexEstimate est = refineApex(pts, gap.x, gap.z, blend);
   Landmark lm;
   lm.position = est.position;
   // A sharp, deep gap with both vault walls visible is trustworthy.
@@ -132,9 +132,9 @@ Landmarks detectLandmarks(const std::vector<Vec3>& pts, double stature,
                 {}, "landmarks", "arms pressed to the body or missing? use --landmarks-file");
 
   Landmarks lm;
-  lm.crotch = toLandmark(pts, *crotch, false);
-  lm.leftArmpit = toLandmark(pts, *left, true);
-  lm.rightArmpit = toLandmark(pts, *right, true);
+  lm.crotch = toLandmark(pts, *crotch, opt.crotchBlend);
+  lm.leftArmpit = toLandmark(pts, *left, opt.armpitBlend);
+  lm.rightArmpit = toLandmark(pts, *right, opt.armpitBlend);
   // Armpits of a standing body are at nearly one height.
   if (std::abs(lm.leftArmpit.position.z() - lm.rightArmpit.position.z()) > 40) {
     lm.leftArmpit.confidence *= 0.5;

@@ -5,6 +5,7 @@
 // bound where each gap may be. The neck (head/torso border) is placed at a
 // fixed share of the armpit-to-vertex distance.
 #include "core/Landmarks.h"
+#include "landmarks/ApexRefinement.h"
 #include <vector>
 
 namespace sf {
@@ -17,6 +18,14 @@ struct LandmarkOptions {
   double armpitMin = 0.62, armpitMax = 0.85;    // armpit height / stature
   double neckShare = 0.40;       // neck = armpit + share * (stature - armpit)
   double warnBelow = 0.5;        // confidence under which a warning is attached
+  // The scanner cannot see into the crotch and armpit vaults. The vertex of a
+  // parabola through the vault walls overshoots a flat vault bottom, the lowest
+  // visible point undershoots: z blends them. At the armpit the hole also
+  // widens the gap top towards the arm, so x blends in the intersection of the
+  // wedge sides below it. Weights chosen on the public population
+  // (docs/landmarks.md); the vaults differ in shape, hence one blend each.
+  ApexBlend crotchBlend{0.5, 0.0};
+  ApexBlend armpitBlend{0.75, 0.5};
 };
 
 // Body-frame points in, body-frame landmarks out. Throws sf::Error (BadInput)
