@@ -137,6 +137,9 @@ BodyFrame alignBody(const std::vector<Vec3>& pts, const AlignOptions& opt) {
                           std::to_string(int(s[2])) + " mm)",
                   "expected one elongated axis (height) and a thin one (depth)");
 
+  if (s[0] < 15.0)
+    throwBadInput({}, "the cloud is flat (depth spread " + std::to_string(int(s[0])) +
+                          " mm): a plane or a single view, not a body scan");
   Eigen::Vector3d up = snapToScannerAxis(pca.axes.col(2), opt.snapToAxisDeg);
   Eigen::Vector3d depth = pca.axes.col(0);
   depth = (depth - up * up.dot(depth)).normalized();

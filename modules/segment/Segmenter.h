@@ -2,7 +2,7 @@
 // Step 3 (METHOD.md): one of six parts per point, cut at the landmarks.
 // Far from the borders the frontal silhouette decides (the arm and leg gaps
 // separate the parts); near a border a cut plane through the landmark does,
-// shaped like the anatomical border (docs/segmentation.md):
+// shaped like the anatomical border (docs/landmarks.md, "Parts"):
 //   arm/torso: through the armpit, rising inwards over the shoulder;
 //   leg/torso: through the crotch, rising laterally along the groin crease
 //              and higher at the front than at the back;
