@@ -1,5 +1,8 @@
 #include "VtkView.h"
 
+#include "render/Camera.h"
+#include "render/ViewKind.h"
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -176,16 +179,14 @@ void VtkView::resetCamera() {
 }
 
 void VtkView::setCameraPreset(const QString& name) {
-  // Body frame: Z up, the subject faces -Y, +X is the subject's left.
-  double direction[3] = {0, -1, 0};  // from the focal point towards the camera
-  if (name == "side") direction[0] = 1, direction[1] = 0;
-  else if (name == "back") direction[1] = 1;
-  else if (name == "iso") direction[0] = 0.7, direction[1] = -0.7, direction[2] = 0.45;
-  vtkCamera* camera = renderer_->GetActiveCamera();
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetPosition(direction);
-  camera->SetViewUp(0, 0, 1);
-  resetCamera();
+  const auto preset = render::parseCameraPreset(name.toStdString());
+  if (!preset) {
+    resetCamera();
+    return;
+  }
+  // The same camera as `shapefactor render --camera` and figure export.
+  render::applyCamera(renderer_, *preset);
+  requestRender();
 }
 
 QImage VtkView::screenshot() {

@@ -1,0 +1,80 @@
+#include "CloudTab.h"
+
+#include "LandmarkDragger.h"
+#include "ScanEntry.h"
+#include "VtkView.h"
+#include "render/CloudView.h"
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+
+namespace sf::studio {
+
+CloudTab::CloudTab(QWidget* parent) : ViewTab(render::ViewKind::Cloud, parent) {
+  coloring_ = new QComboBox;
+  coloring_->setObjectName("cloudColoring");
+  coloring_->addItem(tr("Part"), int(render::CloudColoring::Part));
+  coloring_->addItem(tr("Height"), int(render::CloudColoring::Height));
+  editLandmarks_ = new QCheckBox(tr("Drag landmarks"));
+  editLandmarks_->setChecked(true);
+  editLandmarks_->setToolTip(tr("Press on a landmark sphere and drag it to correct it; "
+                                "the later steps then rerun. Ctrl+Z undoes."));
+  names_ = new QCheckBox(tr("Names"));
+  names_->setChecked(true);
+  controls()->addWidget(new QLabel(tr("Colour by")));
+  controls()->addWidget(coloring_);
+  controls()->addWidget(editLandmarks_);
+  controls()->addWidget(names_);
+  controls()->addStretch(1);
+
+  dragger_ = new LandmarkDragger(view(), [this] { return shownLandmarks(); }, this);
+  connect(coloring_, &QComboBox::currentIndexChanged, this, &CloudTab::refresh);
+  connect(names_, &QCheckBox::toggled, this, &CloudTab::refresh);
+  connect(editLandmarks_, &QCheckBox::toggled, dragger_, &LandmarkDragger::setEnabled);
+  connect(dragger_, &LandmarkDragger::dragged, this, [this](std::string name, Vec3 position) {
+    dragPreview_ = std::make_pair(name, position);
+    refresh();
+  });
+  connect(dragger_, &LandmarkDragger::dropped, this,
+          [this](std::string name, Landmark before, Vec3 position) {
+            dragPreview_.reset();
+            emit landmarkEdited(scanIndex(), name, before, position);
+          });
+}
+
+bool CloudTab::hasContent() const {
+  return scan() && (!scan()->state.bodyPoints.empty() || !scan()->state.scan.empty());
+}
+
+QString CloudTab::missingContentText() const {
+  return tr("Run the 'load' step to see the cloud (Pipeline > Run step).");
+}
+
+std::optional<Landmarks> CloudTab::shownLandmarks() const {
+  if (!scan() || !scan()->state.landmarks || scan()->state.bodyPoints.empty()) return std::nullopt;
+  Landmarks landmarks = *scan()->state.landmarks;
+  if (dragPreview_)
+    if (Landmark* l = landmarkByName(landmarks, dragPreview_->first)) l->position = dragPreview_->second;
+  return landmarks;
+}
+
+void CloudTab::buildScene(vtkRenderer* renderer) const {
+  const BodyState& state = scan()->state;
+  const bool aligned = !state.bodyPoints.empty();
+  const std::optional<Landmarks> landmarks = shownLandmarks();
+  render::CloudViewInput input;
+  input.points = aligned ? &state.bodyPoints : &state.scan.points;
+  const bool labelled = aligned && state.labels && state.labels->labels.size() == input.points->size();
+  if (labelled) input.parts = &state.labels->labels;
+  if (landmarks) input.landmarks = &*landmarks;
+  render::CloudViewOptions options;
+  options.coloring = render::CloudColoring(coloring_->currentData().toInt());
+  if (options.coloring == render::CloudColoring::Part && !labelled)
+    options.coloring = render::CloudColoring::Height;
+  options.showLandmarkNames = names_->isChecked();
+  options.showLandmarks = landmarks.has_value();
+  render::addCloudView(renderer, input, options);
+}
+
+}  // namespace sf::studio

@@ -1,0 +1,451 @@
+#include "MainWindow.h"
+
+#include "CloudTab.h"
+#include "ContoursTab.h"
+#include "FigureDialog.h"
+#include "HeatmapTab.h"
+#include "MorphTab.h"
+#include "MoveLandmarkCommand.h"
+#include "PipelineDock.h"
+#include "PipelineRunner.h"
+#include "ProjectFile.h"
+#include "StudioSession.h"
+#include "VtkView.h"
+#include "core/Error.h"
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDateTime>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPlainTextEdit>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QUndoStack>
+
+namespace sf::studio {
+namespace {
+
+constexpr int kMaxRecent = 10;
+const char* const kProjectFilter = "ShapeFactor projects (*.sfproj *.json)";
+
+bool isProjectFile(const QString& path) {
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  return suffix == "sfproj" || suffix == "json";
+}
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), session_(new StudioSession(this)),
+      runner_(new PipelineRunner(*session_, this)), undo_(new QUndoStack(this)) {
+  setWindowTitle("ShapeFactor Studio");
+  setWindowIcon(QIcon(":/studio/icons/shapefactor.svg"));
+  setAcceptDrops(true);
+  setObjectName("mainWindow");
+
+  tabs_ = new QTabWidget;
+  tabs_->setObjectName("views");
+  cloud_ = new CloudTab;
+  contours_ = new ContoursTab;
+  morph_ = new MorphTab;
+  allTabs_ = {cloud_, contours_, new HeatmapTab, morph_};
+  for (ViewTab* tab : allTabs_) tabs_->addTab(tab, tab->name());
+  stale_.assign(allTabs_.size(), true);
+  setCentralWidget(tabs_);
+
+  buildDocks();
+  buildMenus();
+  statusBar()->showMessage(tr("%1 steps from %2 plugin file(s)")
+                               .arg(session_->registry().size())
+                               .arg(session_->pluginReport().count("loaded")));
+
+  connect(tabs_, &QTabWidget::currentChanged, this, [this] { refreshViews(false); });
+  connect(session_, &StudioSession::scansChanged, this, &MainWindow::refreshPopulationList);
+  connect(session_, &StudioSession::currentChanged, this, &MainWindow::onCurrentScanChanged);
+  connect(session_, &StudioSession::scanUpdated, this, &MainWindow::onScanUpdated);
+  connect(cloud_, &CloudTab::landmarkEdited, this, &MainWindow::onLandmarkEdited);
+  connect(dock_, &PipelineDock::runRequested, this, &MainWindow::runPipeline);
+  connect(dock_, &PipelineDock::cancelRequested, runner_, &PipelineRunner::cancel);
+  connect(runner_, &PipelineRunner::progress, dock_, &PipelineDock::showProgress);
+  connect(runner_, &PipelineRunner::scanFinished, this,
+          [this](int, bool ok, QString message) {
+            if (ok) return log(message);
+            ++failedRuns_;
+            showError(tr("Pipeline error"), message);
+          });
+  connect(runner_, &PipelineRunner::finished, this, [this](bool cancelled) {
+    dock_->setRunning(false);
+    if (cancelled) log(tr("run cancelled"));
+    std::vector<int> pending;
+    pending.swap(pendingReruns_);
+    for (int index : pending) rerunAfterLandmarks(index);
+  });
+
+  for (const PluginReport::Entry& entry : session_->pluginReport().entries)
+    if (entry.status != "loaded")
+      log(QString("plugin %1: %2 %3")
+              .arg(QString::fromStdString(entry.file), QString::fromStdString(entry.status),
+                   QString::fromStdString(entry.reason)),
+          true);
+  if (session_->registry().size() == 0)
+    log(tr("no step plugins found; searched: %1")
+            .arg(QString::fromStdString(session_->pluginReport().searched.empty()
+                                            ? std::string()
+                                            : session_->pluginReport().searched.front())),
+        true);
+  restoreLayout();
+  refreshViews(true);
+}
+
+MainWindow::~MainWindow() {
+  runner_->cancel();
+  runner_->waitForFinished(60000);
+}
+
+void MainWindow::buildDocks() {
+  population_ = new QListWidget;
+  population_->setObjectName("population");
+  auto* populationDock = new QDockWidget(tr("Population"));
+  populationDock->setObjectName("populationDock");
+  populationDock->setWidget(population_);
+  addDockWidget(Qt::LeftDockWidgetArea, populationDock);
+  connect(population_, &QListWidget::currentRowChanged, session_,
+          &StudioSession::setCurrentIndex);
+
+  dock_ = new PipelineDock(*session_);
+  auto* pipelineDock = new QDockWidget(tr("Pipeline"));
+  pipelineDock->setObjectName("pipelineDock");
+  pipelineDock->setWidget(dock_);
+  addDockWidget(Qt::RightDockWidgetArea, pipelineDock);
+
+  log_ = new QPlainTextEdit;
+  log_->setObjectName("log");
+  log_->setReadOnly(true);
+  log_->setMaximumBlockCount(5000);
+  auto* logDock = new QDockWidget(tr("Log"));
+  logDock->setObjectName("logDock");
+  logDock->setWidget(log_);
+  addDockWidget(Qt::BottomDockWidgetArea, logDock);
+  resizeDocks({logDock}, {120}, Qt::Vertical);
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&Open scans…"), QKeySequence::Open, this, &MainWindow::openScansDialog);
+  recentMenu_ = file->addMenu(tr("Open &recent"));
+  file->addAction(tr("Open &project…"), this, &MainWindow::openProjectDialog);
+  file->addAction(tr("&Save project as…"), QKeySequence::SaveAs, this,
+                  &MainWindow::saveProjectDialog);
+  file->addSeparator();
+  file->addAction(tr("&Export figure…"), QKeySequence(Qt::CTRL | Qt::Key_E), this,
+                  &MainWindow::exportFigureDialog);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+  fillRecentMenu();
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = undo_->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = undo_->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  for (render::CameraPreset preset : {render::CameraPreset::Front, render::CameraPreset::Side,
+                                      render::CameraPreset::Back, render::CameraPreset::Iso}) {
+    QString label = render::cameraPresetName(preset);
+    label[0] = label[0].toUpper();
+    view->addAction(tr("Camera: %1").arg(label), this, [this, preset] {
+      if (ViewTab* tab = currentTab()) tab->setCameraPreset(preset);
+    });
+  }
+  view->addAction(tr("Reset camera"), QKeySequence(Qt::Key_R | Qt::CTRL), this, [this] {
+    if (ViewTab* tab = currentTab()) tab->setCameraPreset(tab->cameraPreset());
+  });
+
+  QMenu* pipeline = menuBar()->addMenu(tr("&Pipeline"));
+  pipeline->addAction(tr("Run &all steps"), QKeySequence(Qt::Key_F5), this,
+                      [this] { runPipeline({}, {}, false); });
+  pipeline->addAction(tr("Run all steps on all &scans"), QKeySequence(Qt::SHIFT | Qt::Key_F5),
+                      this, [this] { runPipeline({}, {}, true); });
+  pipeline->addAction(tr("&Cancel"), QKeySequence(Qt::Key_Escape), runner_,
+                      &PipelineRunner::cancel);
+}
+
+ViewTab* MainWindow::tab(render::ViewKind kind) const {
+  for (ViewTab* t : allTabs_)
+    if (t->kind() == kind) return t;
+  return nullptr;
+}
+
+ViewTab* MainWindow::currentTab() const { return static_cast<ViewTab*>(tabs_->currentWidget()); }
+
+void MainWindow::showView(render::ViewKind kind) {
+  if (ViewTab* t = tab(kind)) tabs_->setCurrentWidget(t);
+}
+
+void MainWindow::log(const QString& text, bool error) {
+  const QString stamp = QDateTime::currentDateTime().toString("HH:mm:ss");
+  log_->appendPlainText(QString("%1 %2%3").arg(stamp, error ? "ERROR " : "", text));
+  if (error) statusBar()->showMessage(text, 8000);
+}
+
+QString MainWindow::logText() const { return log_->toPlainText(); }
+
+void MainWindow::showError(const QString& title, const QString& text) {
+  log(text, true);
+  if (!interactive_) return;
+  // Window-modal and non-blocking: a running batch keeps going behind it.
+  auto* box = new QMessageBox(QMessageBox::Warning, title, text, QMessageBox::Ok, this);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
+void MainWindow::openScans(const QStringList& paths) {
+  QStringList scans, projects;
+  for (const QString& p : paths) (isProjectFile(p) ? projects : scans).append(p);
+  for (const QString& p : projects) openProject(p);
+  if (scans.isEmpty()) return;
+  QStringList rejected;
+  const int first = session_->addScans(scans, &rejected);
+  for (const QString& p : scans)
+    if (!rejected.contains(p)) rememberRecent(QFileInfo(p).absoluteFilePath());
+  if (!rejected.isEmpty())
+    showError(tr("Cannot open"),
+              tr("Not a readable scan file (PLY, OBJ, STL, XYZ/CSV/TXT, PCD): %1")
+                  .arg(rejected.join(", ")));
+  if (first >= 0) {
+    log(tr("opened %1 scan(s)").arg(scans.size() - rejected.size()));
+    session_->setCurrentIndex(first);
+    population_->setCurrentRow(first);
+  }
+}
+
+bool MainWindow::openProject(const QString& path) {
+  try {
+    loadProject(*session_, path);
+  } catch (const Error& e) {
+    showError(tr("Project"), QString::fromStdString(e.message()));
+    if (session_->scanCount() == 0) return false;
+  }
+  undo_->clear();
+  projectPath_ = path;
+  rememberRecent(QFileInfo(path).absoluteFilePath());
+  log(tr("opened project %1 (%2 scans)").arg(path).arg(session_->scanCount()));
+  population_->setCurrentRow(session_->currentIndex());
+  return true;
+}
+
+bool MainWindow::saveProjectAs(const QString& path) {
+  try {
+    saveProject(*session_, path);
+  } catch (const Error& e) {
+    showError(tr("Project"), QString::fromStdString(e.message()));
+    return false;
+  }
+  projectPath_ = path;
+  log(tr("saved project %1").arg(path));
+  return true;
+}
+
+void MainWindow::runPipeline(const std::string& from, const std::string& to, bool allScans) {
+  if (runner_->busy()) return log(tr("a run is in progress; cancel it or wait"));
+  std::vector<int> scans;
+  if (allScans)
+    for (int i = 0; i < session_->scanCount(); ++i) scans.push_back(i);
+  else if (session_->currentIndex() >= 0)
+    scans.push_back(session_->currentIndex());
+  if (scans.empty()) return showError(tr("Nothing to run"), tr("Open a scan first."));
+  if (session_->registry().size() == 0)
+    return showError(tr("No plugins"), tr("No step plugins were found; see the log."));
+  dock_->setRunning(true);
+  log(tr("running %1 on %2 scan(s)")
+          .arg(from.empty() && to.empty() ? QString("all steps")
+                                          : QString::fromStdString(from + ".." + to))
+          .arg(scans.size()));
+  try {
+    runner_->start(scans, from, to);
+  } catch (const Error& e) {
+    dock_->setRunning(false);
+    showError(tr("Pipeline"), QString::fromStdString(e.message()));
+  }
+}
+
+void MainWindow::refreshPopulationList() {
+  const QSignalBlocker block(population_);
+  population_->clear();
+  for (int i = 0; i < session_->scanCount(); ++i) {
+    const ScanEntry& entry = session_->scan(i);
+    auto* item = new QListWidgetItem(QString("%1  [%2]").arg(entry.displayName(), entry.statusText()));
+    item->setToolTip(entry.lastError.isEmpty() ? entry.path : entry.lastError);
+    population_->addItem(item);
+  }
+  population_->setCurrentRow(session_->currentIndex());
+}
+
+void MainWindow::refreshViews(bool all) {
+  if (all) stale_.assign(allTabs_.size(), true);
+  const int current = tabs_->currentIndex();
+  if (current < 0 || !stale_[size_t(current)]) return;
+  stale_[size_t(current)] = false;
+  allTabs_[size_t(current)]->setScan(session_->currentScan(), session_->currentIndex());
+}
+
+void MainWindow::onCurrentScanChanged(int index) {
+  if (population_->currentRow() != index) {
+    const QSignalBlocker block(population_);
+    population_->setCurrentRow(index);
+  }
+  dock_->refreshStatus();
+  refreshViews(true);
+}
+
+void MainWindow::onScanUpdated(int index) {
+  if (QListWidgetItem* item = population_->item(index)) {
+    const ScanEntry& entry = session_->scan(index);
+    item->setText(QString("%1  [%2]").arg(entry.displayName(), entry.statusText()));
+    item->setToolTip(entry.lastError.isEmpty() ? entry.path : entry.lastError);
+  }
+  if (index != session_->currentIndex()) return;
+  dock_->refreshStatus();
+  refreshViews(true);
+}
+
+void MainWindow::onLandmarkEdited(int scanIndex, std::string name, Landmark before,
+                                  Vec3 position) {
+  if (scanIndex < 0 || scanIndex >= session_->scanCount()) return;
+  const bool wasManual = session_->scan(scanIndex).manualLandmarks.count(name) > 0;
+  undo_->push(new MoveLandmarkCommand(*session_, scanIndex, name, before, wasManual, position,
+                                      [this](int index) { rerunAfterLandmarks(index); }));
+  log(tr("moved %1 to (%2, %3, %4) mm")
+          .arg(QString::fromStdString(name))
+          .arg(position.x(), 0, 'f', 1)
+          .arg(position.y(), 0, 'f', 1)
+          .arg(position.z(), 0, 'f', 1));
+}
+
+void MainWindow::rerunAfterLandmarks(int scanIndex) {
+  if (!session_->scan(scanIndex).hasRun("segment")) return;  // nothing later to update
+  if (runner_->busy()) {
+    pendingReruns_.push_back(scanIndex);
+    return;
+  }
+  dock_->setRunning(true);
+  runner_->start({scanIndex}, "segment", {});
+}
+
+QStringList MainWindow::exportFigures(const FigureSettings& settings, const QString& pngPath) {
+  QStringList written;
+  std::vector<ViewTab*> targets;
+  if (settings.allViews) {
+    for (ViewTab* t : allTabs_) {
+      t->setScan(session_->currentScan(), session_->currentIndex());  // camera and data current
+      if (t->hasContent()) targets.push_back(t);
+    }
+  } else if (currentTab()) {
+    targets.push_back(currentTab());
+  }
+  for (ViewTab* t : targets) {
+    const QString path = settings.allViews ? figurePathForView(pngPath, t->name()) : pngPath;
+    try {
+      exportViewFigure(*t, settings, path);
+      written.append(path);
+      log(tr("figure %1 (%2x%3)").arg(path).arg(settings.width * settings.scale).arg(settings.height * settings.scale));
+    } catch (const Error& e) {
+      showError(tr("Figure export"), QString::fromStdString(e.message()));
+    }
+  }
+  return written;
+}
+
+void MainWindow::openScansDialog() {
+  QSettings settings;
+  const QStringList files = QFileDialog::getOpenFileNames(
+      this, tr("Open scans"), settings.value("lastDir").toString(),
+      tr("Scans (*.ply *.obj *.stl *.xyz *.csv *.txt *.pcd);;All files (*)"));
+  if (files.isEmpty()) return;
+  settings.setValue("lastDir", QFileInfo(files.first()).absolutePath());
+  openScans(files);
+}
+
+void MainWindow::openProjectDialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), projectPath_,
+                                                    tr(kProjectFilter));
+  if (!path.isEmpty()) openProject(path);
+}
+
+void MainWindow::saveProjectDialog() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save project"),
+                                                    projectPath_.isEmpty() ? "study.sfproj" : projectPath_,
+                                                    tr(kProjectFilter));
+  if (!path.isEmpty()) saveProjectAs(path);
+}
+
+void MainWindow::exportFigureDialog() {
+  const ScanEntry* scan = session_->currentScan();
+  const QString stem = scan ? QString::fromStdString(scan->state.name) : QString("figure");
+  FigureDialog dialog(stem + "_" + (currentTab() ? currentTab()->name() : QString()) + ".png", this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  exportFigures(dialog.settings(), dialog.path());
+}
+
+void MainWindow::rememberRecent(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value("recentFiles").toStringList();
+  recent.removeAll(path);
+  recent.prepend(path);
+  while (recent.size() > kMaxRecent) recent.removeLast();
+  settings.setValue("recentFiles", recent);
+  fillRecentMenu();
+}
+
+void MainWindow::fillRecentMenu() {
+  recentMenu_->clear();
+  const QStringList recent = QSettings().value("recentFiles").toStringList();
+  for (const QString& path : recent)
+    recentMenu_->addAction(QFileInfo(path).fileName(), this, [this, path] { openScans({path}); })
+        ->setToolTip(path);
+  recentMenu_->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::restoreLayout() {
+  QSettings settings;
+  if (!restoreGeometry(settings.value("window/geometry").toByteArray())) resize(1500, 950);
+  restoreState(settings.value("window/state").toByteArray());
+  tabs_->setCurrentIndex(settings.value("window/view", 0).toInt());
+}
+
+void MainWindow::saveLayout() {
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+  settings.setValue("window/view", tabs_->currentIndex());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  saveLayout();
+  runner_->cancel();
+  event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  QStringList paths;
+  for (const QUrl& url : event->mimeData()->urls())
+    if (url.isLocalFile()) paths.append(url.toLocalFile());
+  openScans(paths);
+  event->acceptProposedAction();
+}
+
+}  // namespace sf::studio

@@ -1,0 +1,102 @@
+#pragma once
+// The studio main window: population list (left), views in tabs (centre),
+// pipeline dock (right), log (bottom). Layout, recent files and the last view
+// are remembered (QSettings).
+#include "FigureSettings.h"
+#include "core/Landmarks.h"
+#include "render/ViewKind.h"
+#include <QMainWindow>
+#include <string>
+#include <vector>
+
+class QListWidget;
+class QMenu;
+class QPlainTextEdit;
+class QTabWidget;
+class QUndoStack;
+
+namespace sf::studio {
+
+class CloudTab;
+class ContoursTab;
+class MorphTab;
+class PipelineDock;
+class PipelineRunner;
+class StudioSession;
+class ViewTab;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  StudioSession& session() { return *session_; }
+  PipelineRunner& runner() { return *runner_; }
+  QUndoStack& undoStack() { return *undo_; }
+  PipelineDock& pipelineDock() { return *dock_; }
+  CloudTab* cloudTab() const { return cloud_; }
+  ContoursTab* contoursTab() const { return contours_; }
+  MorphTab* morphTab() const { return morph_; }
+  ViewTab* tab(render::ViewKind kind) const;
+  ViewTab* currentTab() const;
+  void showView(render::ViewKind kind);
+
+  // Dialog-free entry points (menus, drag and drop, scripted start, tests).
+  // They report problems in the log and, when interactive, a message box.
+  void openScans(const QStringList& paths);
+  bool openProject(const QString& path);
+  bool saveProjectAs(const QString& path);
+  void runPipeline(const std::string& from, const std::string& to, bool allScans);
+  // Exports the current view (or every view with content); returns the files written.
+  QStringList exportFigures(const FigureSettings& settings, const QString& pngPath);
+  // Message boxes off for scripted runs and tests (errors still go to the log).
+  void setInteractive(bool interactive) { interactive_ = interactive; }
+  QString logText() const;
+  int failedRuns() const { return failedRuns_; }
+
+protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+private:
+  void buildMenus();
+  void buildDocks();
+  void restoreLayout();
+  void saveLayout();
+  void log(const QString& text, bool error = false);
+  void showError(const QString& title, const QString& text);
+  void rememberRecent(const QString& path);
+  void fillRecentMenu();
+  void refreshPopulationList();
+  void refreshViews(bool all);
+  void onCurrentScanChanged(int index);
+  void onScanUpdated(int index);
+  void onLandmarkEdited(int scanIndex, std::string name, Landmark before, Vec3 position);
+  void rerunAfterLandmarks(int scanIndex);
+  void openScansDialog();
+  void openProjectDialog();
+  void saveProjectDialog();
+  void exportFigureDialog();
+
+  StudioSession* session_;
+  PipelineRunner* runner_;
+  QUndoStack* undo_;
+  QTabWidget* tabs_;
+  CloudTab* cloud_;
+  ContoursTab* contours_;
+  MorphTab* morph_;
+  std::vector<ViewTab*> allTabs_;
+  std::vector<bool> stale_;  // per tab: rebuild when shown
+  QListWidget* population_;
+  PipelineDock* dock_;
+  QPlainTextEdit* log_;
+  QMenu* recentMenu_;
+  QString projectPath_;
+  bool interactive_ = true;
+  int failedRuns_ = 0;
+  std::vector<int> pendingReruns_;
+};
+
+}  // namespace sf::studio

@@ -1,0 +1,56 @@
+#pragma once
+// The pipeline panel: the steps in pipeline order with a plugin chooser where
+// several plugins offer a kind, the parameter form of the selected step, run
+// buttons, progress and cancel.
+#include <QWidget>
+#include <string>
+
+class QComboBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QTableWidget;
+
+namespace sf::studio {
+
+class ParameterForm;
+class StudioSession;
+
+class PipelineDock : public QWidget {
+  Q_OBJECT
+public:
+  explicit PipelineDock(StudioSession& session, QWidget* parent = nullptr);
+
+  // The kind whose parameters are shown.
+  std::string selectedKind() const;
+  void selectKind(const std::string& kind);
+  ParameterForm* form() const { return form_; }
+  QComboBox* chooser(const std::string& kind) const;
+
+  // Updates the status column from the current scan.
+  void refreshStatus();
+  void setRunning(bool running);
+  void showProgress(int position, int scanCount, const QString& kind, int stepIndex,
+                    int stepCount);
+
+signals:
+  // Run kinds from..to (empty = all) on the current scan or on every scan.
+  void runRequested(std::string from, std::string to, bool allScans);
+  void cancelRequested();
+
+private:
+  void buildStepTable();
+  void showParametersOf(int row);
+  void storeFormValues();
+
+  StudioSession& session_;
+  QTableWidget* steps_;
+  QLabel* formTitle_;
+  ParameterForm* form_;
+  QPushButton *runStep_, *runFromHere_, *runAll_, *runAllScans_, *cancel_;
+  QProgressBar* progress_;
+  QLabel* progressText_;
+  int formRow_ = -1;
+};
+
+}  // namespace sf::studio

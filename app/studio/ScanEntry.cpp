@@ -1,0 +1,49 @@
+#include "ScanEntry.h"
+
+#include "pipeline/Step.h"
+
+#include <QFileInfo>
+#include <algorithm>
+
+namespace sf::studio {
+
+bool ScanEntry::hasRun(const std::string& kind) const {
+  return std::find(doneKinds.begin(), doneKinds.end(), kind) != doneKinds.end();
+}
+
+QString ScanEntry::displayName() const { return QFileInfo(path).fileName(); }
+
+QString ScanEntry::statusText() const {
+  if (!lastError.isEmpty()) return "error";
+  if (doneKinds.empty()) return "not run";
+  if (doneKinds.size() == pipelineKinds().size()) return "done";
+  return QString("%1/%2 steps").arg(doneKinds.size()).arg(pipelineKinds().size());
+}
+
+const std::vector<std::string>& landmarkNames() {
+  static const std::vector<std::string> names = {"left_armpit", "right_armpit", "crotch",
+                                                 "neck"};
+  return names;
+}
+
+Landmark* landmarkByName(Landmarks& landmarks, const std::string& name) {
+  if (name == "left_armpit") return &landmarks.leftArmpit;
+  if (name == "right_armpit") return &landmarks.rightArmpit;
+  if (name == "crotch") return &landmarks.crotch;
+  if (name == "neck") return &landmarks.neck;
+  return nullptr;
+}
+
+void applyManualLandmarks(ScanEntry& entry) {
+  if (!entry.state.landmarks || entry.manualLandmarks.empty()) return;
+  for (const auto& [name, position] : entry.manualLandmarks) {
+    if (Landmark* landmark = landmarkByName(*entry.state.landmarks, name)) {
+      landmark->position = position;
+      landmark->manual = true;
+      landmark->confidence = 1.0;
+      landmark->warning.clear();
+    }
+  }
+}
+
+}  // namespace sf::studio

@@ -1,0 +1,72 @@
+#include "StudioOptions.h"
+
+#include "render/ViewKind.h"
+
+namespace sf::studio {
+namespace {
+
+// "--name=value" or "--name value"; advances i when the value is the next argument.
+bool takeValue(const QStringList& args, int& i, const QString& name, QString& value,
+               QString& error) {
+  const QString& arg = args[i];
+  if (arg.startsWith(name + "=")) {
+    value = arg.mid(name.size() + 1);
+    return true;
+  }
+  if (arg != name) return false;
+  if (i + 1 >= args.size() || args[i + 1].startsWith("--")) {
+    error = name + " needs a value";
+    return true;
+  }
+  value = args[++i];
+  return true;
+}
+
+}  // namespace
+
+StudioOptions StudioOptions::parse(const QStringList& args) {
+  StudioOptions o;
+  QString size;
+  for (int i = 1; i < args.size() && o.error.isEmpty(); ++i) {
+    const QString& arg = args[i];
+    if (arg == "--run") o.run = true;
+    else if (arg == "--quit") o.quit = true;
+    else if (arg == "--help" || arg == "-h") o.help = true;
+    else if (takeValue(args, i, "--project", o.project, o.error)) {}
+    else if (takeValue(args, i, "--view", o.view, o.error)) {}
+    else if (takeValue(args, i, "--camera", o.camera, o.error)) {}
+    else if (takeValue(args, i, "--screenshot", o.screenshot, o.error)) {}
+    else if (takeValue(args, i, "--figure", o.figure, o.error)) {}
+    else if (takeValue(args, i, "--window", size, o.error)) {}
+    else if (arg.startsWith("--")) o.error = "unknown option " + arg;
+    else o.files.append(arg);
+  }
+  if (!o.error.isEmpty()) return o;
+  if (!o.view.isEmpty() && !render::parseViewKind(o.view.toStdString()))
+    o.error = "--view must be cloud, contours, heatmap or morph, not '" + o.view + "'";
+  else if (!o.camera.isEmpty() && !render::parseCameraPreset(o.camera.toStdString()))
+    o.error = "--camera must be front, side, back or iso, not '" + o.camera + "'";
+  if (!size.isEmpty()) {
+    const QStringList wh = size.split('x');
+    bool okW = false, okH = false;
+    if (wh.size() == 2) o.windowSize = QSize(wh[0].toInt(&okW), wh[1].toInt(&okH));
+    if (!okW || !okH || o.windowSize.width() < 200 || o.windowSize.height() < 200)
+      o.error = "--window must be WIDTHxHEIGHT (at least 200x200), not '" + size + "'";
+  }
+  return o;
+}
+
+QString StudioOptions::usage() {
+  return "usage: shapefactor-studio [FILES...] [--project P] [--run] [--view NAME]\n"
+         "                          [--camera front|side|back|iso] [--window WxH]\n"
+         "                          [--screenshot PNG] [--figure PNG] [--quit]\n"
+         "  FILES         scans to open (PLY, OBJ, STL, XYZ/CSV/TXT, PCD)\n"
+         "  --project P   open a studio project (.sfproj JSON) first\n"
+         "  --run         run every step on every scan\n"
+         "  --view NAME   show the cloud, contours, heatmap or morph view\n"
+         "  --screenshot  save the main window as PNG\n"
+         "  --figure      export the shown view as an 800x1200 PNG figure\n"
+         "  --quit        exit afterwards (exit code 1 if a scan failed)\n";
+}
+
+}  // namespace sf::studio

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Regenerates the user-guide screenshots (docs/images/studio-*.png) with the
+# studio's scriptable start, under Xvfb. Usage:
+#   scripts/screenshots.sh [BUILD_DIR] [SCAN]
+# BUILD_DIR defaults to build/release; SCAN to the first population scan.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="${1:-$root/build/release}"
+scan="${2:-$root/../shared/data/population/f001.scan.ply}"
+studio="$build/bin/shapefactor-studio"
+out="$root/docs/images"
+[[ -x "$studio" ]] || { echo "no $studio: build the shapefactor-studio target first" >&2; exit 2; }
+[[ -f "$scan" ]] || { echo "no scan at $scan" >&2; exit 2; }
+mkdir -p "$out"
+export QT_QPA_PLATFORM=xcb
+# A throw-away settings folder: screenshots must not depend on a user's layout.
+export XDG_CONFIG_HOME="$(mktemp -d)"
+trap 'rm -rf "$XDG_CONFIG_HOME"' EXIT
+
+shoot() {  # view camera file
+  xvfb-run -a -s "-screen 0 1920x1080x24" "$studio" "$scan" --run --view "$1" --camera "$2" \
+    --window 1600x1000 --screenshot "$out/$3" --quit
+  echo "wrote $out/$3"
+}
+shoot cloud front studio-cloud.png
+shoot contours iso studio-contours.png
+shoot heatmap front studio-heatmap.png
+shoot morph iso studio-morph.png
+# A figure through the export path (same renderer as `shapefactor render`).
+xvfb-run -a -s "-screen 0 1920x1080x24" "$studio" "$scan" --run --view contours --camera front \
+  --figure "$out/studio-figure-contours.png" --quit
+echo "wrote $out/studio-figure-contours.png"

@@ -1,0 +1,300 @@
+// The studio end to end on one population scan: run all steps off the GUI
+// thread, check each view shows what it should, plot a ring, drag a landmark
+// and undo it, export a figure, save and reopen a project.
+#include "CloudTab.h"
+#include "ContoursTab.h"
+#include "FigureSettings.h"
+#include "GuiTestSupport.h"
+#include "LandmarkDragger.h"
+#include "MainWindow.h"
+#include "ParameterForm.h"
+#include "PipelineDock.h"
+#include "PipelineRunner.h"
+#include "ProjectFile.h"
+#include "RingPlot.h"
+#include "StudioSession.h"
+#include "ViewTab.h"
+#include "VtkView.h"
+
+#include <QApplication>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QMouseEvent>
+#include <QSettings>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QTest>
+#include <QUndoStack>
+#include <gtest/gtest.h>
+
+using namespace sf;
+using namespace sf::studio;
+
+namespace {
+
+// One window with one fully processed scan, shared by the tests (a run takes seconds).
+class StudioWindow : public ::testing::Test {
+protected:
+  static void SetUpTestSuite() {
+    test::ensureApplication();
+    QSettings().clear();
+    scanPath_ = test::sampleScanPath();
+    if (scanPath_.isEmpty()) return;
+    window_ = new MainWindow;
+    window_->setInteractive(false);
+    window_->resize(1400, 900);
+    test::showAndWait(window_);
+    window_->openScans({scanPath_});
+    window_->runPipeline({}, {}, false);
+    ranOk_ = window_->runner().waitForFinished(300000) && window_->failedRuns() == 0;
+  }
+  static void TearDownTestSuite() {
+    delete window_;
+    window_ = nullptr;
+  }
+  void SetUp() override {
+    if (scanPath_.isEmpty()) GTEST_SKIP() << "no population scan under " SF_SHARED_DATA_DIR;
+    ASSERT_TRUE(ranOk_) << window_->logText().toStdString();
+  }
+
+  static QImage showAndGrab(render::ViewKind kind) {
+    window_->showView(kind);
+    ViewTab* tab = window_->tab(kind);
+    QTest::qWait(300);
+    return tab->view()->screenshot();
+  }
+  static void settle(int ms = 300) { QTest::qWait(ms); }
+
+  static MainWindow* window_;
+  static QString scanPath_;
+  static bool ranOk_;
+};
+
+MainWindow* StudioWindow::window_ = nullptr;
+QString StudioWindow::scanPath_;
+bool StudioWindow::ranOk_ = false;
+
+}  // namespace
+
+TEST_F(StudioWindow, RunAllFillsEveryStepOfTheScan) {
+  const ScanEntry& scan = window_->session().scan(0);
+  EXPECT_EQ(scan.doneKinds.size(), pipelineKinds().size());
+  EXPECT_TRUE(scan.state.mesh.has_value());
+  EXPECT_TRUE(scan.state.measurements.has_value());
+  EXPECT_TRUE(scan.lastError.isEmpty());
+}
+
+TEST_F(StudioWindow, EveryViewShowsItsScene) {
+  struct Expect {
+    render::ViewKind kind;
+    double minShare, maxShare;
+  };
+  // A standing body in a 3:4-ish view covers a tall narrow band of pixels.
+  for (const Expect& e : {Expect{render::ViewKind::Cloud, 0.04, 0.6},
+                          Expect{render::ViewKind::Contours, 0.03, 0.6},
+                          Expect{render::ViewKind::Heatmap, 0.04, 0.6},
+                          Expect{render::ViewKind::Morph, 0.04, 0.6}}) {
+    const QImage image = showAndGrab(e.kind);
+    const QString name = render::viewKindName(e.kind);
+    image.save(test::outputPath("view_" + name + ".png"));
+    const double share = test::foregroundShare(image, Qt::white);
+    const double black = 1.0 - test::foregroundShare(image, Qt::black, 30);
+    EXPECT_GT(share, e.minShare) << name.toStdString() << " view looks empty";
+    EXPECT_LT(share, e.maxShare) << name.toStdString() << " view is flooded";
+    EXPECT_LT(black, 0.2) << name.toStdString() << " view is black";
+  }
+}
+
+TEST_F(StudioWindow, ViewsFollowTheirCameraPresets) {
+  window_->showView(render::ViewKind::Morph);
+  ViewTab* tab = window_->currentTab();
+  tab->setCameraPreset(render::CameraPreset::Front);
+  const QImage front = tab->view()->screenshot();
+  tab->setCameraPreset(render::CameraPreset::Side);
+  const QImage side = tab->view()->screenshot();
+  side.save(test::outputPath("morph_side.png"));
+  // A body is wider seen from the front than from the side.
+  EXPECT_GT(test::foregroundShare(front), test::foregroundShare(side) * 1.15);
+  tab->setCameraPreset(render::CameraPreset::Front);
+}
+
+TEST_F(StudioWindow, ClickedRingIsPlottedWithAllItsRays) {
+  window_->showView(render::ViewKind::Contours);
+  ContoursTab* contours = window_->contoursTab();
+  settle();
+  // Click where the torso is: the middle of the view.
+  VtkView* view = contours->view();
+  const QPoint centre(view->width() / 2, view->height() / 2);
+  std::optional<render::RingRef> ring;
+  for (int dy = 0; dy < 80 && !ring; dy += 4) ring = contours->ringAt(centre + QPoint(0, dy));
+  ASSERT_TRUE(ring.has_value()) << "no ring under the centre of the contours view";
+  QTest::mouseClick(view, Qt::LeftButton, {}, contours->view()->mapFromGlobal(view->mapToGlobal(centre)));
+  contours->selectRing(*ring);
+  EXPECT_EQ(contours->plot()->samplePointCount(), 72);
+  EXPECT_EQ(contours->plot()->filledPointCount() + contours->plot()->measuredPointCount(), 72);
+  contours->plot()->grab().save(test::outputPath("ring_plot.png"));
+}
+
+TEST_F(StudioWindow, WorstRingsTableSelectsTheRingInTheView) {
+  window_->showView(render::ViewKind::Contours);
+  ContoursTab* contours = window_->contoursTab();
+  QTableWidget* table = contours->worstRings();
+  ASSERT_GT(table->rowCount(), 5);
+  // Rows are sorted worst first.
+  EXPECT_GE(table->item(0, 3)->text().toDouble(), table->item(4, 3)->text().toDouble());
+  table->selectRow(2);
+  ASSERT_TRUE(contours->selectedRing().has_value());
+  EXPECT_EQ(contours->selectedRing()->index, table->item(2, 1)->text().toInt());
+  EXPECT_EQ(contours->plot()->samplePointCount(), 72);
+}
+
+TEST_F(StudioWindow, DraggingALandmarkRerunsAndUndoRestoresIt) {
+  window_->showView(render::ViewKind::Cloud);
+  CloudTab* cloud = window_->cloudTab();
+  cloud->setCameraPreset(render::CameraPreset::Front);
+  settle();
+  const Vec3 detected = window_->session().scan(0).state.landmarks->crotch.position;
+  const std::optional<QPoint> start = cloud->dragger()->screenPosition("crotch");
+  ASSERT_TRUE(start.has_value());
+  ASSERT_EQ(cloud->dragger()->landmarkNear(*start), "crotch");
+  const QPoint end = *start + QPoint(0, -25);  // 25 px up
+  VtkView* view = cloud->view();
+  QTest::mousePress(view, Qt::LeftButton, {}, *start);
+  for (int step = 1; step <= 5; ++step) {
+    const QPointF p = *start + (end - *start) * step / 5.0;
+    QMouseEvent move(QEvent::MouseMove, p, view->mapToGlobal(p), Qt::NoButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QApplication::sendEvent(view, &move);
+  }
+  QTest::mouseRelease(view, Qt::LeftButton, {}, end);
+  ASSERT_EQ(window_->undoStack().count(), 1);
+  ASSERT_TRUE(window_->runner().waitForFinished(300000));
+  const ScanEntry& scan = window_->session().scan(0);
+  const Vec3 moved = scan.state.landmarks->crotch.position;
+  EXPECT_GT(moved.z() - detected.z(), 10.f) << "dragging up raises the crotch";
+  EXPECT_TRUE(scan.state.landmarks->crotch.manual);
+  EXPECT_EQ(scan.doneKinds.size(), pipelineKinds().size()) << "later steps reran";
+  EXPECT_TRUE(scan.manualLandmarks.count("crotch"));
+
+  window_->undoStack().undo();
+  ASSERT_TRUE(window_->runner().waitForFinished(300000));
+  const Vec3 restored = window_->session().scan(0).state.landmarks->crotch.position;
+  EXPECT_LT((restored - detected).norm(), 1e-3f);
+  EXPECT_FALSE(window_->session().scan(0).state.landmarks->crotch.manual);
+  EXPECT_EQ(window_->session().scan(0).manualLandmarks.count("crotch"), 0u);
+  window_->undoStack().redo();
+  ASSERT_TRUE(window_->runner().waitForFinished(300000));
+  EXPECT_LT((window_->session().scan(0).state.landmarks->crotch.position - moved).norm(), 1e-3f);
+  window_->undoStack().undo();
+  ASSERT_TRUE(window_->runner().waitForFinished(300000));
+}
+
+TEST_F(StudioWindow, FigureExportWritesTheExactPixelSize) {
+  window_->showView(render::ViewKind::Morph);
+  FigureSettings settings;
+  settings.width = 300;
+  settings.height = 400;
+  settings.scale = 2;
+  settings.transparent = true;
+  const QString path = test::outputPath("figure_morph.png");
+  QFile::remove(path);
+  const QStringList written = window_->exportFigures(settings, path);
+  ASSERT_EQ(written.size(), 1) << window_->logText().toStdString();
+  const QImage image(path);
+  EXPECT_EQ(image.width(), 600);
+  EXPECT_EQ(image.height(), 800);
+  EXPECT_TRUE(image.hasAlphaChannel());
+  EXPECT_EQ(qAlpha(image.pixel(2, 2)), 0) << "the corner is background: transparent";
+  EXPECT_EQ(qAlpha(image.pixel(300, 400)), 255) << "the body in the middle is opaque";
+
+  settings.allViews = true;
+  settings.scale = 1;
+  settings.transparent = false;
+  const QStringList all = window_->exportFigures(settings, test::outputPath("figure.png"));
+  EXPECT_EQ(all.size(), 4);
+  for (const QString& file : all) EXPECT_EQ(QImage(file).size(), QSize(300, 400)) << file.toStdString();
+}
+
+TEST_F(StudioWindow, ParameterFormFollowsTheSchemaAndStoresValues) {
+  PipelineDock& dock = window_->pipelineDock();
+  dock.selectKind("load");
+  ParameterForm* form = dock.form();
+  auto* units = form->findChild<QComboBox*>("units");
+  auto* minPoints = form->findChild<QSpinBox*>("min_points");
+  ASSERT_NE(units, nullptr);
+  ASSERT_NE(minPoints, nullptr);
+  EXPECT_EQ(units->count(), 3);
+  EXPECT_TRUE(minPoints->suffix().contains("points"));
+  EXPECT_FALSE(minPoints->toolTip().isEmpty());
+  minPoints->setValue(500);
+  const std::string id = window_->session().chosenStep("load");
+  const ParameterSet& stored = window_->session().pipeline().parametersFor(id);
+  ASSERT_TRUE(stored.has("min_points"));
+  EXPECT_EQ(std::get<int>(stored.values().at("min_points")), 500);
+  minPoints->setValue(300);
+}
+
+TEST_F(StudioWindow, ProjectRoundTripKeepsScansParametersAndLandmarkEdits) {
+  StudioSession& session = window_->session();
+  session.setManualLandmark(0, "neck", Vec3(1, 2, 1500));
+  const QString path = test::outputPath("roundtrip.sfproj");
+  ASSERT_TRUE(window_->saveProjectAs(path));
+
+  StudioSession other;
+  loadProject(other, path);
+  ASSERT_EQ(other.scanCount(), 1);
+  EXPECT_EQ(other.scan(0).path, session.scan(0).path);
+  ASSERT_TRUE(other.scan(0).manualLandmarks.count("neck"));
+  EXPECT_FLOAT_EQ(other.scan(0).manualLandmarks.at("neck").z(), 1500.f);
+  for (const std::string& kind : pipelineKinds())
+    EXPECT_EQ(other.chosenStep(kind), session.chosenStep(kind));
+  session.scan(0).manualLandmarks.erase("neck");
+}
+
+TEST_F(StudioWindow, ABrokenProjectIsReportedAndChangesNothing) {
+  const QString path = test::outputPath("broken.sfproj");
+  QFile file(path);
+  ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+  file.write(R"({"format":"shapefactor-studio-project","version":1,
+                 "steps":{"landmarks":"no.such.step"},"scans":[]})");
+  file.close();
+  const int before = window_->session().scanCount();
+  EXPECT_FALSE(window_->openProject(path) && window_->session().scanCount() != before);
+  EXPECT_EQ(window_->session().scanCount(), before);
+  EXPECT_TRUE(window_->logText().contains("no.such.step"));
+}
+
+TEST(StudioErrors, AFailingStepGoesToTheLogAndTheAppStaysUsable) {
+  test::ensureApplication();
+  const QString bad = test::outputPath("not_a_body.xyz");
+  QFile file(bad);
+  ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+  for (int i = 0; i < 400; ++i) file.write(QByteArray::number(i % 7) + " 0 0\n");
+  file.close();
+  MainWindow window;
+  window.setInteractive(false);
+  window.openScans({bad});
+  ASSERT_EQ(window.session().scanCount(), 1);
+  window.runPipeline({}, {}, false);
+  ASSERT_TRUE(window.runner().waitForFinished(120000));
+  EXPECT_EQ(window.failedRuns(), 1);
+  EXPECT_TRUE(window.logText().contains("ERROR"));
+  EXPECT_FALSE(window.session().scan(0).lastError.isEmpty());
+  // Still usable: a second run starts and ends.
+  window.runPipeline({}, {}, false);
+  EXPECT_TRUE(window.runner().waitForFinished(120000));
+}
+
+TEST(StudioErrors, CancelStopsARunBetweenSteps) {
+  test::ensureApplication();
+  const QString scan = test::sampleScanPath();
+  if (scan.isEmpty()) GTEST_SKIP();
+  MainWindow window;
+  window.setInteractive(false);
+  window.openScans({scan});
+  window.runPipeline({}, {}, false);
+  window.runner().cancel();
+  ASSERT_TRUE(window.runner().waitForFinished(120000));
+  EXPECT_LT(window.session().scan(0).doneKinds.size(), pipelineKinds().size());
+}

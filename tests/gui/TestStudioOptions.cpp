@@ -1,0 +1,29 @@
+#include "StudioOptions.h"
+
+#include <gtest/gtest.h>
+
+using sf::studio::StudioOptions;
+
+TEST(StudioOptions, ParsesTheScriptedStart) {
+  const StudioOptions o = StudioOptions::parse({"studio", "a.ply", "--project", "p.sfproj",
+                                                "--run", "--view=contours", "--camera", "iso",
+                                                "--window", "1600x1000", "--screenshot", "s.png",
+                                                "--quit", "b.ply"});
+  EXPECT_TRUE(o.error.isEmpty()) << o.error.toStdString();
+  EXPECT_EQ(o.files, QStringList({"a.ply", "b.ply"}));
+  EXPECT_EQ(o.project, "p.sfproj");
+  EXPECT_TRUE(o.run);
+  EXPECT_TRUE(o.quit);
+  EXPECT_EQ(o.view, "contours");
+  EXPECT_EQ(o.camera, "iso");
+  EXPECT_EQ(o.windowSize, QSize(1600, 1000));
+  EXPECT_EQ(o.screenshot, "s.png");
+}
+
+TEST(StudioOptions, RejectsBadUsageWithAReason) {
+  EXPECT_TRUE(StudioOptions::parse({"studio", "--view", "pie"}).error.contains("--view"));
+  EXPECT_TRUE(StudioOptions::parse({"studio", "--screenshot"}).error.contains("needs a value"));
+  EXPECT_TRUE(StudioOptions::parse({"studio", "--frobnicate"}).error.contains("unknown option"));
+  EXPECT_TRUE(StudioOptions::parse({"studio", "--window", "big"}).error.contains("--window"));
+  EXPECT_TRUE(StudioOptions::parse({"studio", "--camera", "top"}).error.contains("--camera"));
+}
