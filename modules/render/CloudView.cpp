@@ -5,7 +5,8 @@
 #include "render/VtkData.h"
 
 #include <vtkActor.h>
-#include <vtkBillboardTextActor3D.h>
+#include <vtkCaptionActor2D.h>
+#include <vtkProperty2D.h>
 #include <vtkLookupTable.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -78,14 +79,26 @@ void addLandmark(vtkRenderer* renderer, const Landmark& landmark, const char* na
   else actor->GetProperty()->SetColor(0.9, 0.1, 0.8);
   renderer->AddActor(actor);
   if (!options.showLandmarkNames) return;
-  auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
-  label->SetInput(name);
-  label->SetPosition(landmark.position.x(), landmark.position.y() - 2 * options.landmarkRadiusMm,
-                     landmark.position.z() + 1.5 * options.landmarkRadiusMm);
-  label->GetTextProperty()->SetFontSize(14);
-  label->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
-  label->GetTextProperty()->SetJustificationToCentered();
-  renderer->AddActor(label);
+  // A 2D caption with a leader to the landmark: drawn over the points, so the
+  // name and the exact place stay visible even where the sphere is hidden
+  // (armpits and crotch are inside the cloud's silhouette).
+  auto caption = vtkSmartPointer<vtkCaptionActor2D>::New();
+  caption->SetCaption(name);
+  caption->SetAttachmentPoint(landmark.position.x(), landmark.position.y(), landmark.position.z());
+  caption->BorderOff();
+  caption->LeaderOn();
+  caption->ThreeDimensionalLeaderOff();
+  caption->GetProperty()->SetColor(0.1, 0.1, 0.1);
+  caption->GetProperty()->SetLineWidth(1);
+  caption->SetPosition(options.landmarkRadiusMm > 0 ? 18 : 12, 18);  // pixels from the point
+  caption->SetPosition2(0.22, 0.035);  // box size, fraction of the viewport: scales with the figure
+  vtkTextProperty* text = caption->GetCaptionTextProperty();
+  text->SetColor(0.1, 0.1, 0.1);
+  text->ShadowOff();
+  text->BoldOff();
+  text->ItalicOff();
+  text->SetJustificationToLeft();
+  renderer->AddActor2D(caption);
 }
 
 }  // namespace

@@ -13,19 +13,20 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
 namespace sf::render {
 namespace {
 
+// Diverging only for a truly signed field: both signs with the smaller side at
+// least a tenth of the larger (a few negative heights from noise stay viridis).
 ColorMapKind chooseMap(const std::vector<float>& values) {
-  bool negative = false, positive = false;
-  for (float v : values) {
-    negative |= v < 0;
-    positive |= v > 0;
-  }
-  return negative && positive ? ColorMapKind::Diverging : ColorMapKind::Viridis;
+  const std::array<double, 2> range = finiteRange(values);
+  const double neg = -range[0], pos = range[1];
+  const bool signedField = neg > 0 && pos > 0 && std::min(neg, pos) >= 0.1 * std::max(neg, pos);
+  return signedField ? ColorMapKind::Diverging : ColorMapKind::Viridis;
 }
 
 std::string barTitle(const HeatmapViewInput& input) {

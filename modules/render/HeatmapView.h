@@ -21,7 +21,8 @@ struct HeatmapViewInput {
 };
 
 struct HeatmapViewOptions {
-  // Unset: Diverging if the values have both signs, Viridis otherwise.
+  // Unset: Diverging if the values have both signs and the smaller side reaches
+  // a tenth of the larger (a signed field), Viridis otherwise.
   std::optional<ColorMapKind> colorMap;
   std::optional<std::array<double, 2>> range;  // auto (finite min..max) if unset
   bool showScalarBar = true;

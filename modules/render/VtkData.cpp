@@ -14,6 +14,7 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
+#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
 #include <cstring>
@@ -93,24 +94,42 @@ vtkSmartPointer<vtkFloatArray> toFloatArray(const std::vector<float>& values, co
 }
 
 void addScalarBar(vtkRenderer* renderer, vtkLookupTable* table, const std::string& title) {
+  // Font sizes in points (scaled by the window's DPI, so a 2x export keeps the
+  // proportions); the title is a separate, right-aligned text in the top-right
+  // corner, because the bar's own title is centred over the narrow bar and
+  // leaves the figure when it is long.
   auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
   bar->SetLookupTable(table);
-  bar->SetTitle(title.c_str());
   bar->SetNumberOfLabels(5);
   bar->SetOrientationToVertical();
-  bar->SetPosition(0.86, 0.1);
-  bar->SetWidth(0.12);
-  bar->SetHeight(0.8);
+  bar->SetPosition(0.82, 0.06);
+  bar->SetWidth(0.14);
+  bar->SetHeight(0.84);
+  bar->SetBarRatio(0.35);
   bar->UnconstrainedFontSizeOn();
-  for (vtkTextProperty* text : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()}) {
-    text->SetColor(0.1, 0.1, 0.1);
-    text->ShadowOff();
-    text->ItalicOff();
-    text->SetFontSize(14);
-  }
-  bar->GetTitleTextProperty()->BoldOn();
-  bar->SetLabelFormat("%.3g");
+  // Few digits for the range at hand (a "-6.697e-05" label would leave the figure).
+  const double span = table->GetRange()[1] - table->GetRange()[0];
+  bar->SetLabelFormat(span >= 100 ? "%.0f" : span >= 1 ? "%.1f" : "%.3g");
+  vtkTextProperty* labels = bar->GetLabelTextProperty();
+  labels->SetColor(0.1, 0.1, 0.1);
+  labels->ShadowOff();
+  labels->ItalicOff();
+  labels->BoldOff();
+  labels->SetFontSize(12);
   renderer->AddActor2D(bar);
+
+  auto caption = vtkSmartPointer<vtkTextActor>::New();
+  caption->SetInput(title.c_str());
+  vtkTextProperty* text = caption->GetTextProperty();
+  text->SetColor(0.1, 0.1, 0.1);
+  text->SetFontSize(13);
+  text->BoldOn();
+  text->ShadowOff();
+  text->SetJustificationToRight();
+  text->SetVerticalJustificationToTop();
+  caption->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  caption->GetPositionCoordinate()->SetValue(0.985, 0.985);
+  renderer->AddActor2D(caption);
 }
 
 // Smooth shading: normals are computed per vertex, without splitting at sharp
