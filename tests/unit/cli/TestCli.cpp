@@ -1,26 +1,16 @@
 // Runs the built `shapefactor` binary as a user would.
-#include <QProcess>
-#include <QProcessEnvironment>
+#include "CliRunner.h"
 #include <gtest/gtest.h>
 #include <algorithm>
 
 namespace {
 
-struct Result {
-  int exitCode = -1;
-  std::string out, err;
-};
+using Result = sf::test::CliResult;
 
 Result runCli(const QStringList& args, const QString& pluginPath = {}) {
-  QProcess process;
-  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-  env.insert("SHAPEFACTOR_PLUGIN_PATH", pluginPath);
-  process.setProcessEnvironment(env);
-  process.start(SF_CLI_PATH, args);
-  EXPECT_TRUE(process.waitForFinished(30000)) << "shapefactor did not finish";
-  EXPECT_EQ(process.exitStatus(), QProcess::NormalExit) << "shapefactor crashed";
-  return {process.exitCode(), process.readAllStandardOutput().toStdString(),
-          process.readAllStandardError().toStdString()};
+  const Result r = sf::test::runCli(args, pluginPath, 30000);
+  EXPECT_FALSE(r.crashed) << "shapefactor crashed or hung";
+  return r;
 }
 
 QString testPlugins(const char* name) {
