@@ -1,0 +1,225 @@
+#include "shapefactor/FitAccumulator.h"
+#include "core/Error.h"
+#include "shapefactor/PopulationBody.h"
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sf::shapefactor {
+namespace {
+
+// g_ref from the reference body itself; every size must be measurable on it.
+void measureReferenceSizes(ModelData& d, const MeasureOptions& options) {
+  const Landmarks lm = landmarksFromPoints(d.referencePoints, d.layout.vertices.size());
+  const Measurements measured = measureBody(d.layout.vertices, d.layout, lm, options);
+  for (size_t k = 0; k < d.sizes.size(); ++k) {
+    const auto v = measured.get(d.sizes[k]);
+    if (!v) throwBadInput("", "size " + d.sizes[k] + " cannot be measured on the reference body");
+    d.gRef[k] = *v;
+  }
+}
+
+// J from m + 1 morphs of the model; the factors become R J^-1.
+void calibrateFactors(ModelData& d, const MeasureOptions& options) {
+  const size_t m = d.sizes.size();
+  const Model raw{ModelData(d)};
+  MorphedBody body;
+  auto measured = [&](const std::vector<double>& g) {
+    raw.morphInto(g, body);
+    const Measurements sizes = measureBody(body.vertices, d.layout, body.landmarks, options);
+    Eigen::VectorXd out = Eigen::VectorXd::Zero(long(m));
+    for (size_t k = 0; k < m; ++k) {
+      const auto v = sizes.get(d.sizes[k]);
+      if (!v) throwBadInput("", "size " + d.sizes[k] + " cannot be measured on a morph");
+      out(long(k)) = *v;
+    }
+    return out;
+  };
+  const Eigen::VectorXd base = measured(d.gRef);
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(long(m), long(m));
+  for (size_t k = 0; k < m; ++k) {
+    std::vector<double> g = d.gRef;
+    const double step = std::sqrt(d.population.covariance[k * m + k]);
+    g[k] += step;
+    jacobian.col(long(k)) = (measured(g) - base) / step;
+  }
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(jacobian);
+  if (!lu.isInvertible()) throwBadInput("", "the sizes do not change independently on the morphs");
+  const Eigen::MatrixXd inverse = lu.inverse();
+  Eigen::MatrixXd r(3, long(m));
+  for (size_t p = 0; p < d.referencePoints.size(); ++p) {
+    float* f = &d.factors[p * 3 * m];
+    for (long a = 0; a < 3; ++a)
+      for (long k = 0; k < long(m); ++k) r(a, k) = f[size_t(a) * m + size_t(k)];
+    r = r * inverse;
+    for (long a = 0; a < 3; ++a)
+      for (long k = 0; k < long(m); ++k) f[size_t(a) * m + size_t(k)] = float(r(a, k));
+  }
+  d.sizeJacobian.resize(m * m);
+  for (size_t a = 0; a < m; ++a)
+    for (size_t b = 0; b < m; ++b) d.sizeJacobian[a * m + b] = jacobian(long(a), long(b));
+}
+
+}  // namespace
+
+FitAccumulator::FitAccumulator(std::vector<std::string> sizes, BodyMesh layout,
+                               std::string referenceName)
+    : sizes_(std::move(sizes)), layout_(std::move(layout)), referenceName_(std::move(referenceName)),
+      m_(sizes_.size()), points_(layout_.vertices.size() + kLandmarkCount) {
+  if (m_ == 0) throwBadUsage("the fit needs at least one size");
+  if (m_ > 16) throwBadUsage("the fit takes at most 16 sizes");
+  sumG_.assign(m_, 0.0);
+  sumGG_.assign(m_ * m_, 0.0);
+  sumV_.assign(3 * points_, 0.0);
+  sumVG_.assign(3 * m_ * points_, 0.0);
+  sumVV_.assign(points_, 0.0);
+  minG_.assign(m_, std::numeric_limits<double>::infinity());
+  maxG_.assign(m_, -std::numeric_limits<double>::infinity());
+}
+
+void FitAccumulator::check(const std::string& name, const std::vector<Vec3>& points,
+                           const std::vector<double>& g) const {
+  if (points.size() != points_)
+    throwBadInput(name, "the body has " + std::to_string(points.size()) +
+                            " points, the population " + std::to_string(points_),
+                  "all bodies must come from the same mesh layout");
+  if (g.size() != m_) throwBadInput(name, "wrong number of sizes");
+  for (size_t k = 0; k < m_; ++k)
+    if (!std::isfinite(g[k])) throwBadInput(name, "size " + sizes_[k] + " is not a number");
+}
+
+void FitAccumulator::add(const std::string& name, const std::vector<Vec3>& points,
+                         const std::vector<double>& g) {
+  check(name, points, g);
+  if (!shifted_) {
+    shiftG_ = g;
+    shiftV_ = points;
+    shifted_ = true;
+  }
+  accumulate(points, g, 1.0);
+  ++n_;
+  members_.push_back(name);
+  for (size_t k = 0; k < m_; ++k) {
+    minG_[k] = std::min(minG_[k], g[k]);
+    maxG_[k] = std::max(maxG_[k], g[k]);
+  }
+  if (name == referenceName_) {
+    referencePoints_ = points;
+    referenceG_ = g;
+  }
+}
+
+void FitAccumulator::remove(const std::string& name, const std::vector<Vec3>& points,
+                            const std::vector<double>& g) {
+  check(name, points, g);
+  const auto it = std::find(members_.begin(), members_.end(), name);
+  if (it == members_.end()) throw Error(ErrorKind::Internal, "removing a body never added", name);
+  accumulate(points, g, -1.0);
+  --n_;
+  members_.erase(it);
+  if (name == referenceName_) referencePoints_.clear();
+}
+
+void FitAccumulator::accumulate(const std::vector<Vec3>& points, const std::vector<double>& g,
+                                double sign) {
+  double dg[16];
+  for (size_t k = 0; k < m_; ++k) dg[k] = g[k] - shiftG_[k];
+  for (size_t a = 0; a < m_; ++a) {
+    sumG_[a] += sign * dg[a];
+    for (size_t b = 0; b < m_; ++b) sumGG_[a * m_ + b] += sign * dg[a] * dg[b];
+  }
+  for (size_t p = 0; p < points_; ++p) {
+    const Vec3 d = points[p] - shiftV_[p];
+    const double dv[3] = {double(d.x()), double(d.y()), double(d.z())};
+    double* vg = &sumVG_[p * 3 * m_];
+    for (int axis = 0; axis < 3; ++axis) {
+      const double s = sign * dv[axis];
+      sumV_[p * 3 + size_t(axis)] += s;
+      for (size_t k = 0; k < m_; ++k) vg[size_t(axis) * m_ + k] += s * dg[k];
+    }
+    sumVV_[p] += sign * (dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]);
+  }
+}
+
+Model FitAccumulator::solve(const FitOptions& options) const {
+  const long m = long(m_);
+  if (n_ < int(m_) + 2)
+    throwBadInput("", "the fit needs at least " + std::to_string(m_ + 2) + " bodies for " +
+                          std::to_string(m_) + " sizes, got " + std::to_string(n_));
+  const bool meanReference = options.reference == "mean";
+  if (!meanReference && (options.reference != referenceName_ || referencePoints_.empty()))
+    throwBadUsage("the reference body '" + options.reference + "' is not in the population");
+  if (options.ridge < 0) throwBadUsage("the ridge parameter must be >= 0");
+
+  const double n = n_;
+  Eigen::VectorXd gMean(m);  // shifted
+  Eigen::MatrixXd cgg(m, m);
+  for (long a = 0; a < m; ++a) gMean(a) = sumG_[size_t(a)] / n;
+  for (long a = 0; a < m; ++a)
+    for (long b = 0; b < m; ++b) cgg(a, b) = sumGG_[size_t(a * m + b)] / n - gMean(a) * gMean(b);
+  for (long k = 0; k < m; ++k)
+    if (!(cgg(k, k) > 1e-9))
+      throwBadInput("", "size " + sizes_[size_t(k)] + " does not vary in the population");
+
+  // The map from size covariance to factors: joint (C_gg + ridge I)^-1, paper 1/var per size.
+  Eigen::MatrixXd solver = Eigen::MatrixXd::Zero(m, m);
+  if (options.mode == FitMode::Joint)
+    solver = (cgg + options.ridge * Eigen::MatrixXd::Identity(m, m)).inverse();
+  else
+    for (long k = 0; k < m; ++k) solver(k, k) = 1.0 / cgg(k, k);
+
+  ModelData d;
+  d.mode = options.mode;
+  d.sizes = sizes_;
+  d.reference = options.reference;
+  d.ridge = options.ridge;
+  d.members = members_;
+  d.layout = layout_;
+  d.population.count = n_;
+  for (long k = 0; k < m; ++k) {
+    d.population.mean.push_back(gMean(k) + shiftG_[size_t(k)]);
+    d.population.min.push_back(minG_[size_t(k)]);
+    d.population.max.push_back(maxG_[size_t(k)]);
+  }
+  d.population.covariance.assign(cgg.data(), cgg.data() + m * m);
+  d.gRef = meanReference ? d.population.mean : referenceG_;
+  Eigen::VectorXd gRefShifted(m);
+  for (long k = 0; k < m; ++k) gRefShifted(k) = d.gRef[size_t(k)] - shiftG_[size_t(k)];
+
+  d.referencePoints.resize(points_);
+  d.factors.resize(points_ * 3 * m_);
+  d.r2PerSize.resize(points_ * m_);
+  d.r2Fit.resize(points_);
+  d.residualRms.resize(points_);
+  Eigen::Matrix<double, 3, Eigen::Dynamic> cvg(3, m), r(3, m);
+  for (size_t p = 0; p < points_; ++p) {
+    const Eigen::Vector3d vMean(sumV_[3 * p] / n, sumV_[3 * p + 1] / n, sumV_[3 * p + 2] / n);
+    for (int axis = 0; axis < 3; ++axis)
+      for (long k = 0; k < m; ++k)
+        cvg(axis, k) = sumVG_[p * 3 * m_ + size_t(axis) * m_ + size_t(k)] / n - vMean(axis) * gMean(k);
+    const double svv = std::max(0.0, sumVV_[p] / n - vMean.squaredNorm());
+    r = cvg * solver;
+    const Eigen::Vector3d vRef =
+        meanReference ? vMean : (referencePoints_[p] - shiftV_[p]).cast<double>();
+    // Mean squared distance of the bodies to the model's prediction, from the moments.
+    const Eigen::Vector3d offset = (vMean - vRef) - r * (gMean - gRefShifted);
+    const double sse = svv - 2.0 * (r.transpose() * cvg).trace() + (r * cgg * r.transpose()).trace() +
+                       offset.squaredNorm();
+    d.referencePoints[p] = (vRef + shiftV_[p].cast<double>()).cast<float>();
+    for (int axis = 0; axis < 3; ++axis)
+      for (long k = 0; k < m; ++k) d.factors[p * 3 * m_ + size_t(axis) * m_ + size_t(k)] = float(r(axis, k));
+    for (long k = 0; k < m; ++k)
+      d.r2PerSize[p * m_ + size_t(k)] =
+          svv > 1e-12 ? float(std::min(1.0, cvg.col(k).squaredNorm() / cgg(k, k) / svv)) : 0.f;
+    d.r2Fit[p] = svv > 1e-12 ? float(1.0 - std::max(0.0, sse) / svv) : 0.f;
+    d.residualRms[p] = float(std::sqrt(std::max(0.0, sse)));
+  }
+  for (size_t v = 0; v < layout_.vertices.size(); ++v) d.layout.vertices[v] = d.referencePoints[v];
+  if (options.mode == FitMode::Joint && options.measureReference)
+    measureReferenceSizes(d, options.measure);
+  if (options.mode == FitMode::Joint && options.calibrateSizes) calibrateFactors(d, options.measure);
+  return Model(std::move(d));
+}
+
+}  // namespace sf::shapefactor
