@@ -22,6 +22,7 @@ CloudTab::CloudTab(QWidget* parent) : ViewTab(render::ViewKind::Cloud, parent) {
                                 "the later steps then rerun. Ctrl+Z undoes."));
   names_ = new QCheckBox(tr("Names"));
   names_->setChecked(true);
+  names_->setObjectName("cloudNames");
   controls()->addWidget(new QLabel(tr("Colour by")));
   controls()->addWidget(coloring_);
   controls()->addWidget(editLandmarks_);

@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <algorithm>
 
 namespace sf::studio {
 
@@ -40,6 +41,12 @@ void HeatmapTab::buildScene(vtkRenderer* renderer) const {
   input.unit = "mm";
   render::HeatmapViewOptions options;
   options.colorMap = render::ColorMapKind::Viridis;
+  // A few stray scan points far from the surface would stretch the colour
+  // range and leave the body one colour: clip at the 98th percentile.
+  std::vector<float> sorted = scan()->vertexFitError;
+  const size_t k = sorted.size() * 98 / 100;
+  std::nth_element(sorted.begin(), sorted.begin() + long(k), sorted.end());
+  options.range = std::array<double, 2>{0.0, std::max(0.5, double(sorted[k]))};
   render::addHeatmapView(renderer, input, options);
 }
 

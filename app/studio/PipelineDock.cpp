@@ -181,6 +181,7 @@ void PipelineDock::setRunning(bool running) {
   if (!running) {
     progress_->setRange(0, 1);
     progress_->setValue(0);
+    progressText_->setText(tr("idle"));
   }
 }
 

@@ -38,8 +38,11 @@ QVBoxLayout* ViewTab::sidePanel() {
     side_ = new QWidget;
     new QVBoxLayout(side_);
     auto* splitter = findChild<QSplitter*>(objectName() + "_splitter");
+    side_->setMaximumWidth(460);
     splitter->addWidget(side_);
-    splitter->setStretchFactor(1, 2);
+    splitter->setStretchFactor(0, 1);
+    splitter->setStretchFactor(1, 0);
+    splitter->setSizes({1000, 420});
   }
   return static_cast<QVBoxLayout*>(side_->layout());
 }

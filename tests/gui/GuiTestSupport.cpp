@@ -47,6 +47,22 @@ double foregroundShare(const QImage& image, QColor background, int tolerance) {
   return double(differing) / (double(rgb.width()) * rgb.height());
 }
 
+QRectF foregroundBox(const QImage& image, QColor background, int tolerance) {
+  const QImage rgb = image.convertToFormat(QImage::Format_RGB32);
+  int x0 = rgb.width(), y0 = rgb.height(), x1 = -1, y1 = -1;
+  for (int y = 0; y < rgb.height(); ++y) {
+    const QRgb* row = reinterpret_cast<const QRgb*>(rgb.constScanLine(y));
+    for (int x = 0; x < rgb.width(); ++x) {
+      const int d = std::max({std::abs(qRed(row[x]) - background.red()),
+                              std::abs(qGreen(row[x]) - background.green()),
+                              std::abs(qBlue(row[x]) - background.blue())});
+      if (d <= tolerance) continue;
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+  }
+  return x1 < 0 ? QRectF() : QRectF(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+}
+
 QString outputPath(const QString& fileName) {
   const QString dir = QString(SF_BINARY_DIR) + "/tests/gui/output";
   QDir().mkpath(dir);

@@ -17,6 +17,7 @@
 #include "VtkView.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -107,16 +108,25 @@ TEST_F(StudioWindow, EveryViewShowsItsScene) {
 }
 
 TEST_F(StudioWindow, ViewsFollowTheirCameraPresets) {
-  window_->showView(render::ViewKind::Morph);
+  // The cloud without landmark names: nothing but the body in the image.
+  window_->showView(render::ViewKind::Cloud);
   ViewTab* tab = window_->currentTab();
+  auto* names = tab->findChild<QCheckBox*>("cloudNames");
+  ASSERT_NE(names, nullptr);
+  names->setChecked(false);
   tab->setCameraPreset(render::CameraPreset::Front);
   const QImage front = tab->view()->screenshot();
   tab->setCameraPreset(render::CameraPreset::Side);
   const QImage side = tab->view()->screenshot();
-  side.save(test::outputPath("morph_side.png"));
-  // A body is wider seen from the front than from the side.
-  EXPECT_GT(test::foregroundShare(front), test::foregroundShare(side) * 1.15);
+  side.save(test::outputPath("cloud_side.png"));
+  // With the arms out, a body is much wider than deep: its front silhouette
+  // has a wider bounding box (relative to its height) than its side one.
+  const QRectF frontBox = test::foregroundBox(front), sideBox = test::foregroundBox(side);
+  ASSERT_GT(frontBox.height(), 0);
+  ASSERT_GT(sideBox.height(), 0);
+  EXPECT_GT(frontBox.width() / frontBox.height(), 1.5 * sideBox.width() / sideBox.height());
   tab->setCameraPreset(render::CameraPreset::Front);
+  names->setChecked(true);
 }
 
 TEST_F(StudioWindow, ClickedRingIsPlottedWithAllItsRays) {
