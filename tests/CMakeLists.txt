@@ -14,3 +14,8 @@ endif()
 if(SF_BUILD_GUI)  # rendering/: image-baseline tests (label rendering, under Xvfb)
   add_subdirectory(rendering)
 endif()
+# robustness/: bad inputs, killed batches, memory bound through the real CLI.
+add_subdirectory(robustness)
+if(SF_BUILD_FUZZERS)  # fuzz/: libFuzzer harnesses (clang, `fuzz` preset)
+  add_subdirectory(fuzz)
+endif()

@@ -53,7 +53,9 @@ void FileBuffer::release() {
 }
 
 FileBuffer FileBuffer::load(const std::string& path) {
-  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // O_NONBLOCK: opening a FIFO with no writer would otherwise wait forever;
+  // it is refused below as not a regular file. Reads of regular files ignore it.
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) {
     if (errno == ENOENT) throwBadInput(path, "file does not exist");
     throwBadInput(path, std::string("cannot open file: ") + std::strerror(errno));
@@ -76,6 +78,15 @@ FileBuffer FileBuffer::load(const std::string& path) {
   buffer.data_ = new char[buffer.size_];  // uninitialised on purpose: read() fills it
   prefaultForWrite(buffer.data_, buffer.size_);
   readAll(fd, buffer.data_, buffer.size_, path);
+  return buffer;
+}
+
+FileBuffer FileBuffer::fromMemory(std::string_view bytes, const std::string& name) {
+  FileBuffer buffer;
+  buffer.path_ = name;
+  buffer.size_ = bytes.size();
+  buffer.data_ = new char[bytes.size() > 0 ? bytes.size() : 1];
+  if (!bytes.empty()) std::memcpy(buffer.data_, bytes.data(), bytes.size());
   return buffer;
 }
 

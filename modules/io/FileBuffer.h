@@ -14,6 +14,9 @@ public:
   // Throws BadInput naming the file if it is missing, not a regular file,
   // unreadable or empty.
   static FileBuffer load(const std::string& path);
+  // A copy of `bytes` (not NUL-terminated, like a mapped file) that parsers
+  // see as the file `name`: parsing from memory (fuzzers, tests).
+  static FileBuffer fromMemory(std::string_view bytes, const std::string& name);
 
   FileBuffer() = default;
   FileBuffer(FileBuffer&& other) noexcept;
