@@ -268,6 +268,7 @@ Model readModel(const std::string& modelPly) {
   readSidecar(reader, d);
   io::ReadOptions options;
   options.units = io::UnitsChoice::Millimetres;
+  options.minPoints = 3;  // a model is any mesh layout, not only a scan-sized body
   try {
     readVertices(io::readScan(modelPly, options), modelPly, d);
   } catch (const Error& e) {

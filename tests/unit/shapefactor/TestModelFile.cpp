@@ -1,0 +1,125 @@
+#include "SyntheticPopulation.h"
+#include "core/Error.h"
+#include "io/PlyWriter.h"
+#include "shapefactor/ModelFile.h"
+#include <gtest/gtest.h>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+namespace sf::shapefactor {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ModelFileTest : public ::testing::Test {
+protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("sf-modelfile-" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    path_ = (dir_ / "model.ply").string();
+    const auto pop = test::makePopulation(30, 0.5, false);
+    model_ = std::make_unique<Model>(test::accumulate(pop).solve(test::plainFit(FitMode::Joint)));
+    writeModel(path_, *model_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string readText(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+  }
+  void writeText(const std::string& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+  }
+  // Expects readModel to fail with BadInput naming `file` and saying `what`.
+  void expectBadInput(const std::string& file, const std::string& what) {
+    try {
+      readModel(path_);
+      FAIL() << "expected an error about " << what;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+      EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  }
+
+  fs::path dir_;
+  std::string path_;
+  std::unique_ptr<Model> model_;
+};
+
+TEST_F(ModelFileTest, RoundTripKeepsEverythingMorphNeeds) {
+  EXPECT_EQ(modelSidecarPath(path_), (dir_ / "model.json").string());
+  const Model back = readModel(path_);
+  const ModelData &a = model_->data(), &b = back.data();
+  EXPECT_EQ(b.mode, a.mode);
+  EXPECT_EQ(b.sizes, a.sizes);
+  EXPECT_EQ(b.gRef, a.gRef);
+  EXPECT_EQ(b.population.covariance, a.population.covariance);
+  EXPECT_EQ(b.population.min, a.population.min);
+  EXPECT_EQ(b.members, a.members);
+  EXPECT_EQ(b.layout.faces, a.layout.faces);
+  EXPECT_EQ(b.layout.part, a.layout.part);
+  EXPECT_EQ(b.layout.ringsPerPart, a.layout.ringsPerPart);
+  EXPECT_EQ(b.factors, a.factors);  // floats stored as floats: exact
+  EXPECT_EQ(b.r2PerSize, a.r2PerSize);
+  EXPECT_EQ(b.residualRms, a.residualRms);
+  const std::map<std::string, double> request{{"bust", 950}, {"hip", 1000}};
+  const MorphedBody x = model_->morph(request), y = back.morph(request);
+  EXPECT_EQ(x.vertices, y.vertices);
+  EXPECT_EQ(x.landmarks.neck.position, y.landmarks.neck.position);
+}
+
+TEST_F(ModelFileTest, PlyCarriesNamedFactorProperties) {
+  const std::string ply = readText(path_);
+  for (const char* property : {"property float r_bust_x", "property float r_waist_z",
+                               "property float r2_hip", "property float resid_rms",
+                               "property uchar part", "element face"})
+    EXPECT_NE(ply.find(property), std::string::npos) << property;
+}
+
+TEST_F(ModelFileTest, TruncatedPlyIsBadInputNamingIt) {
+  const std::string ply = readText(path_);
+  writeText(path_, ply.substr(0, ply.size() / 2));
+  expectBadInput("model.ply", "");
+}
+
+TEST_F(ModelFileTest, OtherFormatVersionIsIncompatible) {
+  std::string json = readText(modelSidecarPath(path_));
+  const size_t at = json.find("\"format_version\": 1");
+  ASSERT_NE(at, std::string::npos);
+  json.replace(at, 19, "\"format_version\": 99");
+  writeText(modelSidecarPath(path_), json);
+  expectBadInput("model.json", "incompatible model format version 99");
+}
+
+TEST_F(ModelFileTest, CorruptOrMissingSidecarIsBadInput) {
+  writeText(modelSidecarPath(path_), "{ not json");
+  expectBadInput("model.json", "corrupt model sidecar");
+  fs::remove(modelSidecarPath(path_));
+  expectBadInput("model.json", "cannot open");
+}
+
+TEST_F(ModelFileTest, SidecarOfAnotherModelIsRejected) {
+  std::string json = readText(modelSidecarPath(path_));
+  const std::string key = "\"vertices\": " + std::to_string(model_->vertexCount());
+  const size_t at = json.find(key);
+  ASSERT_NE(at, std::string::npos);
+  json.replace(at, key.size(), "\"vertices\": 12");
+  writeText(modelSidecarPath(path_), json);
+  expectBadInput("model.ply", "vertices, its sidecar says 12");
+}
+
+TEST_F(ModelFileTest, PlyWithoutFactorsIsRejected) {
+  // A body mesh is a valid PLY, but not a model.
+  PointCloud cloud;
+  cloud.points = model_->referenceMesh().vertices;
+  cloud.faces = model_->referenceMesh().faces;
+  cloud.extra["part"] = std::vector<float>(cloud.points.size(), 1.f);
+  cloud.extraTypes["part"] = "uchar";
+  io::writePly(path_, cloud);
+  expectBadInput("model.ply", "no vertex property 'r_bust_x'");
+}
+
+}  // namespace
+}  // namespace sf::shapefactor
