@@ -9,6 +9,11 @@
 namespace sf::shapefactor {
 namespace {
 
+// Bounded sizes (at most 16 sizes) keep the per-point algebra off the heap.
+using SizeMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 16, 16>;
+using SizeVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 16, 1>;
+using PointFactors = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 16>;
+
 // g_ref from the reference body itself; every size must be measurable on it.
 void measureReferenceSizes(ModelData& d, const MeasureOptions& options) {
   const Landmarks lm = landmarksFromPoints(d.referencePoints, d.layout.vertices.size());
@@ -153,8 +158,8 @@ Model FitAccumulator::solve(const FitOptions& options) const {
   if (options.ridge < 0) throwBadUsage("the ridge parameter must be >= 0");
 
   const double n = n_;
-  Eigen::VectorXd gMean(m);  // shifted
-  Eigen::MatrixXd cgg(m, m);
+  SizeVector gMean(m);  // shifted
+  SizeMatrix cgg(m, m);
   for (long a = 0; a < m; ++a) gMean(a) = sumG_[size_t(a)] / n;
   for (long a = 0; a < m; ++a)
     for (long b = 0; b < m; ++b) cgg(a, b) = sumGG_[size_t(a * m + b)] / n - gMean(a) * gMean(b);
@@ -163,9 +168,9 @@ Model FitAccumulator::solve(const FitOptions& options) const {
       throwBadInput("", "size " + sizes_[size_t(k)] + " does not vary in the population");
 
   // The map from size covariance to factors: joint (C_gg + ridge I)^-1, paper 1/var per size.
-  Eigen::MatrixXd solver = Eigen::MatrixXd::Zero(m, m);
+  SizeMatrix solver = SizeMatrix::Zero(m, m);
   if (options.mode == FitMode::Joint)
-    solver = (cgg + options.ridge * Eigen::MatrixXd::Identity(m, m)).inverse();
+    solver = (cgg + options.ridge * SizeMatrix::Identity(m, m)).inverse();
   else
     for (long k = 0; k < m; ++k) solver(k, k) = 1.0 / cgg(k, k);
 
@@ -184,7 +189,7 @@ Model FitAccumulator::solve(const FitOptions& options) const {
   }
   d.population.covariance.assign(cgg.data(), cgg.data() + m * m);
   d.gRef = meanReference ? d.population.mean : referenceG_;
-  Eigen::VectorXd gRefShifted(m);
+  SizeVector gRefShifted(m);
   for (long k = 0; k < m; ++k) gRefShifted(k) = d.gRef[size_t(k)] - shiftG_[size_t(k)];
 
   d.referencePoints.resize(points_);
@@ -192,7 +197,7 @@ Model FitAccumulator::solve(const FitOptions& options) const {
   d.r2PerSize.resize(points_ * m_);
   d.r2Fit.resize(points_);
   d.residualRms.resize(points_);
-  Eigen::Matrix<double, 3, Eigen::Dynamic> cvg(3, m), r(3, m);
+  PointFactors cvg(3, m), r(3, m);
   for (size_t p = 0; p < points_; ++p) {
     const Eigen::Vector3d vMean(sumV_[3 * p] / n, sumV_[3 * p + 1] / n, sumV_[3 * p + 2] / n);
     for (int axis = 0; axis < 3; ++axis)
