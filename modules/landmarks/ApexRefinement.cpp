@@ -8,7 +8,7 @@ namespace sf {
 namespace {
 
 constexpr double kWindowX = 25, kWindowZ = 45;   // neighbourhood of the 2D apex, mm
-constexpr double kColumnHalfWidth = 1.0;         // column profile, mm
+constexpr double kColumnHalfWidth = 2.0;         // column profile, mm (narrower columns see through sparse hole rims)
 constexpr double kPlateauMm = 2.0;               // columns this close to the top are "the top"
 constexpr double kStripHalfWidth = 3.0;          // sagittal strip, mm
 constexpr double kBinMm = 3.0;                   // y bins of the vault's lower boundary

@@ -24,8 +24,8 @@ struct LandmarkOptions {
   // widens the gap top towards the arm, so x blends in the intersection of the
   // wedge sides below it. Weights chosen on the public population
   // (docs/landmarks.md); the vaults differ in shape, hence one blend each.
-  ApexBlend crotchBlend{0.5, 0.0};
-  ApexBlend armpitBlend{0.75, 0.5};
+  ApexBlend crotchBlend{0.25, 0.0};
+  ApexBlend armpitBlend{0.5, 0.5};
 };
 
 // Body-frame points in, body-frame landmarks out. Throws sf::Error (BadInput)
