@@ -80,7 +80,7 @@ std::string sidecarJson(const Model& model, const std::string& plyName) {
   const ModelData& d = model.data();
   QJsonArray rings;
   for (int r : d.layout.ringsPerPart) rings.append(r);
-  const QJsonObject root{
+  QJsonObject root{
       {"format", kModelFormatName},
       {"format_version", kModelFormatVersion},
       {"ply", q(plyName)},
@@ -101,6 +101,7 @@ std::string sidecarJson(const Model& model, const std::string& plyName) {
                            {"rays", d.layout.rays},
                            {"rings_per_part", rings}}},
       {"landmarks", landmarksJson(d, model.vertexCount())}};
+  if (!d.sizeJacobian.empty()) root["size_jacobian"] = toJson(d.sizeJacobian);
   return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
 }
 
@@ -173,6 +174,7 @@ void readSidecar(const SidecarReader& reader, ModelData& d) {
   d.gRef = reader.numbers(root, "g_ref", m);
   d.reference = root.value("reference").toString("mean").toStdString();
   d.ridge = root.value("ridge").toDouble();
+  if (root.contains("size_jacobian")) d.sizeJacobian = reader.numbers(root, "size_jacobian", m * m);
   const QJsonObject pop = root.value("population").toObject();
   d.population.count = pop.value("n").toInt();
   d.members = reader.strings(pop, "members");

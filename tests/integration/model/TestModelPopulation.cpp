@@ -117,6 +117,7 @@ std::vector<std::map<std::string, double>> requestsInside(const Model& model) {
 struct Gaps {
   double openWorst = 0, openMean = 0, closedWorst = 0;
   int closedMet = 0, openMet = 0;  // requests with every size within 0.5 / 2 mm
+  std::map<std::string, double> openWorstPerSize;
 };
 
 Gaps requestGaps(const Model& model) {
@@ -132,6 +133,8 @@ Gaps requestGaps(const Model& model) {
     gaps.openMean += open.maxGap / double(requests.size());
     gaps.closedWorst = std::max(gaps.closedWorst, closed.maxGap);
     gaps.closedMet += closed.maxGap <= 0.5;
+    for (const auto& [name, value] : request)
+      gaps.openWorstPerSize[name] = std::max(gaps.openWorstPerSize[name], std::abs(open.achieved.at(name) - value));
     gaps.openMet += open.maxGap <= 2.0;
   }
   return gaps;
@@ -143,6 +146,8 @@ TEST_F(ModelPopulation, RequestedSizesAreAchieved) {
     std::printf("20 requests (calibrated %d): worst gap open loop %.2f mm (mean per-request max %.2f), "
                 "closed loop %.3f mm; within 2 mm open %d/20, within 0.5 mm closed %d/20\n", int(calibrate),
                 gaps.openWorst, gaps.openMean, gaps.closedWorst, gaps.openMet, gaps.closedMet);
+    for (const auto& [name, gap] : gaps.openWorstPerSize)
+      std::printf("  open loop worst %s gap %.2f mm\n", name.c_str(), gap);
     if (!calibrate) continue;
     // Brief: open loop <= 2 mm, closed loop <= 0.5 mm for every request. Measured:
     // the bust (girth at the bust-point level) of a morph jumps as the bust point
