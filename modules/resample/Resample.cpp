@@ -79,37 +79,82 @@ SectorSurface outerLayers(const std::vector<PolarPoint>& polar, int rays, float 
   return s;
 }
 
-// Weighted local line r(phi) = a + b * (phi - theta) over the window; a is the
-// ray's radius. The line removes the bias of a one-sided window on a slope.
-float rayRadius(const SectorSurface& s, int ray, int rays, const ResampleOptions& o) {
+// Weighted sums of the window's points, dphi in units of the window.
+struct WindowSums {
+  double s[5] = {0, 0, 0, 0, 0};  // sum w * x^k, k = 0..4
+  double t[3] = {0, 0, 0};        // sum w * x^k * r, k = 0..2
+  int count = 0;
+  bool before = false, after = false;
+};
+
+WindowSums gatherWindow(const SectorSurface& surface, int ray, int rays, const ResampleOptions& o) {
   const float sector = 2.f * kPi / float(rays);
   const float window = o.windowDeg * kPi / 180.f;
   const float sigma = 0.5f * window;
   const int reach = int(std::ceil(window / sector));
   const float theta = float(ray) * sector;
-  double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int count = 0;
-  bool before = false, after = false;
+  WindowSums ws;
   for (int d = -reach; d <= reach; ++d) {
-    for (const PolarPoint& p : s.outer[((ray + d) % rays + rays) % rays]) {
+    for (const PolarPoint& p : surface.outer[((ray + d) % rays + rays) % rays]) {
       float dphi = p.angle - theta;
       dphi -= 2.f * kPi * std::round(dphi / (2.f * kPi));
       if (std::fabs(dphi) > window) continue;
-      before |= dphi <= 0.5f * sector;
-      after |= dphi >= -0.5f * sector;
+      ws.before |= dphi <= 0.5f * sector;
+      ws.after |= dphi >= -0.5f * sector;
       const double w = std::exp(-0.5 * double(dphi * dphi) / double(sigma * sigma));
-      sw += w; sx += w * dphi; sy += w * p.radius; sxx += w * dphi * dphi; sxy += w * dphi * p.radius;
-      ++count;
+      const double x = double(dphi) / double(window);
+      double xk = w;
+      for (int k = 0; k < 5; ++k, xk *= x) {
+        ws.s[k] += xk;
+        if (k < 3) ws.t[k] += xk * p.radius;
+      }
+      ++ws.count;
     }
   }
+  return ws;
+}
+
+// Weighted line r = a + b x: its intercept, or the weighted mean when the
+// points do not spread in angle.
+double lineIntercept(const WindowSums& ws) {
+  const double mx = ws.s[1] / ws.s[0], my = ws.t[0] / ws.s[0];
+  const double vxx = ws.s[2] / ws.s[0] - mx * mx;
+  if (ws.count < 3 || vxx < 1e-6) return my;
+  const double slope = (ws.t[1] / ws.s[0] - mx * my) / vxx;
+  return my - slope * mx;
+}
+
+// Weighted parabola r = a + b x + c x^2 (Cramer's rule on the normal
+// equations); NaN when the points cannot determine it.
+double parabolaIntercept(const WindowSums& ws) {
+  const double* s = ws.s;
+  const double* t = ws.t;
+  const double det = s[0] * (s[2] * s[4] - s[3] * s[3]) - s[1] * (s[1] * s[4] - s[3] * s[2]) +
+                     s[2] * (s[1] * s[3] - s[2] * s[2]);
+  // Relative to the scale of the sums: a tiny determinant = points bunched on one spot.
+  if (ws.count < 5 || !(std::fabs(det) > 1e-4 * s[0] * s[0] * s[0])) return NAN;
+  const double detA = t[0] * (s[2] * s[4] - s[3] * s[3]) - s[1] * (t[1] * s[4] - s[3] * t[2]) +
+                      s[2] * (t[1] * s[3] - s[2] * t[2]);
+  return detA / det;
+}
+
+// The ray's radius from a weighted local fit r(phi) over the window. A line
+// removes the bias of a one-sided window on a slope; a parabola also removes
+// the bias of a window averaging over a curved section (it would flatten
+// convex peaks such as the breast apex, and every convex section a little).
+float rayRadius(const SectorSurface& s, int ray, int rays, const ResampleOptions& o) {
+  const WindowSums ws = gatherWindow(s, ray, rays, o);
   // Data on one side only (the edge of a hole): filling from both sides of the
   // hole and from the neighbouring rings beats extrapolating.
-  if (count < o.minWindowPoints || sw <= 0 || !before || !after) return NAN;
-  const double mx = sx / sw, my = sy / sw;
-  const double vxx = sxx / sw - mx * mx;
-  if (count < 3 || vxx < 1e-6 * window * window) return float(my);
-  const double slope = (sxy / sw - mx * my) / vxx;
-  const double a = my - slope * mx;
+  if (ws.count < o.minWindowPoints || ws.s[0] <= 0 || !ws.before || !ws.after) return NAN;
+  const double my = ws.t[0] / ws.s[0];
+  double a = lineIntercept(ws);
+  if (o.fitDegree >= 2) {
+    const double q = parabolaIntercept(ws);
+    // A parabola straying from the line by more than the window's spread in
+    // radius is fitting noise, not shape.
+    if (std::isfinite(q) && std::fabs(q - a) < o.maxCurvatureCorrectionMm) a = q;
+  }
   // A wild extrapolation (all points on one side, steep slope) is worse than the mean.
   return float(std::fabs(a - my) > 0.25 * my ? my : a);
 }
@@ -189,7 +234,7 @@ PartRings resamplePart(const PartContours& pc, const std::vector<Vec3>& pts,
   const std::vector<int> outliers = rejectOutliers(grid, o.outlierMm);
   std::vector<std::vector<uint8_t>> filled;
   fillMissing(grid, o.fillSearchRings, filled);
-  smoothRadii(grid, o.smoothIterations);
+  smoothRadii(grid, o.smoothIterations, o.smoothAcrossAngle);
 
   const float sector = 2.f * kPi / float(o.rays);
   out.rings.resize(grid.rings());

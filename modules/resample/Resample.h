@@ -12,12 +12,17 @@ struct ResampleOptions {
   Vec3 reference = -Vec3::UnitY();       // ray 0 = this projected on the slab plane (front)
   float windowDeg = 10.f;                // half-width of the angular window per ray
   int minWindowPoints = 2;               // fewer surface points in the window: ray is filled
+  int fitDegree = 2;                     // local fit r(phi) per ray: 1 = line, 2 = parabola
+  float maxCurvatureCorrectionMm = 4.f;  // parabola farther than this from the line: use the line
   float starGapMm = 12.f;                // radius gap inside a sector = a second surface
   float outlierMm = 10.f;                // |r - median of angular neighbours| above: outlier
   float minValidFraction = 0.25f;        // rings with fewer measured rays are dropped
   int fillSearchRings = 15;              // rings searched either side to fill a ray
   float centreSigmaSlabs = 3.f;          // Gaussian smoothing of centres along the part; 0 = off
-  int smoothIterations = 1;              // [1 2 1] passes across angle and rings; 0 = off
+  int smoothIterations = 1;              // [1 2 1] passes across rings (and angle); 0 = off
+  // Smoothing across angle rounds off convex peaks (breast apex, hip sides) and
+  // shortens girths; across rings it only damps scanner noise along the body.
+  bool smoothAcrossAngle = false;
 };
 
 // The in-plane frame of a part's rays: u = ray 0, v = axis x u (angles grow from

@@ -96,20 +96,24 @@ void fillMissing(RadiusGrid& grid, int searchRings, std::vector<std::vector<uint
   grid = std::move(result);
 }
 
-void smoothRadii(RadiusGrid& grid, int iterations) {
+void smoothRadii(RadiusGrid& grid, int iterations, bool acrossAngle) {
   const int n = grid.rays;
   for (int it = 0; it < iterations; ++it) {
     RadiusGrid src = grid;
-    // Angle and ring neighbours in one pass; end rings are smoothed in angle only.
+    // Ring neighbours, and angle neighbours when asked; end rings are smoothed
+    // in angle only (or not at all).
     for (int i = 0; i < grid.rings(); ++i) {
       for (int k = 0; k < n; ++k) {
-        float sum = 2.f * src.r[i][k] + src.r[i][wrap(k - 1, n)] + src.r[i][wrap(k + 1, n)];
-        float weight = 4.f;
+        float sum = 0.f, weight = 0.f;
+        if (acrossAngle) {
+          sum += 2.f * src.r[i][k] + src.r[i][wrap(k - 1, n)] + src.r[i][wrap(k + 1, n)];
+          weight += 4.f;
+        }
         if (i > 0 && i + 1 < grid.rings()) {
           sum += 2.f * src.r[i][k] + src.r[i - 1][k] + src.r[i + 1][k];
           weight += 4.f;
         }
-        grid.r[i][k] = sum / weight;
+        if (weight > 0.f) grid.r[i][k] = sum / weight;
       }
     }
   }

@@ -22,7 +22,8 @@ std::vector<int> rejectOutliers(RadiusGrid& grid, float thresholdMm);
 // Fills every missing radius; `filled[ring][ray]` becomes 1 where it did.
 void fillMissing(RadiusGrid& grid, int searchRings, std::vector<std::vector<uint8_t>>& filled);
 
-// [1 2 1] passes across angle (circular) and rings (ends kept).
-void smoothRadii(RadiusGrid& grid, int iterations);
+// [1 2 1] passes across rings (end rings kept) and, when acrossAngle, across
+// angle (circular).
+void smoothRadii(RadiusGrid& grid, int iterations, bool acrossAngle = true);
 
 }  // namespace sf

@@ -73,6 +73,26 @@ TEST(Resample, EllipticCylinderRingsHave72RaysStartingAtTheFront) {
   }
 }
 
+// A convex peak (the ends of a narrow ellipse, like a breast apex seen from the
+// slab centre) must keep its radius: a window averaged with a line, or rays
+// smoothed across angle, would flatten it and shorten the girth.
+TEST(Resample, SharpConvexEndsOfANarrowEllipseKeepTheirRadius) {
+  Tube t;
+  t.radiusAt = [](float th, float) { return ellipse(th, 150.f, 60.f); };
+  const std::vector<Vec3> pts = t.points(20000);
+  const RingStack r = ringsOf(pts);
+  ASSERT_GE(torso(r).rings.size(), 45u);
+  for (const Ring& ring : torso(r).rings) {
+    EXPECT_NEAR(rayRadius(ring, 18), 150.f, 0.6f);
+    EXPECT_NEAR(rayRadius(ring, 54), 150.f, 0.6f);
+  }
+  ResampleOptions linearAndSmoothed;
+  linearAndSmoothed.fitDegree = 1;
+  linearAndSmoothed.smoothAcrossAngle = true;
+  const Ring& flattened = torso(ringsOf(pts, linearAndSmoothed)).rings[20];
+  EXPECT_LT(rayRadius(flattened, 18), 148.5f);  // what the old estimator did
+}
+
 TEST(Resample, ConeRadiiFollowTheLevelWithNoise) {
   Tube t;
   t.radiusAt = [](float, float z) { return 100.f - 0.3f * z; };
