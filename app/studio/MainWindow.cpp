@@ -12,6 +12,7 @@
 #include "StudioSession.h"
 #include "VtkView.h"
 #include "core/Error.h"
+#include "shapefactor/ModelFile.h"
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -55,7 +56,8 @@ MainWindow::MainWindow(QWidget* parent)
   cloud_ = new CloudTab;
   contours_ = new ContoursTab;
   morph_ = new MorphTab;
-  allTabs_ = {cloud_, contours_, new HeatmapTab, morph_};
+  heatmap_ = new HeatmapTab;
+  allTabs_ = {cloud_, contours_, heatmap_, morph_};
   for (ViewTab* tab : allTabs_) tabs_->addTab(tab, tab->name());
   stale_.assign(allTabs_.size(), true);
   setCentralWidget(tabs_);
@@ -141,6 +143,7 @@ void MainWindow::buildMenus() {
   file->addAction(tr("&Open scans…"), QKeySequence::Open, this, &MainWindow::openScansDialog);
   recentMenu_ = file->addMenu(tr("Open &recent"));
   file->addAction(tr("Open &project…"), this, &MainWindow::openProjectDialog);
+  file->addAction(tr("Open &model…"), this, &MainWindow::openModelDialog);
   file->addAction(tr("&Save project as…"), QKeySequence::SaveAs, this,
                   &MainWindow::saveProjectDialog);
   file->addSeparator();
@@ -254,6 +257,29 @@ bool MainWindow::saveProjectAs(const QString& path) {
   projectPath_ = path;
   log(tr("saved project %1").arg(path));
   return true;
+}
+
+bool MainWindow::openModel(const QString& path) {
+  std::shared_ptr<const shapefactor::Model> model;
+  try {
+    model = std::make_shared<const shapefactor::Model>(shapefactor::readModel(path.toStdString()));
+  } catch (const Error& e) {
+    showError(tr("Model"), QString::fromStdString(e.message()));
+    return false;
+  }
+  heatmap_->setModel(model);
+  morph_->setModel(model);
+  log(tr("opened model %1 (%2 sizes, %3 vertices)")
+          .arg(path)
+          .arg(model->sizes().size())
+          .arg(model->vertexCount()));
+  return true;
+}
+
+void MainWindow::openModelDialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open shape-factor model"), {},
+                                                    tr("Models (*.ply)"));
+  if (!path.isEmpty()) openModel(path);
 }
 
 void MainWindow::runPipeline(const std::string& from, const std::string& to, bool allScans) {

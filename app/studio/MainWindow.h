@@ -19,6 +19,7 @@ namespace sf::studio {
 
 class CloudTab;
 class ContoursTab;
+class HeatmapTab;
 class MorphTab;
 class PipelineDock;
 class PipelineRunner;
@@ -38,6 +39,7 @@ public:
   CloudTab* cloudTab() const { return cloud_; }
   ContoursTab* contoursTab() const { return contours_; }
   MorphTab* morphTab() const { return morph_; }
+  HeatmapTab* heatmapTab() const { return heatmap_; }
   ViewTab* tab(render::ViewKind kind) const;
   ViewTab* currentTab() const;
   void showView(render::ViewKind kind);
@@ -47,6 +49,8 @@ public:
   void openScans(const QStringList& paths);
   bool openProject(const QString& path);
   bool saveProjectAs(const QString& path);
+  // Loads a shape-factor model (shapefactor fit) into the heatmap and morph views.
+  bool openModel(const QString& path);
   void runPipeline(const std::string& from, const std::string& to, bool allScans);
   // Exports the current view (or every view with content); returns the files written.
   QStringList exportFigures(const FigureSettings& settings, const QString& pngPath);
@@ -79,6 +83,7 @@ private:
   void openProjectDialog();
   void saveProjectDialog();
   void exportFigureDialog();
+  void openModelDialog();
 
   StudioSession* session_;
   PipelineRunner* runner_;
@@ -86,6 +91,7 @@ private:
   QTabWidget* tabs_;
   CloudTab* cloud_;
   ContoursTab* contours_;
+  HeatmapTab* heatmap_;
   MorphTab* morph_;
   std::vector<ViewTab*> allTabs_;
   std::vector<bool> stale_;  // per tab: rebuild when shown

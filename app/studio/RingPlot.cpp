@@ -36,7 +36,8 @@ RingPlot::RingPlot(QWidget* parent) : QChartView(parent) {
   angle_ = new QValueAxis;
   angle_->setRange(0, 360);
   angle_->setTickCount(9);
-  angle_->setLabelFormat("%d°");
+  angle_->setLabelFormat("%d");
+  angle_->setTitleText(tr("ray angle, degrees (ray 0 at the top)"));
   radius_ = new QValueAxis;
   radius_->setLabelFormat("%d");
   radius_->setTitleText(tr("mm"));

@@ -29,6 +29,7 @@ ScriptOutcome runScriptedStart(MainWindow& window, const StudioOptions& options)
   outcome.quit = options.quit;
   if (options.quit) window.setInteractive(false);
   if (!options.project.isEmpty() && !window.openProject(options.project)) outcome.exitCode = 1;
+  if (!options.model.isEmpty() && !window.openModel(options.model)) outcome.exitCode = 1;
   if (!options.files.isEmpty()) window.openScans(options.files);
   if (!options.view.isEmpty()) window.showView(*render::parseViewKind(options.view.toStdString()));
   settle(300);

@@ -34,6 +34,7 @@ StudioOptions StudioOptions::parse(const QStringList& args) {
     else if (arg == "--help" || arg == "-h") o.help = true;
     else if (takeValue(args, i, "--project", o.project, o.error)) {}
     else if (takeValue(args, i, "--view", o.view, o.error)) {}
+    else if (takeValue(args, i, "--model", o.model, o.error)) {}
     else if (takeValue(args, i, "--camera", o.camera, o.error)) {}
     else if (takeValue(args, i, "--screenshot", o.screenshot, o.error)) {}
     else if (takeValue(args, i, "--figure", o.figure, o.error)) {}
@@ -57,11 +58,13 @@ StudioOptions StudioOptions::parse(const QStringList& args) {
 }
 
 QString StudioOptions::usage() {
-  return "usage: shapefactor-studio [FILES...] [--project P] [--run] [--view NAME]\n"
-         "                          [--camera front|side|back|iso] [--window WxH]\n"
+  return "usage: shapefactor-studio [FILES...] [--project P] [--model M] [--run]\n"
+         "                          [--view NAME]"
+         " [--camera front|side|back|iso] [--window WxH]\n"
          "                          [--screenshot PNG] [--figure PNG] [--quit]\n"
          "  FILES         scans to open (PLY, OBJ, STL, XYZ/CSV/TXT, PCD)\n"
          "  --project P   open a studio project (.sfproj JSON) first\n"
+         "  --model M     open a shape-factor model (heatmap and morph views)\n"
          "  --run         run every step on every scan\n"
          "  --view NAME   show the cloud, contours, heatmap or morph view\n"
          "  --screenshot  save the main window as PNG\n"

@@ -57,7 +57,7 @@ void ViewTab::setScan(const ScanEntry* scan, int index) {
 
 void ViewTab::refresh() {
   view_->clearScene();
-  if (!scan_ || !hasContent()) {
+  if (!hasContent()) {
     placeholder_->setText(scan_ ? missingContentText() : tr("Open a scan (File > Open scans)."));
     stack_->setCurrentWidget(placeholder_);
     return;
