@@ -140,7 +140,28 @@ Gaps requestGaps(const Model& model) {
   return gaps;
 }
 
+// A bigger girth moves the torso surface outwards, a taller body moves the head up.
+void expectFieldsPointTheRightWay(const Model& model) {
+  const std::vector<uint8_t>& part = model.referenceMesh().part;
+  for (const char* size : {"bust", "waist", "hip"}) {
+    const std::vector<float> along = model.factorAlongNormal(size);
+    double torso = 0;
+    int count = 0;
+    for (size_t v = 0; v < along.size(); ++v)
+      if (part[v] == uint8_t(Part::Torso)) torso += along[v], ++count;
+    EXPECT_GT(torso / count, 0.0) << size;
+  }
+  const std::vector<float> r2 = model.r2("stature"), magnitude = model.factorMagnitude("stature");
+  double headR2 = 0, headMagnitude = 0;
+  int count = 0;
+  for (size_t v = 0; v < r2.size(); ++v)
+    if (part[v] == uint8_t(Part::Head)) headR2 += r2[v], headMagnitude += magnitude[v], ++count;
+  EXPECT_GT(headR2 / count, 0.9);  // head height is almost all stature
+  EXPECT_NEAR(headMagnitude / count, 1.0, 0.15);
+}
+
 TEST_F(ModelPopulation, RequestedSizesAreAchieved) {
+  expectFieldsPointTheRightWay(fitAll(FitMode::Joint));
   for (bool calibrate : {false, true}) {
     const Gaps gaps = requestGaps(fitAll(FitMode::Joint, calibrate));
     std::printf("20 requests (calibrated %d): worst gap open loop %.2f mm (mean per-request max %.2f), "
