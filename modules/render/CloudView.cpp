@@ -17,6 +17,9 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace sf::render {
 namespace {
 
@@ -48,19 +51,31 @@ void requireSameCount(const void* data, size_t count, size_t points, const char*
                   std::to_string(points) + " points");
 }
 
+// 0 .. 98th percentile: a few far outliers (stray scan points) would
+// otherwise squeeze every other point into the map's darkest colour.
+std::array<double, 2> robustDistanceRange(const std::vector<float>& values) {
+  std::vector<float> finite;
+  finite.reserve(values.size());
+  for (float v : values)
+    if (std::isfinite(v)) finite.push_back(v);
+  if (finite.empty()) return {0.0, 1.0};
+  const size_t k = size_t(0.98 * double(finite.size() - 1));
+  std::nth_element(finite.begin(), finite.begin() + long(k), finite.end());
+  return {0.0, std::max(double(finite[k]), 1e-3)};
+}
+
 // Colours the cloud's points by a scalar through a viridis table; adds the bar.
 void colorByScalar(vtkRenderer* renderer, vtkPolyData* poly, vtkPolyDataMapper* mapper,
                    const std::vector<float>& values, const char* title,
-                   const CloudViewOptions& options) {
+                   std::array<double, 2> range, bool scalarBar) {
   poly->GetPointData()->SetScalars(toFloatArray(values, title));
-  const std::array<double, 2> range = options.range ? *options.range : finiteRange(values);
   vtkSmartPointer<vtkLookupTable> table;
   table.TakeReference(newLookupTable(ColorMapKind::Viridis, range[0], range[1]));
   mapper->SetLookupTable(table);
   mapper->SetScalarRange(range[0], range[1]);
   mapper->SetScalarModeToUsePointData();
   mapper->ScalarVisibilityOn();
-  if (options.showScalarBar) addScalarBar(renderer, table, title);
+  if (scalarBar) addScalarBar(renderer, table, title);
 }
 
 void addLandmark(vtkRenderer* renderer, const Landmark& landmark, const char* name,
@@ -98,7 +113,18 @@ void addLandmark(vtkRenderer* renderer, const Landmark& landmark, const char* na
   text->BoldOff();
   text->ItalicOff();
   text->SetJustificationToLeft();
+  text->SetBackgroundColor(1, 1, 1);  // readable over dark point colours
+  text->SetBackgroundOpacity(0.6);
   renderer->AddActor2D(caption);
+}
+
+// Every k-th element, so the points and their per-point data stay aligned.
+template <class T>
+std::vector<T> everyKth(const std::vector<T>& values, size_t k) {
+  std::vector<T> kept;
+  kept.reserve(values.size() / k + 1);
+  for (size_t i = 0; i < values.size(); i += k) kept.push_back(values[i]);
+  return kept;
 }
 
 }  // namespace
@@ -108,6 +134,21 @@ vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
   requireInput(renderer, "renderer");
   requireInput(input.points, "the point cloud");
   if (input.points->empty()) throwBadUsage("render: the point cloud is empty");
+  if (options.maxPoints > 0 && input.points->size() > options.maxPoints) {
+    const size_t k = (input.points->size() + options.maxPoints - 1) / options.maxPoints;
+    const std::vector<Vec3> points = everyKth(*input.points, k);
+    std::vector<uint8_t> parts;
+    std::vector<float> distances;
+    CloudViewInput thinned = input;
+    thinned.points = &points;
+    if (input.parts && input.parts->size() == input.points->size())
+      thinned.parts = &(parts = everyKth(*input.parts, k));
+    if (input.distances && input.distances->size() == input.points->size())
+      thinned.distances = &(distances = everyKth(*input.distances, k));
+    CloudViewOptions all = options;
+    all.maxPoints = 0;
+    return addCloudView(renderer, thinned, all);
+  }
   const std::vector<Vec3>& points = *input.points;
   vtkSmartPointer<vtkPolyData> poly = newVertexPolyData(points);
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -120,12 +161,18 @@ vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
       mapper->ScalarVisibilityOn();
       break;
     case CloudColoring::Height:
-      colorByScalar(renderer, poly, mapper, heights(points), "height (mm)", options);
+    {
+      const std::vector<float> z = heights(points);
+      colorByScalar(renderer, poly, mapper, z, "height (mm)",
+                    options.range ? *options.range : finiteRange(z), options.showScalarBar);
       break;
+    }
     case CloudColoring::Distance:
       requireSameCount(input.distances, input.distances ? input.distances->size() : 0,
                        points.size(), "distance");
-      colorByScalar(renderer, poly, mapper, *input.distances, "distance to mesh (mm)", options);
+      colorByScalar(renderer, poly, mapper, *input.distances, "distance to mesh (mm)",
+                    options.range ? *options.range : robustDistanceRange(*input.distances),
+                    options.showScalarBar);
       break;
   }
   auto actor = vtkSmartPointer<vtkActor>::New();

@@ -27,8 +27,13 @@ struct CloudViewOptions {
   bool showLandmarks = true;
   bool showLandmarkNames = true;
   float landmarkRadiusMm = 12.f;
-  std::optional<std::array<double, 2>> range;  // Height/Distance colour range; auto if unset
+  // Height/Distance colour range; unset: height min..max, distance 0..98th percentile.
+  std::optional<std::array<double, 2>> range;
   bool showScalarBar = true;                   // for Height/Distance colouring
+  // 0 = draw every point. Otherwise every k-th point (k = ceil(n / maxPoints)):
+  // llvmpipe costs about 1 us of CPU per point and frame, so an interactive
+  // view of a 320k-point scan keeps ~100k while the camera moves.
+  size_t maxPoints = 0;
 };
 
 // Adds fresh actors to `renderer`; returns the point actor (owned by the renderer).

@@ -9,7 +9,6 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 
@@ -76,9 +75,7 @@ vtkActor* addHeatmapView(vtkRenderer* renderer, const HeatmapViewInput& input,
 
 void updateHeatmapValues(vtkActor* heatmapActor, const std::vector<float>& values) {
   requireInput(heatmapActor, "the heatmap actor");
-  auto* normals = vtkPolyDataNormals::SafeDownCast(
-      heatmapActor->GetMapper() ? heatmapActor->GetMapper()->GetInputAlgorithm() : nullptr);
-  auto* mesh = normals ? vtkPolyData::SafeDownCast(normals->GetInputDataObject(0, 0)) : nullptr;
+  vtkPolyData* mesh = shadedMeshSource(heatmapActor);
   auto* field = mesh ? vtkFloatArray::SafeDownCast(mesh->GetPointData()->GetScalars()) : nullptr;
   if (!field) throwBadUsage("render: the actor is not a heatmap made by addHeatmapView");
   if (field->GetNumberOfValues() != vtkIdType(values.size()))

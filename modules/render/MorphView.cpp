@@ -6,7 +6,6 @@
 #include <vtkActor.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
@@ -71,9 +70,7 @@ vtkActor* addMorphView(vtkRenderer* renderer, const MorphViewInput& input,
 
 void updateMeshVertices(vtkActor* meshActor, const std::vector<Vec3>& vertices) {
   requireInput(meshActor, "the mesh actor");
-  auto* normals = vtkPolyDataNormals::SafeDownCast(
-      meshActor->GetMapper() ? meshActor->GetMapper()->GetInputAlgorithm() : nullptr);
-  auto* mesh = normals ? vtkPolyData::SafeDownCast(normals->GetInputDataObject(0, 0)) : nullptr;
+  vtkPolyData* mesh = shadedMeshSource(meshActor);
   if (!mesh || !mesh->GetPoints())
     throwBadUsage("render: the actor is not a mesh made by addMorphView or addHeatmapView");
   copyIntoVtkPoints(vertices, mesh->GetPoints());

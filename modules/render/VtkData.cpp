@@ -10,7 +10,7 @@
 #include <vtkActor.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkPolyDataNormals.h>
+#include <vtkTriangleMeshPointNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
@@ -135,12 +135,10 @@ void addScalarBar(vtkRenderer* renderer, vtkLookupTable* table, const std::strin
 // Smooth shading: normals are computed per vertex, without splitting at sharp
 // edges (the mesh topology must stay the one of the input, for fast updates).
 vtkSmartPointer<vtkActor> newShadedMeshActor(vtkSmartPointer<vtkPolyData> mesh) {
-  auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
+  // Area-weighted point normals of a triangle mesh: several times faster than
+  // vtkPolyDataNormals on the ~140k-vertex body, which matters when morphing.
+  auto normals = vtkSmartPointer<vtkTriangleMeshPointNormals>::New();
   normals->SetInputData(mesh);
-  normals->SplittingOff();
-  normals->ConsistencyOff();  // the body mesh is consistently oriented already
-  normals->AutoOrientNormalsOff();
-  normals->ComputeCellNormalsOff();
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputConnection(normals->GetOutputPort());
   auto actor = vtkSmartPointer<vtkActor>::New();
@@ -149,6 +147,12 @@ vtkSmartPointer<vtkActor> newShadedMeshActor(vtkSmartPointer<vtkPolyData> mesh) 
   // Lit from both sides so an inward-wound mesh does not render black.
   actor->GetProperty()->BackfaceCullingOff();
   return actor;
+}
+
+vtkPolyData* shadedMeshSource(vtkActor* actor) {
+  vtkMapper* mapper = actor ? actor->GetMapper() : nullptr;
+  auto* normals = mapper ? vtkTriangleMeshPointNormals::SafeDownCast(mapper->GetInputAlgorithm()) : nullptr;
+  return normals ? vtkPolyData::SafeDownCast(normals->GetInputDataObject(0, 0)) : nullptr;
 }
 
 void requireInput(const void* pointer, const char* what) {

@@ -26,9 +26,12 @@ vtkSmartPointer<vtkPolyData> newTrianglePolyData(const std::vector<Vec3>& vertic
 
 vtkSmartPointer<vtkFloatArray> toFloatArray(const std::vector<float>& values, const char* name);
 
-// polydata -> per-vertex normals (no splitting, so vertex updates stay cheap)
-// -> mapper -> actor with Phong shading; shared by the heatmap and morph views.
+// polydata -> per-vertex normals (vtkTriangleMeshPointNormals, no splitting,
+// so vertex updates stay cheap) -> mapper -> actor with Phong shading; shared
+// by the heatmap and morph views.
 vtkSmartPointer<vtkActor> newShadedMeshActor(vtkSmartPointer<vtkPolyData> mesh);
+// The source polydata of an actor made by newShadedMeshActor, or null.
+vtkPolyData* shadedMeshSource(vtkActor* actor);
 
 // A vertical scalar bar at the right edge, titled `title`.
 void addScalarBar(vtkRenderer* renderer, vtkLookupTable* table, const std::string& title);

@@ -1,7 +1,8 @@
 // Interactive speed of the views (not a test; run under Xvfb):
 //   xvfb-run -a -s "-screen 0 1920x1080x24" build/<dir>/bin/bench_render
 // Each iteration is one frame: the camera turns 5 degrees and the window
-// re-renders (the 320k-point dense scan), or the ~137k-vertex body-layout mesh
+// re-renders (the 320k-point dense scan: all points, and thinned to 100k as the
+// GUI does while the camera moves), or the ~137k-vertex body-layout mesh
 // moves all its vertices and re-renders (normals recomputed). The "fps"
 // counter is frames per second; targets: cloud >= 10, mesh >= 20 (llvmpipe).
 #include "io/PartsFile.h"
@@ -52,7 +53,10 @@ void BM_RotateDenseCloud(benchmark::State& state) {
   const PointCloud scan = io::readScan(base + ".ply");
   const std::vector<uint8_t> parts = io::readParts(base + ".parts", scan.size());
   render::OffscreenView view(kWidth, kHeight);
-  render::addCloudView(view.renderer(), {&scan.points, &parts, nullptr, nullptr});
+  render::CloudViewOptions options;
+  options.pointSize = 2.f;
+  options.maxPoints = size_t(state.range(0));
+  render::addCloudView(view.renderer(), {&scan.points, &parts, nullptr, nullptr}, options);
   render::applyCamera(view.renderer(), render::CameraPreset::Front);
   view.render();  // uploads the points once
   for (auto _ : state) {
@@ -62,7 +66,7 @@ void BM_RotateDenseCloud(benchmark::State& state) {
   state.counters["points"] = double(scan.size());
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_RotateDenseCloud)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_RotateDenseCloud)->ArgName("max_points")->Arg(0)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
 void BM_MoveMeshVertices(benchmark::State& state) {
   constexpr int kRings = 1900, kRays = 72;
