@@ -27,8 +27,15 @@ double BodyMeasurer::crotchHeight(const Landmarks* landmarks) const {
 
 Vec3 BodyMeasurer::bustPoint(double chestLow, double chestHigh) const {
   // The breasts sit off the midline; a protruding belly peaks near it.
-  const auto p = body_.extremeY(partBit(Part::Torso), chestLow, chestHigh, -1,
-                                options_.bustMinAbsX);
+  auto p = body_.extremeY(partBit(Part::Torso), chestLow, chestHigh, -1, options_.bustMinAbsX);
+  // The most anterior point on the area's lower edge is the trunk sloping
+  // forwards below the breasts (a chest or belly clipped by the area), not a
+  // breast apex: the apex is a protrusion with receding skin above and below.
+  const double edge = options_.bustEdgeMargin;
+  while (p && p->z() < chestLow + edge && chestLow + edge < chestHigh) {
+    chestLow = p->z() + edge;
+    p = body_.extremeY(partBit(Part::Torso), chestLow, chestHigh, -1, options_.bustMinAbsX);
+  }
   if (!p) levelNotFound("bust point (no torso points in the chest)");
   return *p;
 }

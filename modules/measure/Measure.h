@@ -34,6 +34,9 @@ struct MeasureOptions {
   // from the midline.
   double breastAreaDepth = 0.22;
   double bustMinAbsX = 30.0;
+  // A most anterior point within this of the area's lower edge is a slope
+  // clipped by the area, not the bust point: the search moves up past it, mm.
+  double bustEdgeMargin = 5.0;
   // How far below the bust point the inframammary fold is searched, mm.
   double foldSearchDepth = 120.0;
   // Coarse step of the waist / hip_max level searches, mm (refined to 0.05 mm).

@@ -1,5 +1,5 @@
 sf_add_test(test_measure
-  SOURCES TestConvexHull.cpp TestMeshSections.cpp TestFoldFinder.cpp TestMeasure.cpp
+  SOURCES TestConvexHull.cpp TestMeshSections.cpp TestFoldFinder.cpp TestMeasure.cpp TestBodyMeasurer.cpp
           SyntheticBodies.cpp
   DEPS sf::measure LABELS unit)
 
