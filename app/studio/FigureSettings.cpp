@@ -6,6 +6,11 @@
 #include "render/FigureExport.h"
 #include <QDir>
 #include <QFileInfo>
+#include <algorithm>
+#include <cmath>
+#include <vtkCamera.h>
+#include <vtkMath.h>
+#include <vtkSmartPointer.h>
 
 namespace sf::studio {
 
@@ -18,7 +23,18 @@ void exportViewFigure(const ViewTab& tab, const FigureSettings& settings, const 
   options.height = settings.height;
   options.scale = settings.scale;
   options.transparent = settings.transparent;
-  options.copyCamera = tab.view()->renderer()->GetActiveCamera();
+  // The screen's camera, widened when the figure is narrower than the view so
+  // that what is seen left to right on screen stays in the figure.
+  auto camera = vtkSmartPointer<vtkCamera>::New();
+  camera->DeepCopy(tab.view()->renderer()->GetActiveCamera());
+  const double screenAspect = double(std::max(tab.view()->width(), 1)) / std::max(tab.view()->height(), 1);
+  const double figureAspect = double(settings.width) / settings.height;
+  if (figureAspect < screenAspect && !camera->GetParallelProjection()) {
+    const double halfAngle = vtkMath::RadiansFromDegrees(camera->GetViewAngle() / 2);
+    const double widened = std::atan(std::tan(halfAngle) * screenAspect / figureAspect);
+    camera->SetViewAngle(std::min(120.0, 2 * vtkMath::DegreesFromRadians(widened)));
+  }
+  options.copyCamera = camera;
   // Fresh actors from the same builder as the screen (sharing actors between
   // windows gives a black export, docs/QT6-VTK.md).
   render::exportFigure([&tab](vtkRenderer* renderer) { tab.buildScene(renderer); }, options,
