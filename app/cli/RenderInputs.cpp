@@ -86,23 +86,62 @@ void RenderScene::loadBodyMesh() {
   meshFields_ = std::move(mesh.extra);
 }
 
+namespace {
+
+// Area-weighted vertex normals (outward for the consistently wound body meshes).
+std::vector<Vec3> vertexNormals(const std::vector<Vec3>& v, const std::vector<Triangle>& faces) {
+  std::vector<Vec3> n(v.size(), Vec3::Zero());
+  for (const Triangle& f : faces) {
+    if (size_t(f[0]) >= v.size() || size_t(f[1]) >= v.size() || size_t(f[2]) >= v.size()) continue;
+    const Vec3 area = (v[size_t(f[1])] - v[size_t(f[0])]).cross(v[size_t(f[2])] - v[size_t(f[0])]);
+    for (int32_t i : f) n[size_t(i)] += area;
+  }
+  for (Vec3& x : n) x.normalize();
+  return n;
+}
+
+}  // namespace
+
+// Fields of a model file (docs/model-file.md): "factor" = |r_<size>|,
+// "factor_normal" = r_<size> . n (signed, outward +), "r2" = r2_<size> with a
+// size (the model's own R^2 without); any other name is a per-vertex property.
 void RenderScene::chooseHeatmapField() {
-  std::string field = request_.field;
-  if (field.empty() && !request_.sizeName.empty()) field = "factor_" + request_.sizeName;
+  const std::string& size = request_.sizeName;
+  std::string field = request_.field.empty() && !size.empty() ? "factor" : request_.field;
   if (field.empty())
-    throwBadUsage("render --view heatmap needs --field NAME (a per-vertex property, or 'height')",
-                  "the shape-factor model's fields come with `shapefactor fit` models");
+    throwBadUsage("render --view heatmap needs --field NAME (a per-vertex property, 'height', "
+                  "or with --size-name SIZE of a model: factor, factor_normal, r2)");
+  auto property = [&](const std::string& name) -> const std::vector<float>& {
+    const auto it = meshFields_.find(name);
+    if (it != meshFields_.end()) return it->second;
+    std::string known = "height";
+    for (const auto& [n, values] : meshFields_) known += ", " + n;
+    throwBadInput(request_.file, "no per-vertex field '" + name + "'", "fields: " + known);
+  };
+  std::string title = field;
   if (field == "height") {
     for (const Vec3& v : meshVertices_) heatmapValues_.push_back(v.z());
     heatmapUnit_ = "mm";
-  } else if (auto it = meshFields_.find(field); it != meshFields_.end()) {
-    heatmapValues_ = it->second;
+  } else if ((field == "factor" || field == "factor_normal") && !size.empty()) {
+    const std::vector<float>& x = property("r_" + size + "_x");
+    const std::vector<float>& y = property("r_" + size + "_y");
+    const std::vector<float>& z = property("r_" + size + "_z");
+    const std::vector<Vec3> normals =
+        field == "factor_normal" ? vertexNormals(meshVertices_, meshFaces_) : std::vector<Vec3>{};
+    for (size_t i = 0; i < x.size() && i < meshVertices_.size(); ++i) {
+      const Vec3 r(x[i], y[i], z[i]);
+      heatmapValues_.push_back(normals.empty() ? r.norm() : r.dot(normals[i]));
+    }
+    title = size + (field == "factor" ? " factor |r|" : " factor along normal");
+    heatmapUnit_ = "mm/mm";
+  } else if (field == "r2" && !size.empty()) {
+    heatmapValues_ = property("r2_" + size);
+    title = "R^2 of " + size;
   } else {
-    std::string known = "height";
-    for (const auto& [name, values] : meshFields_) known += ", " + name;
-    throwBadInput(request_.file, "no per-vertex field '" + field + "'", "fields: " + known);
+    heatmapValues_ = property(field);
+    if (field == "resid_rms") heatmapUnit_ = "mm";
   }
-  request_.field = field;
+  request_.field = title;
 }
 
 render::SceneBuilder RenderScene::builder() const {

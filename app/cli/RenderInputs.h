@@ -19,8 +19,9 @@ struct RenderRequest {
   std::string png;
   render::FigureOptions figure;
   render::CloudColoring colourBy = render::CloudColoring::Part;
-  std::string field;        // heatmap: a per-vertex property of the mesh, or "height"
-  std::string sizeName;     // heatmap: the size whose factor to show (model fields)
+  std::string field;        // heatmap: a per-vertex property, "height", or with sizeName
+                            // a model field: factor, factor_normal, r2
+  std::string sizeName;     // heatmap of a model file: the size (e.g. bust)
   std::string reportPath;   // body mesh: report with scan_to_body (default: sibling)
   std::optional<render::RingRef> highlight;
   int benchFrames = 0;      // > 0: print frames per second instead of only writing the PNG
