@@ -157,36 +157,39 @@ void addBrokenFiles(CorpusWriter& c, const Body& body) {
   std::string truncated = plyBinary(body.points);
   truncated.resize(truncated.size() / 2 + 5);
   c.add("truncated-binary", "truncated-binary.ply", truncated, Expect::BadData, "truncated");
-  c.add("count-larger", "count-larger.ply", plyAscii(few, few.size() + 500), Expect::BadData, "");
+  c.add("count-larger", "count-larger.ply", plyAscii(few, few.size() + 500), Expect::BadData, "truncated");
   c.add("count-smaller", "count-smaller.ply", plyBinary(body.points, body.points.size() / 2),
-        Expect::BadData, "", "bytes after the declared vertices: the header and the data disagree");
+        Expect::BadData, "unexpected data after the declared elements", "bytes after the declared vertices: the header and the data disagree");
   c.add("wrong-endianness", "wrong-endianness.ply",
-        plyBinary(body.points, body.points.size(), "binary_big_endian"), Expect::BadData, "");
+        plyBinary(body.points, body.points.size(), "binary_big_endian"), Expect::BadData,
+        "NaN or infinite", "little-endian floats read as big-endian: NaNs among them");
   Points nan = body.points;
   nan[100].y() = std::numeric_limits<float>::quiet_NaN();
-  c.add("nan", "nan.ply", plyBinary(nan), Expect::BadData, "finite");
+  c.add("nan", "nan.ply", plyBinary(nan), Expect::BadData, "NaN or infinite coordinates (first: point 100)");
   Points inf = body.points;
   inf[200].z() = std::numeric_limits<float>::infinity();
-  c.add("inf", "inf.ply", plyBinary(inf), Expect::BadData, "finite");
+  c.add("inf", "inf.ply", plyBinary(inf), Expect::BadData, "NaN or infinite coordinates (first: point 200)");
   c.add("duplicates-only", "duplicates-only.ply", plyBinary(Points(5000, Vec3(100, 200, 900))),
-        Expect::BadData, "");
+        Expect::BadData, "the largest extent of the scan is 0", "all points identical: no height");
   c.add("ten-points", "ten-points.ply", plyBinary(Points(few.begin(), few.begin() + 10)),
-        Expect::BadData, "10 points");
-  c.add("obj-faces-only", "faces-only.obj", "f 1 2 3\nf 2 3 4\nf 1 3 4\n", Expect::BadData, "");
-  c.add("garbage-ply", "garbage.ply", garbage(50000, 1), Expect::BadData, "");
-  c.add("garbage-stl", "garbage.stl", garbage(50000, 2), Expect::BadData, "");
-  c.add("garbage-obj", "garbage.obj", garbage(50000, 3), Expect::BadData, "");
-  c.add("garbage-pcd", "garbage.pcd", garbage(50000, 4), Expect::BadData, "");
-  c.add("garbage-xyz", "garbage.xyz", garbage(50000, 5), Expect::BadData, "");
-  c.add("huge-declared-count", "huge-count.ply", plyBinary(few, 4'000'000'000ull), Expect::BadData, "");
+        Expect::BadData, "only 10 points");
+  c.add("obj-faces-only", "faces-only.obj", "f 1 2 3\nf 2 3 4\nf 1 3 4\n", Expect::BadData, "no 'v' vertex lines");
+  c.add("garbage-ply", "garbage.ply", garbage(50000, 1), Expect::BadData, "not a PLY file");
+  c.add("garbage-stl", "garbage.stl", garbage(50000, 2), Expect::BadData, "not a valid STL file");
+  c.add("garbage-obj", "garbage.obj", garbage(50000, 3), Expect::BadData, "not an OBJ file");
+  c.add("garbage-pcd", "garbage.pcd", garbage(50000, 4), Expect::BadData, "not a PCD file");
+  c.add("garbage-xyz", "garbage.xyz", garbage(50000, 5), Expect::BadData, "not a text point list");
+  c.add("huge-declared-count", "huge-count.ply", plyBinary(few, 4'000'000'000ull), Expect::BadData,
+        "header declares 4000000000 points", "refused from the header, before allocating");
   c.add("huge-stl-count", "huge-count.stl", garbage(84, 6, std::string(80, ' ') + "\xff\xff\xff\x7f"),
-        Expect::BadData, "");
+        Expect::BadData, "declares 2147483647 triangles");
 }
 
 void addNonBodies(CorpusWriter& c) {
-  c.add("plane", "plane.ply", plyBinary(randomCloud(20000, 1, onPlane)), Expect::BadData, "");
-  c.add("sphere", "sphere.ply", plyBinary(randomCloud(20000, 2, onSphere)), Expect::BadData, "");
-  c.add("box", "box.ply", plyBinary(randomCloud(20000, 3, onBox)), Expect::BadData, "");
+  c.add("plane", "plane.ply", plyBinary(randomCloud(20000, 1, onPlane)), Expect::BadData, "not shaped like a standing human");
+  c.add("sphere", "sphere.ply", plyBinary(randomCloud(20000, 2, onSphere)), Expect::BadData, "not shaped like a standing human");
+  c.add("box", "box.ply", plyBinary(randomCloud(20000, 3, onBox)), Expect::BadData, "no gap between the legs",
+        "a person-sized box passes align's PCA shape test; landmarks refuse it");
 }
 
 void addBodies(CorpusWriter& c, const Body& body) {
@@ -195,7 +198,7 @@ void addBodies(CorpusWriter& c, const Body& body) {
   const Eigen::Matrix3f flip = Eigen::AngleAxisf(float(M_PI), Vec3::UnitY()).toRotationMatrix();
   Points two = body.points;
   for (const Vec3& p : body.points) two.push_back(p + Vec3(700, 0, 0));
-  c.add("two-bodies", "two-bodies.ply", plyBinary(two), Expect::BadData, "");
+  c.add("two-bodies", "two-bodies.ply", plyBinary(two), Expect::BadData, "not shaped like a standing human");
   c.addBody("lying-down", "lying-down.ply", plyBinary(transformed(body.points, aboutX, Vec3::Zero())),
         Expect::Usable, body.stature, "up = the direction of largest spread (PCA), whatever the file's axes");
   c.addBody("upside-down", "upside-down.ply", plyBinary(transformed(body.points, flip, Vec3::Zero())),
@@ -203,14 +206,14 @@ void addBodies(CorpusWriter& c, const Body& body) {
   c.addBody("metres", "metres.ply", plyBinary(transformed(body.points, id, Vec3::Zero(), 0.001f)),
         Expect::Usable, body.stature, "unit detection: a 1.7 high cloud is in metres");
   c.add("centimetres", "centimetres.ply", plyBinary(transformed(body.points, id, Vec3::Zero(), 0.1f)),
-        Expect::BadData, "", "no cm unit: the detector refuses ~170-unit heights with a hint");
+        Expect::BadData, "looks like centimetres", "no cm unit: the detector refuses ~170-unit heights with a hint");
   c.add("one-arm-missing", "one-arm-missing.ply",
         plyBinary(keep(body, [](const Vec3&, uint8_t part, float) { return part != uint8_t(Part::LeftArm); })),
-        Expect::BadData, "");
+        Expect::BadData, "no gap between the left arm and the torso");
   c.add("cut-at-knees", "cut-at-knees.ply",
         plyBinary(keep(body, [](const Vec3& p, uint8_t, float stature) { return p.z() >= 0.28f * stature; })),
-        Expect::BadData, "");
-  c.add("spaces-and-non-ascii", u8"dir with spaces/sc\u00e4n \u00e9t\u00e9 \u4f53.ply",
+        Expect::BadData, "no gap between the legs");
+  c.addBody("spaces-and-non-ascii", u8"dir with spaces/sc\u00e4n \u00e9t\u00e9 \u4f53.ply",
         plyBinary(body.points), Expect::Usable, body.stature, "paths are passed through untouched");
 }
 
@@ -241,7 +244,10 @@ std::vector<CorpusEntry> readManifest(const fs::path& dir) {
   std::vector<CorpusEntry> entries;
   for (std::string line; std::getline(in, line);) {
     std::vector<std::string> f(1);
-    for (char ch : line) ch == '\t' ? f.emplace_back() : f.back().push_back(ch);
+    for (char ch : line) {
+      if (ch == '\t') f.emplace_back();
+      else f.back().push_back(ch);
+    }
     if (f.size() != 6) continue;
     entries.push_back({f[0], (dir / fs::u8path(f[1])).string(), Expect(std::stoi(f[2])), f[3], f[4],
                        std::stod(f[5])});
@@ -257,7 +263,8 @@ std::vector<CorpusEntry> writeBadCorpus(const fs::path& dir) {
   addBrokenFiles(corpus, body);
   addNonBodies(corpus);
   addBodies(corpus, body);
-  corpus.add("arms-pressed", "arms-pressed.ply", plyBinary(armsPressed(makeBody(10.0))), Expect::BadData, "");
+  corpus.add("arms-pressed", "arms-pressed.ply", plyBinary(armsPressed(makeBody(10.0))),
+                Expect::BadData, "left_arm", "refused late (mesh step, no rings on the arm): landmarks should refuse it");
   addSpecialFiles(corpus);
   std::vector<CorpusEntry> entries = std::move(corpus).entries();
   writeManifest(dir, entries);

@@ -98,6 +98,7 @@ TEST_F(MemoryBound, ConfiguredMaxPointsRefusesTheScanEarly) {
   EXPECT_EQ(m.exitCode, 3) << m.err;
   EXPECT_TRUE(contains(m.err, "dense.ply")) << m.err;
   EXPECT_TRUE(contains(m.err, "5000000")) << "the line says how many points: " << m.err;
+  EXPECT_TRUE(contains(m.err, "--load.max_points")) << "and how to raise the limit: " << m.err;
   EXPECT_LT(m.peakRssKb, 200 * 1024) << "refused before reading the points";
 }
 
