@@ -218,7 +218,9 @@ void readFixedBinaryVertices(const std::string& path, BinarySource& source, cons
     if (plan[i].role != Role::Skip && !(packedXyz && isXyz)) others.push_back(i);
   }
   const char* base = source.position();
-  if (packedXyz && stride == 12 && others.empty()) {
+  if (el.count == 0) {
+    // nothing to copy (and memcpy into an empty vector's null data() is UB)
+  } else if (packedXyz && stride == 12 && others.empty()) {
     std::memcpy(static_cast<void*>(target.cloud.points.data()), base, el.count * stride);
   } else {
     for (size_t r = 0; r < el.count; ++r) {

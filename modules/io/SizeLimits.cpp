@@ -11,7 +11,8 @@ void checkPointCount(const std::string& path, size_t declared, size_t maxPoints,
                 "header declares " + std::to_string(declared) + " points, which would need " +
                     std::to_string(static_cast<long long>(megabytes)) + " MB; limit is " +
                     std::to_string(maxPoints) + " points",
-                "raise ReadOptions::maxPoints if the file is genuine");
+                "if the file is genuine, raise the limit: load step parameter max_points, "
+                "e.g. shapefactor process --load.max_points=N");
 }
 
 }  // namespace sf::io
