@@ -1,5 +1,6 @@
 #include "ScanBatch.h"
 #include "core/Error.h"
+#include "io/AtomicFile.h"
 #include "report/BodyReport.h"
 #include <atomic>
 #include <chrono>
@@ -22,8 +23,16 @@ std::string summary(const BodyState& s) {
   return text.str();
 }
 
+// An output may not land on any scan of the batch (e.g. a.ply's a.body.ply
+// given as a scan too, with --out next to the inputs): refused before running.
+void ensureNoInputIsOverwritten(const BodyOutputs& outputs, const std::vector<std::string>& inputs) {
+  for (const std::string* path : {&outputs.mesh, &outputs.report, &outputs.parts})
+    if (!path->empty())
+      for (const std::string& input : inputs) io::ensureNotSameFile(input, *path);
+}
+
 ScanOutcome processOne(const std::string& scan, const Pipeline& pipeline,
-                       const ScanBatchOptions& opt) {
+                       const ScanBatchOptions& opt, const std::vector<std::string>& inputs) {
   ScanOutcome outcome{scan};
   const auto start = std::chrono::steady_clock::now();
   const BodyOutputs outputs = bodyOutputPaths(opt.outDir, scanStem(scan), opt.labels);
@@ -36,6 +45,7 @@ ScanOutcome processOne(const std::string& scan, const Pipeline& pipeline,
     return outcome;
   }
   try {
+    ensureNoInputIsOverwritten(outputs, inputs);
     BodyState state;
     state.name = scanStem(scan);
     state.scan.sourcePath = scan;
@@ -71,7 +81,7 @@ std::vector<ScanOutcome> processScans(
   int done = 0;
   auto worker = [&] {
     for (size_t i = next++; i < scans.size(); i = next++) {
-      outcomes[i] = processOne(scans[i], pipeline, opt);
+      outcomes[i] = processOne(scans[i], pipeline, opt, scans);
       std::lock_guard<std::mutex> lock(reportMutex);
       report(outcomes[i], ++done, int(scans.size()));
     }
