@@ -25,7 +25,7 @@ void measureReferenceSizes(ModelData& d, const MeasureOptions& options) {
   }
 }
 
-// J from m + 1 morphs of the model; the factors become R J^-1.
+// J from 2 m morphs of the model; the factors become R J^-1.
 void calibrateFactors(ModelData& d, const MeasureOptions& options) {
   const size_t m = d.sizes.size();
   const Model raw{ModelData(d)};
@@ -41,14 +41,22 @@ void calibrateFactors(ModelData& d, const MeasureOptions& options) {
     }
     return out;
   };
-  const Eigen::VectorXd base = measured(d.gRef);
-  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(long(m), long(m));
-  for (size_t k = 0; k < m; ++k) {
-    std::vector<double> g = d.gRef;
-    const double step = std::sqrt(d.population.covariance[k * m + k]);
-    g[k] += step;
-    jacobian.col(long(k)) = (measured(g) - base) / step;
+  // Central differences along the population's principal size directions (one
+  // standard deviation each way): realistic size combinations, no curvature bias.
+  const Eigen::Map<const Eigen::MatrixXd> cov(d.population.covariance.data(), long(m), long(m));
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> principal(cov);
+  const long sizes = long(m);
+  Eigen::MatrixXd directions(sizes, sizes), responses(sizes, sizes);
+  for (long j = 0; j < long(m); ++j) {
+    directions.col(j) = principal.eigenvectors().col(j) * std::sqrt(std::max(principal.eigenvalues()(j), 1e-6));
+    std::vector<double> up = d.gRef, down = d.gRef;
+    for (size_t k = 0; k < m; ++k) {
+      up[k] += directions(long(k), j);
+      down[k] -= directions(long(k), j);
+    }
+    responses.col(j) = (measured(up) - measured(down)) / 2.0;
   }
+  const Eigen::MatrixXd jacobian = responses * directions.inverse();
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(jacobian);
   if (!lu.isInvertible()) throwBadInput("", "the sizes do not change independently on the morphs");
   const Eigen::MatrixXd inverse = lu.inverse();

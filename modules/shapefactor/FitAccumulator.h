@@ -22,8 +22,8 @@ struct FitOptions {
   // Joint mode only (paper mode is the paper's formula as it stands).
   bool measureReference = true;
   // Joint mode only: make the factors measurement-consistent, R <- R J^-1 with
-  // J = d(measured morph size)/d(input) (secants of one population standard
-  // deviation), so a morph's measured sizes match the request to first order.
+  // J = d(measured morph size)/d(input) (central differences of one standard
+  // deviation along the population's principal size directions), so a morph's measured sizes match the request to first order.
   bool calibrateSizes = true;
   MeasureOptions measure;
 };

@@ -170,13 +170,14 @@ TEST_F(ModelPopulation, RequestedSizesAreAchieved) {
     for (const auto& [name, gap] : gaps.openWorstPerSize)
       std::printf("  open loop worst %s gap %.2f mm\n", name.c_str(), gap);
     if (!calibrate) continue;
-    // Brief: open loop <= 2 mm, closed loop <= 0.5 mm for every request. Measured:
-    // the bust (girth at the bust-point level) of a morph jumps as the bust point
-    // moves between rings, so neither holds for every request; these bounds
-    // pin what is achieved so a regression fails (docs/model-file.md, "Figures").
-    EXPECT_LE(gaps.openMean, 6.0);
-    EXPECT_GE(gaps.closedMet, 19);
-    EXPECT_LE(gaps.closedWorst, 1.5);
+    // Brief: open loop <= 2 mm, closed loop <= 0.5 mm for every request. The
+    // closed loop meets it; open loop the bust (girth at the bust-point level,
+    // a piecewise-smooth function of the shape) does not, so the open-loop
+    // bound pins what is achieved (docs/model-file.md, "Figures").
+    EXPECT_LE(gaps.openMean, 5.0);
+    EXPECT_LE(gaps.openWorstPerSize.at("waist"), 3.0);
+    EXPECT_LE(gaps.openWorstPerSize.at("stature"), 1.0);
+    EXPECT_LE(gaps.closedWorst, 0.5);
   }
 }
 
