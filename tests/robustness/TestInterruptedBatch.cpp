@@ -59,11 +59,11 @@ void expectCompleteOutput(const fs::path& file) {
 
 TEST(InterruptedBatch, KilledBatchLeavesOnlyCompleteFilesUnderFinalNames) {
   const fs::path dir = kRoot / ("kill-" + std::to_string(::getpid()));
-  const auto scans = copiesOfGoodScan(dir / "in", {"a.ply", "b.ply", "c.ply", "d.ply", "e.ply", "f.ply"});
+  const auto scans = copiesOfGoodScan(dir / "in", {"a.ply", "b.ply", "c.ply", "d.ply", "e.ply", "f.ply", "g.ply", "h.ply"});
   const fs::path out = dir / "out";
   QStringList args{"process"};
   for (const QString& s : scans) args << s;
-  args << "--out" << QString::fromStdString(out.string()) << "--jobs" << "2";
+  args << "--out" << QString::fromStdString(out.string()) << "--jobs" << "1";  // one at a time: a wide window for the kill
   QProcess process;
   process.start(SF_CLI_PATH, args);
   ASSERT_TRUE(process.waitForStarted());
@@ -98,7 +98,7 @@ TEST(InterruptedBatch, KilledBatchLeavesOnlyCompleteFilesUnderFinalNames) {
   EXPECT_EQ(rerun.exitCode, 0) << rerun.err;
   EXPECT_TRUE(contains(rerun.err, "skipped")) << rerun.err;
   if (!firstReport.empty()) EXPECT_EQ(bytesOf(out / "a.report.json"), firstReport);
-  for (const char* stem : {"a", "b", "c", "d", "e", "f"}) {
+  for (const char* stem : {"a", "b", "c", "d", "e", "f", "g", "h"}) {
     expectCompleteOutput(out / (std::string(stem) + ".report.json"));
     expectCompleteOutput(out / (std::string(stem) + ".body.ply"));
   }
