@@ -31,6 +31,19 @@ void ensureNoInputIsOverwritten(const BodyOutputs& outputs, const std::vector<st
       for (const std::string& input : inputs) io::ensureNotSameFile(input, *path);
 }
 
+// Two scans with one stem (a/x.ply, b/x.ply) would share out/x.*: the later
+// one is refused rather than skipped as "done" or written over the first.
+bool sharesStemWithEarlierScan(const std::vector<std::string>& scans, size_t i, ScanOutcome& outcome) {
+  for (size_t j = 0; j < i; ++j)
+    if (scanStem(scans[j]) == scanStem(scans[i])) {
+      outcome = {scans[i], ScanOutcome::Status::Failed,
+                 scans[i] + ": same output name '" + scanStem(scans[i]) + "' as " + scans[j] +
+                     " (process them into different --out folders)", 2};
+      return true;
+    }
+  return false;
+}
+
 ScanOutcome processOne(const std::string& scan, const Pipeline& pipeline,
                        const ScanBatchOptions& opt, const std::vector<std::string>& inputs) {
   ScanOutcome outcome{scan};
@@ -81,7 +94,8 @@ std::vector<ScanOutcome> processScans(
   int done = 0;
   auto worker = [&] {
     for (size_t i = next++; i < scans.size(); i = next++) {
-      outcomes[i] = processOne(scans[i], pipeline, opt, scans);
+      if (!sharesStemWithEarlierScan(scans, i, outcomes[i]))
+        outcomes[i] = processOne(scans[i], pipeline, opt, scans);
       std::lock_guard<std::mutex> lock(reportMutex);
       report(outcomes[i], ++done, int(scans.size()));
     }

@@ -97,7 +97,9 @@ TEST(InterruptedBatch, KilledBatchLeavesOnlyCompleteFilesUnderFinalNames) {
   const auto rerun = sf::test::runCli(args);
   EXPECT_EQ(rerun.exitCode, 0) << rerun.err;
   EXPECT_TRUE(contains(rerun.err, "skipped")) << rerun.err;
-  if (!firstReport.empty()) EXPECT_EQ(bytesOf(out / "a.report.json"), firstReport);
+  if (!firstReport.empty()) {
+    EXPECT_EQ(bytesOf(out / "a.report.json"), firstReport);
+  }
   for (const char* stem : {"a", "b", "c", "d", "e", "f", "g", "h"}) {
     expectCompleteOutput(out / (std::string(stem) + ".report.json"));
     expectCompleteOutput(out / (std::string(stem) + ".body.ply"));
@@ -131,5 +133,20 @@ TEST(InterruptedBatch, OutputNeverOverwritesAnInput) {
   EXPECT_EQ(bytesOf(dir / "s.body.ply"), input) << "an input was overwritten\n" << r.err;
   EXPECT_NE(r.exitCode, 0) << "the clash must be reported\n" << r.err;
   EXPECT_TRUE(contains(r.err, "s.body.ply")) << r.err;
+  fs::remove_all(dir);
+}
+
+TEST(InterruptedBatch, TwoScansWithOneStemAreNotMerged) {
+  // a/x.ply and b/x.ply both map to out/x.*: the second is refused, not "skipped".
+  const fs::path dir = kRoot / ("stem-" + std::to_string(::getpid()));
+  const auto first = copiesOfGoodScan(dir / "a", {"x.ply"});
+  fs::create_directories(dir / "b");
+  fs::copy_file(dir / "a" / "x.ply", dir / "b" / "x.ply");
+  const QString second = QString::fromStdString((dir / "b" / "x.ply").string());
+  const auto r = sf::test::runCli({"process", first[0], second, "--out",
+                                   QString::fromStdString((dir / "out").string()), "--jobs", "1"});
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, second.toStdString() + ": same output name 'x'")) << r.err;
+  expectCompleteOutput(dir / "out" / "x.report.json");
   fs::remove_all(dir);
 }
