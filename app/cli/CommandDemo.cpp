@@ -1,13 +1,16 @@
 // `shapefactor demo [--out DIR] [--bodies N]`: the whole method on built-in
-// phantom scans, through the same code as `process`: generate a population of
-// scan files, process them, and compare what the pipeline found with the
-// phantoms' known truth.
+// phantom scans, through the same code as `process` and `fit`: generate a
+// population of scan files, process them, compare what the pipeline found with
+// the phantoms' known truth, fit the shape-factor model and morph it.
 #include "Command.h"
 #include "ScanBatch.h"
 #include "core/Error.h"
+#include "io/ObjWriter.h"
 #include "io/PlyWriter.h"
 #include "phantom/PhantomScan.h"
 #include "phantom/PopulationSampler.h"
+#include "shapefactor/LeaveOneOut.h"
+#include "shapefactor/ModelFile.h"
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -15,6 +18,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
+#include <iomanip>
 #include <random>
 
 namespace sf::cli {
@@ -76,11 +80,51 @@ void printComparison(const std::vector<DemoBody>& bodies, const std::string& out
   }
 }
 
+// Fits the joint shape-factor model of the processed phantoms and morphs it to
+// a small, a middle and a large request, each measured again.
+void fitAndMorph(const std::vector<DemoBody>& bodies, const std::string& out, std::ostream& log) {
+  std::vector<shapefactor::PopulationBody> population;
+  for (const DemoBody& b : bodies) {
+    const std::string mesh = out + "/bodies/" + scanStem(b.scanPath) + ".body.ply";
+    if (std::filesystem::exists(mesh)) population.push_back(shapefactor::loadPopulationBody(mesh));
+  }
+  if (population.size() < 3) {
+    log << "\nToo few bodies processed to fit a model.\n";
+    return;
+  }
+  const std::vector<std::string> sizes = {"bust", "waist", "hip", "stature"};
+  const shapefactor::Model model = shapefactor::fitBodies(population, sizes, {});
+  shapefactor::writeModel(out + "/model.ply", model);
+  log << "\nJoint shape-factor model of " << population.size() << " bodies (bust, waist, hip, "
+      << "stature): " << out << "/model.ply\n";
+  std::filesystem::create_directories(out + "/morphs");
+  const std::map<std::string, std::map<std::string, double>> requests = {
+      {"small", {{"bust", 840}, {"waist", 700}, {"hip", 930}, {"stature", 1580}}},
+      {"middle", {{"bust", 920}, {"waist", 780}, {"hip", 1000}, {"stature", 1640}}},
+      {"large", {{"bust", 1000}, {"waist", 860}, {"hip", 1070}, {"stature", 1700}}}};
+  shapefactor::MorphOptions options;
+  options.closedLoop = true;
+  for (const auto& [name, request] : requests) {
+    const shapefactor::MorphOutcome m = shapefactor::morphToSizes(model, request, options);
+    PointCloud body;
+    body.points = m.body.vertices;
+    body.faces = model.referenceMesh().faces;
+    const std::string path = out + "/morphs/" + name + ".obj";
+    io::writeObj(path, body);
+    log << "  " << path << ":";
+    for (const auto& [size, wanted] : request)
+      log << "  " << size << " " << int(wanted) << " -> " << std::fixed << std::setprecision(1)
+          << m.achieved.at(size);
+    log << "\n";
+    for (const std::string& w : m.warnings) log << "    warning: " << w << "\n";
+  }
+}
+
 class DemoCommand : public Command {
 public:
   std::string name() const override { return "demo"; }
   std::string summary() const override {
-    return "run the method on built-in phantom scans and print a summary";
+    return "the method on built-in phantom scans: process, fit, morph, with a summary";
   }
   std::string help() const override {
     return "usage: shapefactor demo [--out DIR] [--bodies N]\n"
@@ -112,8 +156,11 @@ public:
       failed += o.status == ScanOutcome::Status::Failed;
     });
     printComparison(bodies, opt.outDir, ctx.out());
-    ctx.out() << "\nOutputs in " << out << "/ (scans/, bodies/: <stem>.body.ply, "
-              << "<stem>.report.json)\n";
+    fitAndMorph(bodies, out, ctx.out());
+    ctx.out() << "\nOutputs in " << out << "/: scans/, bodies/ (<stem>.body.ply, "
+              << "<stem>.report.json), model.ply (+ model.json), morphs/\n"
+              << "Look at them: shapefactor-studio " << out << "/scans/*.ply --model " << out
+              << "/model.ply --run\n";
     return failed ? 1 : 0;
   }
 };

@@ -47,9 +47,7 @@ public:
     const std::vector<std::string> sizes = parseSizeList(*sizesText);
 
     const std::vector<PopulationBody> bodies = loadBodies(ctx, inputs, work);
-    FitAccumulator sums(sizes, bodies.front().mesh, fit.reference);
-    for (const PopulationBody& b : bodies) sums.add(b.name, fitPoints(b.mesh, b.landmarks), sizesOf(b, sizes));
-    const Model model = sums.solve(fit);
+    const Model model = fitBodies(bodies, sizes, fit);
     writeModel(*out, model);
     printSummary(ctx.out(), model, *out);
     return 0;

@@ -30,6 +30,14 @@ std::vector<double> sizesOf(const PopulationBody& body, const std::vector<std::s
   return g;
 }
 
+Model fitBodies(const std::vector<PopulationBody>& bodies, const std::vector<std::string>& sizes,
+                const FitOptions& options) {
+  if (bodies.empty()) throwBadUsage("no bodies to fit");
+  FitAccumulator sums(sizes, bodies.front().mesh, options.reference);
+  for (const PopulationBody& b : bodies) sums.add(b.name, fitPoints(b.mesh, b.landmarks), sizesOf(b, sizes));
+  return sums.solve(options);
+}
+
 std::vector<Vec3> scaledMeanBody(const Model& meanModel, double stature) {
   const std::vector<Vec3>& v = meanModel.referenceMesh().vertices;
   Vec3 centre = Vec3::Zero();

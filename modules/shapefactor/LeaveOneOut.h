@@ -50,4 +50,8 @@ Evaluation leaveOneOut(const std::vector<PopulationBody>& bodies, const Evaluati
 // Each body's chosen sizes in order; BadInput naming the body if one is missing.
 std::vector<double> sizesOf(const PopulationBody& body, const std::vector<std::string>& sizes);
 
+// The model of `bodies` for `sizes` (streamed through a FitAccumulator).
+Model fitBodies(const std::vector<PopulationBody>& bodies, const std::vector<std::string>& sizes,
+                const FitOptions& options);
+
 }  // namespace sf::shapefactor
