@@ -68,4 +68,11 @@ std::string expectError(const std::function<void()>& call, const std::string& pa
   return {};
 }
 
+io::ReadOptions smallMm() {
+  io::ReadOptions opts;
+  opts.minPoints = 3;
+  opts.units = io::UnitsChoice::Millimetres;
+  return opts;
+}
+
 }  // namespace sf::test

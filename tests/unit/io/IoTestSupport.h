@@ -3,6 +3,7 @@
 // check that a call fails with BadInput naming the file.
 #include "core/Error.h"
 #include "core/PointCloud.h"
+#include "io/ReadOptions.h"
 #include <functional>
 #include <string>
 
@@ -31,5 +32,9 @@ std::string readBytes(const std::string& path);
 // name of `path` and `fragment`; returns the message.
 std::string expectError(const std::function<void()>& call, const std::string& path,
                         const std::string& fragment, ErrorKind kind = ErrorKind::BadInput);
+
+// Read options for the small hand-made files of the format tests: a few
+// points, in mm.
+io::ReadOptions smallMm();
 
 }  // namespace sf::test

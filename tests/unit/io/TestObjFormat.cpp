@@ -6,14 +6,6 @@
 using namespace sf;
 using namespace sf::test;
 
-namespace {
-io::ReadOptions smallMm() {
-  io::ReadOptions opts;
-  opts.minPoints = 3;
-  opts.units = io::UnitsChoice::Millimetres;
-  return opts;
-}
-}  // namespace
 
 TEST(ObjFormat, RoundTripKeepsPointsAndFaces) {
   TempDir dir;

@@ -7,12 +7,6 @@ using namespace sf;
 using namespace sf::test;
 
 namespace {
-io::ReadOptions smallMm() {
-  io::ReadOptions opts;
-  opts.minPoints = 3;
-  opts.units = io::UnitsChoice::Millimetres;
-  return opts;
-}
 
 std::string header(const std::string& data, size_t points) {
   return "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z intensity normal_x normal_y normal_z\n"

@@ -8,12 +8,6 @@ using namespace sf;
 using namespace sf::test;
 
 namespace {
-io::ReadOptions smallMm() {
-  io::ReadOptions opts;
-  opts.minPoints = 3;
-  opts.units = io::UnitsChoice::Millimetres;
-  return opts;
-}
 
 PointCloud grid(int n) {  // an n x n vertex sheet, 2 triangles per cell, body sized
   PointCloud cloud;

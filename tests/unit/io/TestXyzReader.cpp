@@ -5,14 +5,6 @@
 using namespace sf;
 using namespace sf::test;
 
-namespace {
-io::ReadOptions smallMm() {
-  io::ReadOptions opts;
-  opts.minPoints = 3;
-  opts.units = io::UnitsChoice::Millimetres;
-  return opts;
-}
-}  // namespace
 
 TEST(XyzReader, SeparatorsCommentsHeaderAndExtraColumns) {
   TempDir dir;
