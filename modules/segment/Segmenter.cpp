@@ -48,6 +48,20 @@ Part classify(const Vec3& p, const Borders& b) {
   return Part::Torso;
 }
 
+// A part with (almost) no points means the landmarks do not cut a body of six
+// parts: say so here rather than let a later step fail obscurely.
+void requireEveryPart(const PartLabels& labels, size_t minimum) {
+  const auto counts = labels.counts();
+  for (int p = 0; p < kPartCount; ++p)
+    if (counts[size_t(p)] < minimum)
+      throw Error(ErrorKind::BadInput,
+                  std::string("the ") + kPartNames[size_t(p)] + " has only " +
+                      std::to_string(counts[size_t(p)]) + " points after cutting at the landmarks",
+                  {}, "segment",
+                  "arms pressed to the body, a limb missing or a landmark misplaced? "
+                  "check the landmarks or give them with --landmarks-file");
+}
+
 }  // namespace
 
 PartLabels segmentBody(const std::vector<Vec3>& pts, const Landmarks& lm,
@@ -59,6 +73,7 @@ PartLabels segmentBody(const std::vector<Vec3>& pts, const Landmarks& lm,
   labels.labels.resize(pts.size());
   for (size_t i = 0; i < pts.size(); ++i)
     labels.labels[i] = static_cast<uint8_t>(classify(pts[i], borders));
+  requireEveryPart(labels, opt.minPartPoints);
   return labels;
 }
 

@@ -20,6 +20,8 @@ struct SegmentOptions {
   double legLateral = 0.58, legForward = -0.18;
   // Head border: z = neck z + neckForward * (y - neck y).
   double neckForward = 0.25;
+  // Fewer points than this in any part: refused (not a six-part body).
+  size_t minPartPoints = 200;
 };
 
 PartLabels segmentBody(const std::vector<Vec3>& bodyPoints, const Landmarks& landmarks,

@@ -31,3 +31,20 @@ TEST(Segmenter, PhantomPartsMatchTheTruth) {
 TEST(Segmenter, NeedsLandmarks) {
   EXPECT_THROW(sf::segmentBody({sf::Vec3::Zero()}, sf::Landmarks{}), sf::Error);
 }
+
+TEST(Segmenter, RefusesLandmarksThatLeaveAPartEmpty) {
+  sf::ScanOptions o;
+  o.points = 40000;
+  const sf::PhantomScan s = sf::makePhantomScan(sf::PhantomSizes{}, o);
+  sf::Landmarks lm = s.truth.landmarksBody;
+  lm.valid = true;
+  // An armpit placed beyond the hand: nothing is left of that arm.
+  lm.leftArmpit.position.x() += 900.f;
+  try {
+    sf::segmentBody(s.truth.bodyPoints, lm);
+    FAIL() << "an empty left arm was accepted";
+  } catch (const sf::Error& e) {
+    EXPECT_EQ(e.kind(), sf::ErrorKind::BadInput);
+    EXPECT_NE(e.message().find("left_arm has only"), std::string::npos) << e.message();
+  }
+}
