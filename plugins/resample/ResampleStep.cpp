@@ -23,7 +23,7 @@ public:
             {"outlier_mm", ParameterType::Double, double(d.outlierMm), 1, 200, "mm",
              "Radius this far from its neighbours' median is an outlier"},
             {"smooth_iterations", ParameterType::Int, d.smoothIterations, 0, 20, "",
-             "[1 2 1] smoothing passes across angle and rings"}};
+             "[1 2 1] smoothing passes across neighbouring rings"}};
   }
 
 protected:
