@@ -1,9 +1,22 @@
 #include "MeasurePlugin.h"
 #include "core/Error.h"
+#include "measure/CloudSections.h"
 #include "measure/Measure.h"
 
 namespace sf::plugins {
 namespace {
+
+// The bust girth is set by the two breast apexes, which the 72-ray rings
+// round off (about -6 mm on the public scans); the scan points keep them. The
+// level stays the mesh's (a noisy point profile finds worse levels).
+void retakeBustOnPoints(const BodyState& s, Measurements& m) {
+  const auto level = m.levels.find("bust");
+  if (level == m.levels.end()) return;
+  const MeasureOptions defaults;
+  const CloudSections points(s.bodyPoints, s.labels->labels, defaults.slabHalfWidth,
+                             defaults.profileHalfWidth);
+  m.set("bust", points.girth(level->second), level->second);
+}
 
 class MeasureStep : public Step {
 public:
@@ -15,7 +28,10 @@ public:
   ParameterSchema parameters() const override {
     return {{"source", ParameterType::Choice, std::string("mesh"), 0, 0, "",
              "Measure the body mesh (smooth, hole-free) or the labelled scan points",
-             {"mesh", "cloud"}}};
+             {"mesh", "cloud"}},
+            {"bust_from_points", ParameterType::Bool, true, 0, 0, "",
+             "Bust girth from the scan points at the mesh's bust level: the rings flatten the "
+             "breast apexes a tape touches (docs/measurements.md)"}};
   }
 
 protected:
@@ -27,6 +43,7 @@ protected:
     const Landmarks* lm = s.landmarks ? &*s.landmarks : nullptr;
     Measurements m = useMesh ? measureMesh(s.mesh->vertices, s.mesh->faces, s.mesh->part, lm)
                              : measureCloud(s.bodyPoints, s.labels->labels, lm);
+    if (useMesh && s.labels && p.getBool(parameters(), "bust_from_points")) retakeBustOnPoints(s, m);
     // The mesh's top cap sits below the crown the scanner missed; align restored it.
     if (s.frame && s.frame->stature > 0) m.set("stature", s.frame->stature, s.frame->stature);
     s.measurements = m;
