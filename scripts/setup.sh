@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev
-  libvtk9-dev libeigen3-dev libopencv-dev libnanoflann-dev
+  libvtk9-dev libeigen3-dev libopencv-dev libnanoflann-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri mesa-utils
   clang libclang-rt-14-dev
