@@ -3,14 +3,10 @@
 #include "Command.h"
 #include "ScanBatch.h"
 #include "core/Error.h"
-#include "io/ScanReader.h"
-#include "measure/Measure.h"
-#include <QFile>
-#include <QJsonArray>
+#include "shapefactor/PopulationBody.h"
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <cstdio>
-#include <filesystem>
 #include <ostream>
 
 namespace sf::cli {
@@ -20,42 +16,12 @@ bool endsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-Vec3 vec3(const QJsonValue& v) {
-  const QJsonArray a = v.toArray();
-  return Vec3(float(a[0].toDouble()), float(a[1].toDouble()), float(a[2].toDouble()));
-}
-
-// A body mesh needs the scan->body transform and landmarks from its report.
+// A body mesh is measured in the frame and with the landmarks of its report;
+// stature is the report's (align restores the crown the mesh's cap misses).
 Measurements measureBodyMesh(const std::string& meshPath) {
-  const std::string reportPath =
-      meshPath.substr(0, meshPath.size() - std::string(".body.ply").size()) + ".report.json";
-  QFile f(QString::fromStdString(reportPath));
-  if (!f.open(QIODevice::ReadOnly))
-    throwBadInput(meshPath, "a body mesh is measured with its report, and " + reportPath +
-                                " cannot be read");
-  const QJsonObject report = QJsonDocument::fromJson(f.readAll()).object();
-  BodyFrame frame;
-  const QJsonArray m = report.value("scan_to_body").toArray();
-  if (m.size() != 4) throwBadInput(reportPath, "no scan_to_body matrix");
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) frame.scanToBody(r, c) = m[r].toArray()[c].toDouble();
-  const PointCloud mesh = io::readScan(meshPath);
-  if (mesh.faces.empty() || !mesh.extra.count("part"))
-    throwBadInput(meshPath, "not a body mesh (needs faces and a 'part' property)");
-  std::vector<Vec3> vertices;
-  for (const Vec3& p : mesh.points) vertices.push_back(frame.toBody(p));
-  const std::vector<float>& partValues = mesh.extra.at("part");
-  const std::vector<uint8_t> parts(partValues.begin(), partValues.end());
-  const QJsonObject lmJson = report.value("landmarks").toObject();
-  Landmarks lm;
-  lm.leftArmpit.position = frame.toBody(vec3(lmJson.value("left_armpit")));
-  lm.rightArmpit.position = frame.toBody(vec3(lmJson.value("right_armpit")));
-  lm.crotch.position = frame.toBody(vec3(lmJson.value("crotch")));
-  lm.neck.position = frame.toBody(vec3(lmJson.value("neck")));
-  lm.valid = lmJson.contains("crotch");
-  Measurements result = measureMesh(vertices, mesh.faces, parts, &lm);
-  if (const double stature = report.value("stature_estimate").toDouble(); stature > 0)
-    result.set("stature", stature, stature);
+  const shapefactor::PopulationBody body = shapefactor::loadPopulationBody(meshPath);
+  Measurements result = body.sizes;
+  if (const auto stature = body.reportSizes.get("stature")) result.set("stature", *stature, *stature);
   return result;
 }
 

@@ -2,6 +2,7 @@
 // issue's figures for topology, correspondence, fidelity and sizes.
 #include "GroundTruth.h"
 #include "PipelineRunner.h"
+#include "align/Align.h"
 #include "mesh/MeshDistance.h"
 #include <gtest/gtest.h>
 #include <algorithm>
@@ -35,19 +36,12 @@ double mean(const std::vector<float>& v) {
   return v.empty() ? 0 : s / double(v.size());
 }
 
-std::vector<Vec3> toBody(const sf::BodyFrame& f, const std::vector<Vec3>& scan) {
-  std::vector<Vec3> out;
-  out.reserve(scan.size());
-  for (const Vec3& p : scan) out.push_back(f.toBody(p));
-  return out;
-}
-
 Body evaluate(const sf::test::PipelineRunner& runner, const std::string& id) {
   const sf::test::GroundTruth gt = sf::test::loadGroundTruth(id);
   const sf::BodyState s = runner.run(sf::test::populationDir() + "/" + id + ".scan.ply");
   Body b{id, *s.mesh};
   const sf::PointCloud truthMesh = sf::test::loadGroundTruthMesh(id);
-  const sf::MeshDistance truth(toBody(*s.frame, truthMesh.points), truthMesh.faces);
+  const sf::MeshDistance truth(sf::toBodyFrame(*s.frame, truthMesh.points), truthMesh.faces);
   const sf::MeshDistance ours(b.mesh.vertices, b.mesh.faces);
   const std::vector<float> scanDist = ours.distances(s.bodyPoints);
   b.scanToMeshMean = mean(scanDist);
