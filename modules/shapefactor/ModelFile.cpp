@@ -2,13 +2,18 @@
 #include "core/Error.h"
 #include "io/AtomicFile.h"
 #include "io/PlyWriter.h"
-#include "io/ScanReader.h"
+#include "io/CloudValidation.h"
+#include "io/FileBuffer.h"
+#include "io/PlyReader.h"
 #include "shapefactor/PopulationBody.h"
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 
 namespace sf::shapefactor {
 namespace {
@@ -107,39 +112,57 @@ std::string sidecarJson(const Model& model, const std::string& plyName) {
 
 // ---- reading ----
 
+// Upper bounds that keep every product below in range; far above real models
+// (about 140k vertices, 64 rays, 100 rings per part).
+constexpr int kMaxRays = 100'000;
+constexpr int kMaxRingsPerPart = 100'000;
+constexpr size_t kMaxModelVertices = io::ReadOptions{}.maxPoints;
+constexpr size_t kMaxSizes = 16;
+
+// The parsed sidecar and typed access that names the sidecar in every error.
 class SidecarReader {
 public:
-  explicit SidecarReader(std::string path) : path_(std::move(path)) {}
-
-  QJsonObject load() const {
-    QFile file(q(path_));
-    if (!file.open(QIODevice::ReadOnly))
-      throwBadInput(path_, "cannot open the model's JSON sidecar", "keep MODEL.json next to MODEL.ply");
+  SidecarReader(std::string_view json, std::string name) : name_(std::move(name)) {
     QJsonParseError error{};
-    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &error);
-    if (!doc.isObject()) throwBadInput(path_, "corrupt model sidecar: " + error.errorString().toStdString());
-    const QJsonObject root = doc.object();
-    if (root.value("format").toString() != kModelFormatName)
-      throwBadInput(path_, "not a ShapeFactor model sidecar (format is not shapefactor-model)");
-    const int version = root.value("format_version").toInt(-1);
+    const QJsonDocument doc =
+        QJsonDocument::fromJson(QByteArray(json.data(), qsizetype(json.size())), &error);
+    if (error.error != QJsonParseError::NoError)
+      throwBadInput(name_, "corrupt model sidecar: " + error.errorString().toStdString());
+    if (!doc.isObject()) throwBadInput(name_, "corrupt model sidecar: not a JSON object");
+    root_ = doc.object();
+    if (root_.value("format").toString() != kModelFormatName)
+      throwBadInput(name_, "not a ShapeFactor model sidecar (format is not shapefactor-model)");
+    const int version = root_.value("format_version").toInt(-1);
     if (version != kModelFormatVersion)
-      throwBadInput(path_, "incompatible model format version " + std::to_string(version) +
+      throwBadInput(name_, "incompatible model format version " + std::to_string(version) +
                                " (this build reads version " + std::to_string(kModelFormatVersion) + ")",
                     "refit the model with this version of shapefactor");
-    return root;
   }
+
+  const QJsonObject& root() const { return root_; }
+  const std::string& name() const { return name_; }
 
   std::vector<double> numbers(const QJsonObject& o, const char* key, size_t expected) const {
     const QJsonArray a = o.value(key).toArray();
     if (size_t(a.size()) != expected)
-      throwBadInput(path_, std::string("'") + key + "' must have " + std::to_string(expected) + " numbers");
+      throwBadInput(name_, std::string("'") + key + "' must have " + std::to_string(expected) + " numbers");
     std::vector<double> out;
     for (const QJsonValue& v : a) {
       if (!v.isDouble() || !std::isfinite(v.toDouble()))
-        throwBadInput(path_, std::string("'") + key + "' holds a value that is not a number");
+        throwBadInput(name_, std::string("'") + key + "' holds a value that is not a number");
       out.push_back(v.toDouble());
     }
     return out;
+  }
+
+  // An integer in [low, high]; checked as a double so 1e300 or 2.5 cannot
+  // reach a conversion to int.
+  int integer(const QJsonValue& v, const std::string& what, int low, int high) const {
+    const double x = v.toDouble(std::nan(""));
+    if (!(x >= low && x <= high) || x != std::floor(x))
+      throwBadInput(name_, what + " must be an integer in " + std::to_string(low) + ".." +
+                               std::to_string(high));
+    return int(x);
   }
 
   std::vector<std::string> strings(const QJsonObject& o, const char* key) const {
@@ -148,10 +171,9 @@ public:
     return out;
   }
 
-  const std::string& path() const { return path_; }
-
 private:
-  std::string path_;
+  std::string name_;
+  QJsonObject root_;
 };
 
 const std::vector<float>& column(const PointCloud& cloud, const std::string& name,
@@ -160,17 +182,24 @@ const std::vector<float>& column(const PointCloud& cloud, const std::string& nam
   if (it == cloud.extra.end())
     throwBadInput(path, "the model PLY has no vertex property '" + name + "'",
                   "the file is not a ShapeFactor model or does not match its sidecar");
+  for (float value : it->second)
+    if (!std::isfinite(value))
+      throwBadInput(path, "the model PLY's property '" + name + "' holds a value that is not a number");
   return it->second;
 }
 
-void readSidecar(const SidecarReader& reader, ModelData& d) {
-  const QJsonObject root = reader.load();
-  d.mode = root.value("mode").toString() == "paper" ? FitMode::Paper : FitMode::Joint;
-  if (root.value("mode").toString() != "paper" && root.value("mode").toString() != "joint")
-    throwBadInput(reader.path(), "unknown model mode");
+void readSizes(const SidecarReader& reader, ModelData& d) {
+  const QJsonObject& root = reader.root();
+  const QString mode = root.value("mode").toString();
+  if (mode != "paper" && mode != "joint") throwBadInput(reader.name(), "unknown model mode");
+  d.mode = mode == "paper" ? FitMode::Paper : FitMode::Joint;
   d.sizes = reader.strings(root, "sizes");
   const size_t m = d.sizes.size();
-  if (m == 0 || m > 16) throwBadInput(reader.path(), "the model must have 1..16 sizes");
+  if (m == 0 || m > kMaxSizes) throwBadInput(reader.name(), "the model must have 1..16 sizes");
+  for (size_t k = 0; k < m; ++k)
+    if (d.sizes[k].empty() || std::find(d.sizes.begin(), d.sizes.begin() + long(k), d.sizes[k]) !=
+                                  d.sizes.begin() + long(k))
+      throwBadInput(reader.name(), "size names must be distinct and not empty");
   d.gRef = reader.numbers(root, "g_ref", m);
   d.reference = root.value("reference").toString("mean").toStdString();
   d.ridge = root.value("ridge").toDouble();
@@ -182,25 +211,41 @@ void readSidecar(const SidecarReader& reader, ModelData& d) {
   d.population.min = reader.numbers(pop, "min", m);
   d.population.max = reader.numbers(pop, "max", m);
   d.population.covariance = reader.numbers(pop, "covariance", m * m);
-  const QJsonObject mesh = root.value("mesh").toObject();
-  const std::vector<double> rings = reader.numbers(mesh, "rings_per_part", kPartCount);
-  d.layout.rays = mesh.value("rays").toInt();
-  int offset = 0;
+}
+
+// The ring layout, checked against the declared vertex count (returned).
+size_t readLayout(const SidecarReader& reader, ModelData& d) {
+  const QJsonObject mesh = reader.root().value("mesh").toObject();
+  const QJsonArray rings = mesh.value("rings_per_part").toArray();
+  if (rings.size() != kPartCount)
+    throwBadInput(reader.name(), "'rings_per_part' must have " + std::to_string(kPartCount) + " numbers");
+  d.layout.rays = reader.integer(mesh.value("rays"), "'rays'", 1, kMaxRays);
+  const size_t vertices =
+      size_t(reader.integer(mesh.value("vertices"), "'vertices'", 3, int(kMaxModelVertices)));
+  std::array<int, kPartCount> ringCounts{};
+  int64_t total = 0;  // 64 bits: up to 6 * kMaxRingsPerPart * kMaxRays
   for (int p = 0; p < kPartCount; ++p) {
-    d.layout.ringsPerPart[size_t(p)] = int(rings[size_t(p)]);
-    d.layout.partOffset[size_t(p)] = offset;
-    offset += int(rings[size_t(p)]) * d.layout.rays + 2;
+    ringCounts[size_t(p)] = reader.integer(rings[p], "'rings_per_part'", 0, kMaxRingsPerPart);
+    total += int64_t(ringCounts[size_t(p)]) * d.layout.rays + 2;
   }
-  d.layout.vertices.resize(size_t(mesh.value("vertices").toInt()));
+  if (total != int64_t(vertices))
+    throwBadInput(reader.name(), "the model's vertex count " + std::to_string(vertices) +
+                                     " does not match its ring layout (" + std::to_string(total) + ")");
+  int offset = 0;  // fits: the total is at most kMaxModelVertices
+  for (int p = 0; p < kPartCount; ++p) {
+    d.layout.ringsPerPart[size_t(p)] = ringCounts[size_t(p)];
+    d.layout.partOffset[size_t(p)] = offset;
+    offset += ringCounts[size_t(p)] * d.layout.rays + 2;
+  }
+  return vertices;
 }
 
 void readLandmarks(const SidecarReader& reader, ModelData& d) {
-  const QJsonObject root = reader.load();
-  const QJsonObject lms = root.value("landmarks").toObject();
+  const QJsonObject lms = reader.root().value("landmarks").toObject();
   const size_t m = d.sizes.size(), nv = d.layout.vertices.size();
   for (int i = 0; i < kLandmarkCount; ++i) {
     const QJsonObject lm = lms.value(kLandmarkNames[size_t(i)]).toObject();
-    if (lm.isEmpty()) throwBadInput(reader.path(), std::string("landmark ") + kLandmarkNames[size_t(i)] + " missing");
+    if (lm.isEmpty()) throwBadInput(reader.name(), std::string("landmark ") + kLandmarkNames[size_t(i)] + " missing");
     const size_t p = nv + size_t(i);
     const std::vector<double> ref = reader.numbers(lm, "reference", 3);
     d.referencePoints[p] = Vec3(float(ref[0]), float(ref[1]), float(ref[2]));
@@ -216,16 +261,28 @@ void readLandmarks(const SidecarReader& reader, ModelData& d) {
   }
 }
 
-void readVertices(const PointCloud& cloud, const std::string& path, ModelData& d) {
-  const size_t nv = d.layout.vertices.size(), m = d.sizes.size();
+std::vector<uint8_t> partLabels(const PointCloud& cloud, const std::string& path) {
+  std::vector<uint8_t> labels;
+  labels.reserve(cloud.points.size());
+  for (float value : column(cloud, "part", path)) {
+    if (!(value >= 0 && value < kPartCount) || value != std::floor(value))
+      throwBadInput(path, "the model PLY's 'part' property holds " + std::to_string(value) +
+                              ", not a part number 0.." + std::to_string(kPartCount - 1));
+    labels.push_back(uint8_t(value));
+  }
+  return labels;
+}
+
+void readVertices(const PointCloud& cloud, const std::string& path, size_t declaredVertices,
+                  ModelData& d) {
+  const size_t nv = declaredVertices, m = d.sizes.size();
   if (cloud.points.size() != nv)
     throwBadInput(path, "the model PLY has " + std::to_string(cloud.points.size()) +
                             " vertices, its sidecar says " + std::to_string(nv));
   if (cloud.faces.empty()) throwBadInput(path, "the model PLY has no faces");
   d.layout.vertices = cloud.points;
   d.layout.faces = cloud.faces;
-  const std::vector<float>& part = column(cloud, "part", path);
-  d.layout.part.assign(part.begin(), part.end());
+  d.layout.part = partLabels(cloud, path);
   const size_t points = nv + kLandmarkCount;
   d.referencePoints.assign(points, Vec3::Zero());
   d.factors.assign(points * 3 * m, 0.f);
@@ -243,9 +300,42 @@ void readVertices(const PointCloud& cloud, const std::string& path, ModelData& d
   }
   std::copy_n(column(cloud, "r2", path).begin(), nv, d.r2Fit.begin());
   std::copy_n(column(cloud, "resid_rms", path).begin(), nv, d.residualRms.begin());
-  if (cloud.points.size() != size_t(d.layout.partOffset[kPartCount - 1] +
-                                    d.layout.ringsPerPart[kPartCount - 1] * d.layout.rays + 2))
-    throwBadInput(path, "the model's vertex count does not match its ring layout");
+}
+
+// The PLY as readScan() reads it in mm, from any buffer. The PLY reader
+// allocates no more than the data can fill, so memory follows the input size.
+PointCloud readModelPly(const io::FileBuffer& ply) {
+  io::ReadOptions options;
+  options.units = io::UnitsChoice::Millimetres;
+  options.minPoints = 3;  // a model is any mesh layout, not only a scan-sized body
+  options.maxPoints = kMaxModelVertices;
+  try {
+    PointCloud cloud = io::parsePly(ply, options);
+    io::validateCloud(cloud, ply.path(), options);
+    return cloud;
+  } catch (const Error& e) {
+    throw e.file().empty() ? e.withFile(ply.path()) : e;
+  }
+}
+
+Model modelFrom(const io::FileBuffer& ply, const SidecarReader& sidecar) {
+  ModelData d;
+  readSizes(sidecar, d);
+  const size_t vertices = readLayout(sidecar, d);
+  readVertices(readModelPly(ply), ply.path(), vertices, d);
+  readLandmarks(sidecar, d);
+  try {
+    return Model(std::move(d));
+  } catch (const Error& e) {
+    throwBadInput(ply.path(), "inconsistent model: " + e.reason());
+  }
+}
+
+std::string readSidecarFile(const std::string& path) {
+  QFile file(q(path));
+  if (!file.open(QIODevice::ReadOnly))
+    throwBadInput(path, "cannot open the model's JSON sidecar", "keep MODEL.json next to MODEL.ply");
+  return file.readAll().toStdString();
 }
 
 }  // namespace
@@ -265,23 +355,15 @@ void writeModel(const std::string& modelPly, const Model& model) {
 }
 
 Model readModel(const std::string& modelPly) {
-  const SidecarReader reader(modelSidecarPath(modelPly));
-  ModelData d;
-  readSidecar(reader, d);
-  io::ReadOptions options;
-  options.units = io::UnitsChoice::Millimetres;
-  options.minPoints = 3;  // a model is any mesh layout, not only a scan-sized body
-  try {
-    readVertices(io::readScan(modelPly, options), modelPly, d);
-  } catch (const Error& e) {
-    throw e.file().empty() ? e.withFile(modelPly) : e;
-  }
-  readLandmarks(reader, d);
-  try {
-    return Model(std::move(d));
-  } catch (const Error& e) {
-    throwBadInput(modelPly, "inconsistent model: " + e.reason());
-  }
+  const std::string sidecarPath = modelSidecarPath(modelPly);
+  const SidecarReader sidecar(readSidecarFile(sidecarPath), sidecarPath);
+  return modelFrom(io::FileBuffer::load(modelPly), sidecar);
+}
+
+Model parseModel(std::string_view plyBytes, const std::string& plyName,
+                 std::string_view sidecarJson, const std::string& sidecarName) {
+  const SidecarReader sidecar(sidecarJson, sidecarName);
+  return modelFrom(io::FileBuffer::fromMemory(plyBytes, plyName), sidecar);
 }
 
 }  // namespace sf::shapefactor

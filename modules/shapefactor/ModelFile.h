@@ -5,6 +5,7 @@
 // mode, sizes, g_ref, population statistics, mesh layout, landmark factors).
 #include "shapefactor/Model.h"
 #include <string>
+#include <string_view>
 
 namespace sf::shapefactor {
 
@@ -18,7 +19,15 @@ std::string modelSidecarPath(const std::string& modelPly);
 void writeModel(const std::string& modelPly, const Model& model);
 
 // Throws sf::Error(BadInput) naming the file for a missing, corrupt or
-// incompatible (other format version, mismatched sidecar) model.
+// incompatible (other format version, mismatched sidecar) model. Reads both
+// files and calls parseModel().
 Model readModel(const std::string& modelPly);
+
+// The same from the two files' bytes (fuzzers, tests): `plyName` and
+// `sidecarName` are what errors name. Every count and index is checked before
+// it sizes or addresses anything, so arbitrary bytes give sf::Error(BadInput)
+// and memory in proportion to the input.
+Model parseModel(std::string_view plyBytes, const std::string& plyName,
+                 std::string_view sidecarJson, const std::string& sidecarName);
 
 }  // namespace sf::shapefactor

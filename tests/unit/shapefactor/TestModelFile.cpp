@@ -1,9 +1,11 @@
 #include "SyntheticPopulation.h"
 #include "core/Error.h"
 #include "io/PlyWriter.h"
+#include "io/ScanReader.h"
 #include "shapefactor/ModelFile.h"
 #include <gtest/gtest.h>
 #include <filesystem>
+#include <cmath>
 #include <fstream>
 #include <unistd.h>
 
@@ -41,6 +43,23 @@ protected:
       EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
     }
+  }
+
+  // Replaces the number after "key": in the sidecar by `text`.
+  void setSidecarNumber(const std::string& key, const std::string& text) {
+    std::string json = readText(modelSidecarPath(path_));
+    const size_t at = json.find("\"" + key + "\": ");
+    ASSERT_NE(at, std::string::npos) << key;
+    const size_t begin = at + key.size() + 4;
+    const size_t end = json.find_first_of(",\n}", begin);
+    json.replace(begin, end - begin, text);
+    writeText(modelSidecarPath(path_), json);
+  }
+  static io::ReadOptions plyOptions() {
+    io::ReadOptions options;
+    options.units = io::UnitsChoice::Millimetres;
+    options.minPoints = 3;
+    return options;
   }
 
   fs::path dir_;
@@ -100,14 +119,57 @@ TEST_F(ModelFileTest, CorruptOrMissingSidecarIsBadInput) {
   expectBadInput("model.json", "cannot open");
 }
 
-TEST_F(ModelFileTest, SidecarOfAnotherModelIsRejected) {
-  std::string json = readText(modelSidecarPath(path_));
-  const std::string key = "\"vertices\": " + std::to_string(model_->vertexCount());
-  const size_t at = json.find(key);
-  ASSERT_NE(at, std::string::npos);
-  json.replace(at, key.size(), "\"vertices\": 12");
-  writeText(modelSidecarPath(path_), json);
-  expectBadInput("model.ply", "vertices, its sidecar says 12");
+TEST_F(ModelFileTest, SidecarWhoseCountContradictsItsLayoutIsRejected) {
+  setSidecarNumber("vertices", "12");
+  expectBadInput("model.json", "vertex count 12 does not match its ring layout");
+}
+
+TEST_F(ModelFileTest, PlyOfAnotherModelIsRejected) {
+  // A valid model PLY, but smaller than the sidecar's layout.
+  PointCloud cloud = io::readScan(path_, plyOptions());
+  cloud.points.resize(100);
+  for (auto& [name, values] : cloud.extra) values.resize(100);
+  cloud.faces = {{0, 1, 2}, {1, 2, 3}};
+  io::writePly(path_, cloud);
+  expectBadInput("model.ply", "the model PLY has 100 vertices, its sidecar says");
+}
+
+TEST_F(ModelFileTest, ParsingFromMemoryGivesTheSameModel) {
+  const Model fromMemory =
+      parseModel(readText(path_), "mem.ply", readText(modelSidecarPath(path_)), "mem.json");
+  EXPECT_EQ(fromMemory.data().factors, model_->data().factors);
+  EXPECT_EQ(fromMemory.referenceMesh().vertices, model_->referenceMesh().vertices);
+  try {
+    parseModel("ply\n", "mem.ply", readText(modelSidecarPath(path_)), "mem.json");
+    FAIL() << "a broken PLY must be refused";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), "mem.ply");
+  }
+}
+
+// Counts that size or address memory: out of range or not integers is BadInput
+// (these reached int conversions and a resize(size_t(-1)) before).
+TEST_F(ModelFileTest, HostileLayoutNumbersAreBadInput) {
+  const std::string original = readText(modelSidecarPath(path_));
+  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
+           {"vertices", "-1"}, {"vertices", "1e300"}, {"rays", "1e300"}, {"rays", "-64"},
+           {"rays", "2.5"}, {"rays", "2147483647"}}) {
+    writeText(modelSidecarPath(path_), original);
+    setSidecarNumber(key, value);
+    expectBadInput("model.json", "'" + key + "' must be an integer in");
+  }
+}
+
+TEST_F(ModelFileTest, PartLabelsOutOfRangeAndNonFiniteFactorsAreBadInput) {
+  const PointCloud good = io::readScan(path_, plyOptions());
+  PointCloud cloud = good;
+  cloud.extra["part"][5] = 9.f;
+  io::writePly(path_, cloud);
+  expectBadInput("model.ply", "'part' property holds 9");
+  cloud = good;
+  cloud.extra["r2"][7] = std::nanf("");
+  io::writePly(path_, cloud);
+  expectBadInput("model.ply", "property 'r2' holds a value that is not a number");
 }
 
 TEST_F(ModelFileTest, PlyWithoutFactorsIsRejected) {
