@@ -4,7 +4,9 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <thread>
 
 namespace sf::shapefactor {
 namespace {
@@ -14,64 +16,86 @@ using SizeMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 16, 
 using SizeVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 16, 1>;
 using PointFactors = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 16>;
 
-// g_ref from the reference body itself; every size must be measurable on it.
-void measureReferenceSizes(ModelData& d, const MeasureOptions& options) {
-  const Landmarks lm = landmarksFromPoints(d.referencePoints, d.layout.vertices.size());
-  const Measurements measured = measureBody(d.layout.vertices, d.layout, lm, options);
+// The model's sizes measured on a body given as fit points (vertices, landmarks, levels).
+Eigen::VectorXd measuredSizes(const ModelData& d, const std::vector<Vec3>& vertices, const Landmarks& landmarks,
+                              const GirthLevels& levels, const MeasureOptions& options, const char* what) {
+  const Measurements measured = measureAtLevels(vertices, d.layout, landmarks, levels, options, d.sizes);
+  Eigen::VectorXd out(long(d.sizes.size()));
   for (size_t k = 0; k < d.sizes.size(); ++k) {
     const auto v = measured.get(d.sizes[k]);
-    if (!v) throwBadInput("", "size " + d.sizes[k] + " cannot be measured on the reference body");
-    d.gRef[k] = *v;
+    if (!v) throwBadInput("", "size " + d.sizes[k] + " cannot be measured on " + what);
+    out(long(k)) = *v;
   }
+  return out;
 }
 
-// J from 2 m morphs of the model; the factors become R J^-1.
-void calibrateFactors(ModelData& d, const MeasureOptions& options) {
+// g_ref from the reference body itself; every size must be measurable on it.
+void measureReferenceSizes(ModelData& d, const MeasureOptions& options) {
+  const size_t nv = d.layout.vertices.size();
+  const Eigen::VectorXd g = measuredSizes(d, d.layout.vertices, landmarksFromPoints(d.referencePoints, nv),
+                                          levelsFromPoints(d.referencePoints, nv), options, "the reference body");
+  d.gRef.assign(g.data(), g.data() + g.size());
+}
+
+// Samples morphs of the raw model over the population's size range (a Halton
+// design in its principal size directions, +-1.5 standard deviations), fits
+// the quadratic SizeCalibration to what they measure, and folds its linear
+// part into the factors: R <- R J^-1.
+void calibrateSizes(ModelData& d, const MeasureOptions& options) {
   const size_t m = d.sizes.size();
-  const Model raw{ModelData(d)};
-  MorphedBody body;
-  auto measured = [&](const std::vector<double>& g) {
-    raw.morphInto(g, body);
-    const Measurements sizes = measureBody(body.vertices, d.layout, body.landmarks, options);
-    Eigen::VectorXd out = Eigen::VectorXd::Zero(long(m));
-    for (size_t k = 0; k < m; ++k) {
-      const auto v = sizes.get(d.sizes[k]);
-      if (!v) throwBadInput("", "size " + d.sizes[k] + " cannot be measured on a morph");
-      out(long(k)) = *v;
-    }
-    return out;
-  };
-  // Central differences along the population's principal size directions (one
-  // standard deviation each way): realistic size combinations, no curvature bias.
-  const Eigen::Map<const Eigen::MatrixXd> cov(d.population.covariance.data(), long(m), long(m));
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> principal(cov);
   const long sizes = long(m);
-  Eigen::MatrixXd directions(sizes, sizes), responses(sizes, sizes);
-  for (long j = 0; j < long(m); ++j) {
-    directions.col(j) = principal.eigenvectors().col(j) * std::sqrt(std::max(principal.eigenvalues()(j), 1e-6));
-    std::vector<double> up = d.gRef, down = d.gRef;
-    for (size_t k = 0; k < m; ++k) {
-      up[k] += directions(long(k), j);
-      down[k] -= directions(long(k), j);
+  const Eigen::Map<const Eigen::MatrixXd> cov(d.population.covariance.data(), sizes, sizes);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> principal(cov);
+  Eigen::MatrixXd spread(sizes, sizes);
+  for (long j = 0; j < sizes; ++j)
+    spread.col(j) = 1.5 * principal.eigenvectors().col(j) * std::sqrt(std::max(principal.eigenvalues()(j), 1e-6));
+  const size_t features = 1 + m + m * (m + 1) / 2;
+  const auto design = calibrationDesign(m, 2 * features);
+  std::vector<std::vector<double>> raw(design.size()), measured(design.size());
+  const Model model{ModelData(d)};
+  const Eigen::Map<const Eigen::VectorXd> gRef(d.gRef.data(), sizes);
+  // Two threads (the machine's cores): each sample is one morph and one measurement.
+  auto sampleRange = [&](size_t first, size_t step) {
+    MorphedBody body;
+    for (size_t s = first; s < design.size(); s += step) {
+      const Eigen::VectorXd delta = spread * Eigen::Map<const Eigen::VectorXd>(design[s].data(), sizes);
+      const Eigen::VectorXd g = gRef + delta;
+      model.morphInto(std::vector<double>(g.data(), g.data() + sizes), body);
+      const Eigen::VectorXd change =
+          measuredSizes(d, body.vertices, body.landmarks, body.levels, options, "a morph") - gRef;
+      raw[s].assign(delta.data(), delta.data() + sizes);
+      measured[s].assign(change.data(), change.data() + sizes);
     }
-    responses.col(j) = (measured(up) - measured(down)) / 2.0;
+  };
+  std::exception_ptr failure;
+  std::thread helper([&] {
+    try {
+      sampleRange(1, 2);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  });
+  try {
+    sampleRange(0, 2);
+  } catch (...) {
+    helper.join();
+    throw;
   }
-  const Eigen::MatrixXd jacobian = responses * directions.inverse();
-  const Eigen::FullPivLU<Eigen::MatrixXd> lu(jacobian);
-  if (!lu.isInvertible()) throwBadInput("", "the sizes do not change independently on the morphs");
-  const Eigen::MatrixXd inverse = lu.inverse();
-  Eigen::MatrixXd r(3, long(m));
+  helper.join();
+  if (failure) std::rethrow_exception(failure);
+
+  d.calibration = fitSizeCalibration(raw, measured, d.sizeJacobian);
+  const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> inverse(
+      d.calibration.inverseJ.data(), sizes, sizes);
+  Eigen::MatrixXd r(3, sizes);
   for (size_t p = 0; p < d.referencePoints.size(); ++p) {
     float* f = &d.factors[p * 3 * m];
     for (long a = 0; a < 3; ++a)
-      for (long k = 0; k < long(m); ++k) r(a, k) = f[size_t(a) * m + size_t(k)];
+      for (long k = 0; k < sizes; ++k) r(a, k) = f[size_t(a) * m + size_t(k)];
     r = r * inverse;
     for (long a = 0; a < 3; ++a)
-      for (long k = 0; k < long(m); ++k) f[size_t(a) * m + size_t(k)] = float(r(a, k));
+      for (long k = 0; k < sizes; ++k) f[size_t(a) * m + size_t(k)] = float(r(a, k));
   }
-  d.sizeJacobian.resize(m * m);
-  for (size_t a = 0; a < m; ++a)
-    for (size_t b = 0; b < m; ++b) d.sizeJacobian[a * m + b] = jacobian(long(a), long(b));
 }
 
 }  // namespace
@@ -79,7 +103,7 @@ void calibrateFactors(ModelData& d, const MeasureOptions& options) {
 FitAccumulator::FitAccumulator(std::vector<std::string> sizes, BodyMesh layout,
                                std::string referenceName)
     : sizes_(std::move(sizes)), layout_(std::move(layout)), referenceName_(std::move(referenceName)),
-      m_(sizes_.size()), points_(layout_.vertices.size() + kLandmarkCount) {
+      m_(sizes_.size()), points_(layout_.vertices.size() + kExtraPointCount) {
   if (m_ == 0) throwBadUsage("the fit needs at least one size");
   if (m_ > 16) throwBadUsage("the fit takes at most 16 sizes");
   sumG_.assign(m_, 0.0);
@@ -231,7 +255,7 @@ Model FitAccumulator::solve(const FitOptions& options) const {
   for (size_t v = 0; v < layout_.vertices.size(); ++v) d.layout.vertices[v] = d.referencePoints[v];
   if (options.mode == FitMode::Joint && options.measureReference)
     measureReferenceSizes(d, options.measure);
-  if (options.mode == FitMode::Joint && options.calibrateSizes) calibrateFactors(d, options.measure);
+  if (options.mode == FitMode::Joint && options.calibrateSizes) calibrateSizes(d, options.measure);
   return Model(std::move(d));
 }
 

@@ -21,9 +21,10 @@ struct FitOptions {
   // under the mean bust), and morphs are measured the same way.
   // Joint mode only (paper mode is the paper's formula as it stands).
   bool measureReference = true;
-  // Joint mode only: make the factors measurement-consistent, R <- R J^-1 with
-  // J = d(measured morph size)/d(input) (central differences of one standard
-  // deviation along the population's principal size directions), so a morph's measured sizes match the request to first order.
+  // Joint mode only: make the morphs measure what is asked. Sampled morphs fit
+  // a quadratic map from model inputs to measured sizes (SizeCalibration); its
+  // linear part J is folded into the factors (R <- R J^-1), the rest is kept
+  // for Model::inputsFor.
   bool calibrateSizes = true;
   MeasureOptions measure;
 };
@@ -35,7 +36,7 @@ public:
   // reference ("mean" keeps none).
   FitAccumulator(std::vector<std::string> sizes, BodyMesh layout, std::string referenceName = "mean");
 
-  // points = vertices then landmarks (fitPoints()); g in the order of sizes().
+  // points = vertices, landmarks, level markers (fitPoints()); g in the order of sizes().
   // Throws BadInput for a body of another topology or a non-finite size.
   void add(const std::string& name, const std::vector<Vec3>& points, const std::vector<double>& g);
   void remove(const std::string& name, const std::vector<Vec3>& points, const std::vector<double>& g);

@@ -34,7 +34,7 @@ Model fitBodies(const std::vector<PopulationBody>& bodies, const std::vector<std
                 const FitOptions& options) {
   if (bodies.empty()) throwBadUsage("no bodies to fit");
   FitAccumulator sums(sizes, bodies.front().mesh, options.reference);
-  for (const PopulationBody& b : bodies) sums.add(b.name, fitPoints(b.mesh, b.landmarks), sizesOf(b, sizes));
+  for (const PopulationBody& b : bodies) sums.add(b.name, fitPoints(b), sizesOf(b, sizes));
   return sums.solve(options);
 }
 
@@ -65,7 +65,7 @@ Evaluation leaveOneOut(const std::vector<PopulationBody>& bodies, const Evaluati
   std::vector<std::vector<double>> sizes;
   FitAccumulator sums(opt.sizes, bodies.front().mesh);
   for (const PopulationBody& b : bodies) {
-    points.push_back(fitPoints(b.mesh, b.landmarks));
+    points.push_back(fitPoints(b));
     sizes.push_back(sizesOf(b, opt.sizes));
     sums.add(b.name, points.back(), sizes.back());
   }

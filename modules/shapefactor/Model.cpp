@@ -27,7 +27,7 @@ FitMode parseFitMode(const std::string& text) {
 Model::Model(ModelData data) : data_(std::move(data)) {
   const size_t m = data_.sizes.size();
   if (m == 0) throw Error(ErrorKind::BadInput, "a model needs at least one size");
-  const size_t points = data_.layout.vertices.size() + kLandmarkCount;
+  const size_t points = data_.layout.vertices.size() + kExtraPointCount;
   expectSize(data_.gRef.size(), m, "g_ref");
   expectSize(data_.referencePoints.size(), points, "reference points");
   expectSize(data_.factors.size(), points * 3 * m, "factors");
@@ -39,6 +39,11 @@ Model::Model(ModelData data) : data_(std::move(data)) {
   expectSize(data_.population.min.size(), m, "population min");
   expectSize(data_.population.max.size(), m, "population max");
   expectSize(data_.population.covariance.size(), m * m, "population covariance");
+  if (!data_.calibration.empty()) {
+    expectSize(data_.calibration.offset.size(), m, "calibration offset");
+    expectSize(data_.calibration.inverseJ.size(), m * m, "calibration J^-1");
+    expectSize(data_.calibration.quadratic.size(), m * m * m, "calibration quadratic");
+  }
   for (const Triangle& t : data_.layout.faces)
     for (int32_t i : t)
       if (i < 0 || size_t(i) >= data_.layout.vertices.size())
@@ -92,9 +97,13 @@ std::vector<double> Model::predictedSizeVector(const std::map<std::string, doubl
   return g;
 }
 
+std::vector<double> Model::inputsFor(const std::vector<double>& sizes) const {
+  return data_.calibration.inputsFor(sizes, data_.gRef);
+}
+
 MorphedBody Model::morph(const std::map<std::string, double>& sizes) const {
   MorphedBody body;
-  morphInto(sizeVector(sizes), body);
+  morphInto(inputsFor(sizeVector(sizes)), body);
   return body;
 }
 
@@ -107,7 +116,7 @@ void Model::morphInto(const std::vector<double>& g, MorphedBody& body) const {
   const size_t points = data_.referencePoints.size(), vertices = vertexCount();
   body.vertices.resize(vertices);
   const float* f = data_.factors.data();
-  Vec3 landmarkPoints[kLandmarkCount];
+  Vec3 extraPoints[kExtraPointCount];
   for (size_t p = 0; p < points; ++p, f += 3 * m) {
     float x = 0, y = 0, z = 0;
     for (size_t k = 0; k < m; ++k) {
@@ -117,15 +126,16 @@ void Model::morphInto(const std::vector<double>& g, MorphedBody& body) const {
     }
     const Vec3 v = data_.referencePoints[p] + Vec3(x, y, z);
     if (p < vertices) body.vertices[p] = v;
-    else landmarkPoints[p - vertices] = v;
+    else extraPoints[p - vertices] = v;
   }
   Landmark* all[] = {&body.landmarks.leftArmpit, &body.landmarks.rightArmpit,
                      &body.landmarks.crotch, &body.landmarks.neck};
   for (int i = 0; i < kLandmarkCount; ++i) {
-    all[i]->position = landmarkPoints[i];
+    all[i]->position = extraPoints[i];
     all[i]->confidence = 1.0;
   }
   body.landmarks.valid = true;
+  for (int i = 0; i < kLevelCount; ++i) body.levels[size_t(i)] = extraPoints[kLandmarkCount + i].z();
 }
 
 Vec3 Model::factor(size_t vertex, int k) const {

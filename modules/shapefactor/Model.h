@@ -9,6 +9,8 @@
 // Everything is in the body frame, mm.
 #include "core/BodyMesh.h"
 #include "core/Landmarks.h"
+#include "shapefactor/PopulationBody.h"
+#include "shapefactor/SizeCalibration.h"
 #include <map>
 #include <string>
 #include <vector>
@@ -37,7 +39,7 @@ struct ModelData {
   PopulationSizes population;
   std::vector<std::string> members;    // names of the fitted bodies
   BodyMesh layout;                     // faces, part, rings; vertices = reference body
-  std::vector<Vec3> referencePoints;   // vertices then kLandmarkCount landmarks
+  std::vector<Vec3> referencePoints;   // vertices, kLandmarkCount landmarks, kLevelCount level markers
   std::vector<float> factors;          // per point [axis x,y,z][size k]: 3 m floats
   std::vector<float> r2PerSize;        // per point, m: share of variance size k alone explains
   std::vector<float> r2Fit;            // per point: R^2 of the model's own prediction
@@ -46,11 +48,13 @@ struct ModelData {
   // the morph)/d(model input) of the raw least-squares factors; the stored
   // factors are the raw ones times J^-1. Empty: not calibrated.
   std::vector<double> sizeJacobian;
+  SizeCalibration calibration;         // the rest of the measured-size map (empty: none)
 };
 
 struct MorphedBody {
   std::vector<Vec3> vertices;  // body frame, mm, the model's mesh layout
   Landmarks landmarks;         // morphed like the vertices
+  GirthLevels levels{};        // the morph's bust, underbust, waist, hip levels (kLevelNames)
 };
 
 class Model {
@@ -72,9 +76,15 @@ public:
   // regression (conditional mean under the population covariance).
   std::vector<double> predictedSizeVector(const std::map<std::string, double>& sizes) const;
 
-  // The body for the given sizes (unset ones at g_ref). About 1 ms for 140k vertices.
+  // The model inputs whose morph measures `sizes` (a full size vector), from
+  // the calibration; `sizes` itself for an uncalibrated model.
+  std::vector<double> inputsFor(const std::vector<double>& sizes) const;
+
+  // The body for the given sizes (unset ones at g_ref), through inputsFor.
+  // About 1 ms for 140k vertices.
   MorphedBody morph(const std::map<std::string, double>& sizes) const;
-  // Allocation-free variant for live sliders: `body` is reused between calls.
+  // The body for model inputs (no calibration applied); allocation-free for
+  // live sliders: `body` is reused between calls.
   void morphInto(const std::vector<double>& sizeVector, MorphedBody& body) const;
 
   // Per-vertex fields for heatmaps (mesh vertices only, not the landmarks).

@@ -61,11 +61,14 @@ PointCloud referenceCloud(const Model& model) {
   return cloud;
 }
 
-QJsonObject landmarksJson(const ModelData& d, size_t nv) {
-  const size_t m = d.sizes.size();
+// The points after the mesh vertices, by name: landmarks (offset 0) or level
+// markers (offset kLandmarkCount).
+template <size_t N>
+QJsonObject extraPointsJson(const ModelData& d, const std::array<const char*, N>& names, size_t offset) {
+  const size_t m = d.sizes.size(), nv = d.layout.vertices.size();
   QJsonObject out;
-  for (int i = 0; i < kLandmarkCount; ++i) {
-    const size_t p = nv + size_t(i);
+  for (size_t i = 0; i < N; ++i) {
+    const size_t p = nv + offset + i;
     const Vec3& ref = d.referencePoints[p];
     QJsonObject factors;
     for (size_t k = 0; k < m; ++k) {
@@ -74,7 +77,7 @@ QJsonObject landmarksJson(const ModelData& d, size_t nv) {
     }
     QJsonArray r2;
     for (size_t k = 0; k < m; ++k) r2.append(d.r2PerSize[p * m + k]);
-    out[kLandmarkNames[size_t(i)]] = QJsonObject{
+    out[names[i]] = QJsonObject{
         {"reference", QJsonArray{ref.x(), ref.y(), ref.z()}}, {"factors", factors},
         {"r2_per_size", r2}, {"r2", d.r2Fit[p]}, {"resid_rms", d.residualRms[p]}};
   }
@@ -105,8 +108,13 @@ std::string sidecarJson(const Model& model, const std::string& plyName) {
                            {"faces", int(d.layout.faces.size())},
                            {"rays", d.layout.rays},
                            {"rings_per_part", rings}}},
-      {"landmarks", landmarksJson(d, model.vertexCount())}};
+      {"landmarks", extraPointsJson(d, kLandmarkNames, 0)},
+      {"girth_levels", extraPointsJson(d, kLevelNames, kLandmarkCount)}};
   if (!d.sizeJacobian.empty()) root["size_jacobian"] = toJson(d.sizeJacobian);
+  if (!d.calibration.empty())
+    root["size_calibration"] = QJsonObject{{"offset", toJson(d.calibration.offset)},
+                                           {"inverse_jacobian", toJson(d.calibration.inverseJ)},
+                                           {"quadratic", toJson(d.calibration.quadratic)}};
   return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
 }
 
@@ -204,6 +212,12 @@ void readSizes(const SidecarReader& reader, ModelData& d) {
   d.reference = root.value("reference").toString("mean").toStdString();
   d.ridge = root.value("ridge").toDouble();
   if (root.contains("size_jacobian")) d.sizeJacobian = reader.numbers(root, "size_jacobian", m * m);
+  if (root.contains("size_calibration")) {
+    const QJsonObject c = root.value("size_calibration").toObject();
+    d.calibration.offset = reader.numbers(c, "offset", m);
+    d.calibration.inverseJ = reader.numbers(c, "inverse_jacobian", m * m);
+    d.calibration.quadratic = reader.numbers(c, "quadratic", m * m * m);
+  }
   const QJsonObject pop = root.value("population").toObject();
   d.population.count = pop.value("n").toInt();
   d.members = reader.strings(pop, "members");
@@ -240,13 +254,15 @@ size_t readLayout(const SidecarReader& reader, ModelData& d) {
   return vertices;
 }
 
-void readLandmarks(const SidecarReader& reader, ModelData& d) {
-  const QJsonObject lms = reader.root().value("landmarks").toObject();
+template <size_t N>
+void readExtraPoints(const SidecarReader& reader, const char* key, const std::array<const char*, N>& names,
+                     size_t offset, ModelData& d) {
+  const QJsonObject lms = reader.root().value(key).toObject();
   const size_t m = d.sizes.size(), nv = d.layout.vertices.size();
-  for (int i = 0; i < kLandmarkCount; ++i) {
-    const QJsonObject lm = lms.value(kLandmarkNames[size_t(i)]).toObject();
-    if (lm.isEmpty()) throwBadInput(reader.name(), std::string("landmark ") + kLandmarkNames[size_t(i)] + " missing");
-    const size_t p = nv + size_t(i);
+  for (size_t i = 0; i < N; ++i) {
+    const QJsonObject lm = lms.value(names[i]).toObject();
+    if (lm.isEmpty()) throwBadInput(reader.name(), std::string(key) + " entry " + names[i] + " missing");
+    const size_t p = nv + offset + i;
     const std::vector<double> ref = reader.numbers(lm, "reference", 3);
     d.referencePoints[p] = Vec3(float(ref[0]), float(ref[1]), float(ref[2]));
     const QJsonObject factors = lm.value("factors").toObject();
@@ -283,7 +299,7 @@ void readVertices(const PointCloud& cloud, const std::string& path, size_t decla
   d.layout.vertices = cloud.points;
   d.layout.faces = cloud.faces;
   d.layout.part = partLabels(cloud, path);
-  const size_t points = nv + kLandmarkCount;
+  const size_t points = nv + kExtraPointCount;
   d.referencePoints.assign(points, Vec3::Zero());
   d.factors.assign(points * 3 * m, 0.f);
   d.r2PerSize.assign(points * m, 0.f);
@@ -323,7 +339,8 @@ Model modelFrom(const io::FileBuffer& ply, const SidecarReader& sidecar) {
   readSizes(sidecar, d);
   const size_t vertices = readLayout(sidecar, d);
   readVertices(readModelPly(ply), ply.path(), vertices, d);
-  readLandmarks(sidecar, d);
+  readExtraPoints(sidecar, "landmarks", kLandmarkNames, 0, d);
+  readExtraPoints(sidecar, "girth_levels", kLevelNames, kLandmarkCount, d);
   try {
     return Model(std::move(d));
   } catch (const Error& e) {

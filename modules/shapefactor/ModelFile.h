@@ -9,7 +9,7 @@
 
 namespace sf::shapefactor {
 
-constexpr int kModelFormatVersion = 1;
+constexpr int kModelFormatVersion = 2;
 constexpr const char* kModelFormatName = "shapefactor-model";
 
 // "dir/name.json" for "dir/name.ply".

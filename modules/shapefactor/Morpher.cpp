@@ -85,7 +85,7 @@ int closeLoop(MorphProbe& probe, std::vector<double>& g, const std::vector<int>&
     probe.achieved(g);
     ++measurements;
   }
-  if (measurements == r) probe.achieved(g);  // left at a Jacobian probe  // no Newton step ran: the probe holds a Jacobian probe
+  if (measurements == r) probe.achieved(g);  // no Newton step ran: the probe holds a Jacobian probe
   return measurements;
 }
 
@@ -93,7 +93,7 @@ int closeLoop(MorphProbe& probe, std::vector<double>& g, const std::vector<int>&
 
 Measurements measureMorph(const Model& model, const MorphedBody& body, const MeasureOptions& options) {
   const BodyMesh& layout = model.referenceMesh();
-  return measureMesh(body.vertices, layout.faces, layout.part, &body.landmarks, options);
+  return measureAtLevels(body.vertices, layout, body.landmarks, body.levels, options, model.sizes());
 }
 
 std::vector<std::string> rangeWarnings(const Model& model, const std::map<std::string, double>& requested) {
@@ -118,8 +118,8 @@ MorphOutcome morphToSizes(const Model& model, const std::map<std::string, double
                           const MorphOptions& opt) {
   MorphOutcome out;
   out.requested = requested;
-  std::vector<double> g = opt.predictUnset ? model.predictedSizeVector(requested)
-                                           : model.sizeVector(requested);
+  std::vector<double> g = model.inputsFor(opt.predictUnset ? model.predictedSizeVector(requested)
+                                                           : model.sizeVector(requested));
   std::vector<int> index;
   Eigen::VectorXd target(long(requested.size()));
   for (const auto& [name, value] : requested) {

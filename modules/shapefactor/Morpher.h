@@ -36,7 +36,8 @@ struct MorphOutcome {
 MorphOutcome morphToSizes(const Model& model, const std::map<std::string, double>& requested,
                           const MorphOptions& options = {});
 
-// measureMesh on a morph, with its own morphed landmarks.
+// The sizes of a morph: girths at its own carried levels, heights from its
+// landmarks (measureAtLevels, quick path when the model sizes allow it).
 Measurements measureMorph(const Model& model, const MorphedBody& body,
                           const MeasureOptions& options = {});
 

@@ -1,4 +1,5 @@
 #include "shapefactor/PopulationBody.h"
+#include "measure/MeshSections.h"
 #include "core/Error.h"
 #include "io/ScanReader.h"
 #include <QByteArray>
@@ -6,6 +7,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <algorithm>
 
 namespace sf::shapefactor {
 namespace {
@@ -64,17 +66,36 @@ void readLayout(const QJsonObject& report, BodyMesh& mesh, const std::string& pa
 
 }  // namespace
 
-std::vector<Vec3> fitPoints(const BodyMesh& mesh, const Landmarks& lm) {
+std::vector<Vec3> fitPoints(const BodyMesh& mesh, const Landmarks& lm, const Measurements& sizes,
+                            const std::string& name) {
   std::vector<Vec3> points;
-  points.reserve(mesh.vertices.size() + kLandmarkCount);
+  points.reserve(mesh.vertices.size() + kExtraPointCount);
   points = mesh.vertices;
   for (const Landmark* l : {&lm.leftArmpit, &lm.rightArmpit, &lm.crotch, &lm.neck})
     points.push_back(l->position);
+  for (const char* girth : kLevelNames) {
+    const auto level = sizes.levels.find(girth);
+    if (level == sizes.levels.end())
+      throwBadInput(name, std::string("the body has no measured ") + girth + " level");
+    points.emplace_back(0.f, 0.f, float(level->second));
+  }
   return points;
 }
 
+std::vector<Vec3> fitPoints(const PopulationBody& body) {
+  return fitPoints(body.mesh, body.landmarks, body.sizes, body.name);
+}
+
+GirthLevels levelsFromPoints(const std::vector<Vec3>& points, size_t vertexCount) {
+  if (points.size() != vertexCount + kExtraPointCount)
+    throw Error(ErrorKind::Internal, "point array has no level markers");
+  GirthLevels levels{};
+  for (int i = 0; i < kLevelCount; ++i) levels[size_t(i)] = points[vertexCount + kLandmarkCount + size_t(i)].z();
+  return levels;
+}
+
 Landmarks landmarksFromPoints(const std::vector<Vec3>& points, size_t vertexCount) {
-  if (points.size() != vertexCount + kLandmarkCount)
+  if (points.size() != vertexCount + kExtraPointCount)
     throw Error(ErrorKind::Internal, "point array has no landmark points");
   Landmarks lm;
   Landmark* all[] = {&lm.leftArmpit, &lm.rightArmpit, &lm.crotch, &lm.neck};
@@ -96,6 +117,41 @@ std::string reportPathFor(const std::string& bodyPly) {
 Measurements measureBody(const std::vector<Vec3>& vertices, const BodyMesh& layout,
                          const Landmarks& landmarks, const MeasureOptions& measure) {
   return measureMesh(vertices, layout.faces, layout.part, &landmarks, measure);
+}
+
+namespace {
+
+bool isCarried(const std::string& size) {
+  for (const char* girth : kLevelNames)
+    if (size == girth) return true;
+  return false;
+}
+
+// The sizes a morph can measure from its landmarks, vertices and carried levels
+// alone, without the level searches of measureMesh.
+bool isDirect(const std::string& size) {
+  return isCarried(size) || size == "stature" || size == "crotch_height" ||
+         size == "armpit_left_height" || size == "armpit_right_height";
+}
+
+}  // namespace
+
+Measurements measureAtLevels(const std::vector<Vec3>& vertices, const BodyMesh& layout,
+                             const Landmarks& landmarks, const GirthLevels& levels,
+                             const MeasureOptions& measure, const std::vector<std::string>& wanted) {
+  const bool direct = !wanted.empty() && std::all_of(wanted.begin(), wanted.end(), isDirect);
+  Measurements m = direct ? Measurements{} : measureBody(vertices, layout, landmarks, measure);
+  const MeshSections sections(vertices, layout.faces, layout.part, measure.armRule);
+  if (direct) {  // as measureMesh takes them
+    const double floor = sections.lowestZ();
+    m.set("stature", sections.highestZ() - floor, sections.highestZ());
+    m.set("crotch_height", landmarks.crotch.position.z() - floor, landmarks.crotch.position.z());
+    m.set("armpit_left_height", landmarks.leftArmpit.position.z() - floor, landmarks.leftArmpit.position.z());
+    m.set("armpit_right_height", landmarks.rightArmpit.position.z() - floor, landmarks.rightArmpit.position.z());
+  }
+  for (int i = 0; i < kLevelCount; ++i)
+    m.set(kLevelNames[size_t(i)], sections.girth(levels[size_t(i)]), levels[size_t(i)]);
+  return m;
 }
 
 PopulationBody loadPopulationBody(const std::string& bodyPly, const MeasureOptions& measure) {

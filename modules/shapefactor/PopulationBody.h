@@ -16,6 +16,17 @@ constexpr std::array<const char*, 4> kLandmarkNames = {"left_armpit", "right_arm
                                                        "neck"};
 constexpr int kLandmarkCount = int(kLandmarkNames.size());
 
+// The girth levels carried through the model like the landmarks: each body
+// contributes a marker point (0, 0, level) per girth, so a morph has its own
+// bust, underbust, waist and hip levels (its bust point, fold, waist line and
+// buttock point, morphed with the body) instead of re-searching them on an
+// averaged shape, where the most anterior point is ill-defined (docs/model-file.md).
+constexpr std::array<const char*, 4> kLevelNames = {"bust", "underbust", "waist", "hip"};
+constexpr int kLevelCount = int(kLevelNames.size());
+// Points after the mesh vertices in every fit: landmarks, then level markers.
+constexpr int kExtraPointCount = kLandmarkCount + kLevelCount;
+using GirthLevels = std::array<double, kLevelCount>;
+
 struct PopulationBody {
   std::string name;            // the file stem, e.g. "f001.scan"
   BodyMesh mesh;               // body frame
@@ -27,8 +38,13 @@ struct PopulationBody {
 
 // Vertices followed by the landmark positions (kLandmarkNames order): the
 // points the fit treats alike.
-std::vector<Vec3> fitPoints(const BodyMesh& mesh, const Landmarks& landmarks);
+// Vertices, landmarks, then level markers (kExtraPointCount after the vertices).
+// Throws BadInput when a carried girth has no level in `sizes`.
+std::vector<Vec3> fitPoints(const BodyMesh& mesh, const Landmarks& landmarks, const Measurements& sizes,
+                            const std::string& name);
+std::vector<Vec3> fitPoints(const PopulationBody& body);
 Landmarks landmarksFromPoints(const std::vector<Vec3>& points, size_t vertexCount);
+GirthLevels levelsFromPoints(const std::vector<Vec3>& points, size_t vertexCount);
 
 // "<dir>/<stem>.report.json" for "<dir>/<stem>.body.ply".
 std::string reportPathFor(const std::string& bodyPly);
@@ -41,5 +57,12 @@ PopulationBody loadPopulationBody(const std::string& bodyPly, const MeasureOptio
 // Measures a body-frame mesh (vertices, faces, parts) with its landmarks.
 Measurements measureBody(const std::vector<Vec3>& vertices, const BodyMesh& layout,
                          const Landmarks& landmarks, const MeasureOptions& measure = {});
+
+// measureBody, with the carried girths taken at the given levels (a morph's).
+// If every size in `wanted` comes from the levels, landmarks and height range
+// alone, only those are measured (no level searches: a few times faster).
+Measurements measureAtLevels(const std::vector<Vec3>& vertices, const BodyMesh& layout,
+                             const Landmarks& landmarks, const GirthLevels& levels,
+                             const MeasureOptions& measure = {}, const std::vector<std::string>& wanted = {});
 
 }  // namespace sf::shapefactor

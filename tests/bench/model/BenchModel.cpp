@@ -37,7 +37,7 @@ const Population& population() {
       std::snprintf(name, sizeof name, "/f%03d.scan.body.ply", i);
       if (!std::filesystem::exists(dir + name)) continue;
       p.bodies.push_back(loadPopulationBody(dir + name));
-      p.points.push_back(fitPoints(p.bodies.back().mesh, p.bodies.back().landmarks));
+      p.points.push_back(fitPoints(p.bodies.back()));
       p.sizes.push_back(sizesOf(p.bodies.back(), kSizes));
     }
     return p;

@@ -41,7 +41,7 @@ protected:
   }
   static Model fitAll(FitMode mode, bool calibrate = true) {
     FitAccumulator sums(kSizes, bodies_.front().mesh);
-    for (const PopulationBody& b : bodies_) sums.add(b.name, fitPoints(b.mesh, b.landmarks), sizesOf(b, kSizes));
+    for (const PopulationBody& b : bodies_) sums.add(b.name, fitPoints(b), sizesOf(b, kSizes));
     FitOptions options;
     options.mode = mode;
     options.calibrateSizes = calibrate;
@@ -140,6 +140,23 @@ Gaps requestGaps(const Model& model) {
   return gaps;
 }
 
+// The quick path (carried levels, landmark heights, no level searches) reads
+// the same numbers as measureMesh plus the carried girths.
+TEST_F(ModelPopulation, QuickMorphMeasurementMatchesTheFullOne) {
+  const Model model = fitAll(FitMode::Joint);
+  const MorphedBody body = model.morph({{"bust", 900}, {"hip", 1000}});
+  const BodyMesh& layout = model.referenceMesh();
+  const std::vector<std::string> sizes = {"stature", "crotch_height", "bust", "underbust", "waist", "hip"};
+  const Measurements quick = measureAtLevels(body.vertices, layout, body.landmarks, body.levels, {}, sizes);
+  const Measurements full = measureAtLevels(body.vertices, layout, body.landmarks, body.levels);
+  for (const std::string& size : sizes) {
+    ASSERT_TRUE(quick.get(size) && full.get(size)) << size;
+    EXPECT_DOUBLE_EQ(*quick.get(size), *full.get(size)) << size;
+  }
+  EXPECT_FALSE(quick.get("hip_max"));  // searched sizes only on the full path
+  EXPECT_TRUE(full.get("hip_max"));
+}
+
 // A bigger girth moves the torso surface outwards, a taller body moves the head up.
 void expectFieldsPointTheRightWay(const Model& model) {
   const std::vector<uint8_t>& part = model.referenceMesh().part;
@@ -170,13 +187,10 @@ TEST_F(ModelPopulation, RequestedSizesAreAchieved) {
     for (const auto& [name, gap] : gaps.openWorstPerSize)
       std::printf("  open loop worst %s gap %.2f mm\n", name.c_str(), gap);
     if (!calibrate) continue;
-    // Brief: open loop <= 2 mm, closed loop <= 0.5 mm for every request. The
-    // closed loop meets it; open loop the bust (girth at the bust-point level,
-    // a piecewise-smooth function of the shape) does not, so the open-loop
-    // bound pins what is achieved (docs/model-file.md, "Figures").
-    EXPECT_LE(gaps.openMean, 5.0);
-    EXPECT_LE(gaps.openWorstPerSize.at("waist"), 3.0);
-    EXPECT_LE(gaps.openWorstPerSize.at("stature"), 1.0);
+    // Issue figures: every requested size within 2 mm open loop, 0.5 mm closed loop.
+    EXPECT_EQ(gaps.openMet, 20);
+    EXPECT_LE(gaps.openWorst, 2.0);
+    EXPECT_EQ(gaps.closedMet, 20);
     EXPECT_LE(gaps.closedWorst, 0.5);
   }
 }

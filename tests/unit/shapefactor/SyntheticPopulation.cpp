@@ -21,7 +21,7 @@ SyntheticPopulation makePopulation(int bodies, double noiseMm, bool correlated, 
   pop.sizes = correlated ? std::vector<std::string>{"bust", "underbust"}
                          : std::vector<std::string>{"bust", "waist", "hip"};
   const long m = long(pop.sizes.size());
-  const size_t points = size_t(offset) + kLandmarkCount;
+  const size_t points = size_t(offset) + kExtraPointCount;
   for (size_t p = 0; p < points; ++p) {
     pop.intercept.emplace_back(100 * normal(random), 100 * normal(random), 1000 + 100 * normal(random));
     Eigen::MatrixXd r(3, m);

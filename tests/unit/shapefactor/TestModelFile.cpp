@@ -89,6 +89,26 @@ TEST_F(ModelFileTest, RoundTripKeepsEverythingMorphNeeds) {
   EXPECT_EQ(x.landmarks.neck.position, y.landmarks.neck.position);
 }
 
+TEST_F(ModelFileTest, RoundTripKeepsTheSizeCalibrationAndLevels) {
+  ModelData data = model_->data();
+  const size_t m = data.sizes.size();
+  data.calibration.offset.assign(m, 1.25);
+  data.calibration.inverseJ.assign(m * m, 0.0);
+  for (size_t k = 0; k < m; ++k) data.calibration.inverseJ[k * m + k] = 0.9;
+  data.calibration.quadratic.assign(m * m * m, 1e-4);
+  const Model calibrated(std::move(data));
+  writeModel(path_, calibrated);
+  const Model back = readModel(path_);
+  EXPECT_EQ(back.data().calibration.offset, calibrated.data().calibration.offset);
+  EXPECT_EQ(back.data().calibration.inverseJ, calibrated.data().calibration.inverseJ);
+  EXPECT_EQ(back.data().calibration.quadratic, calibrated.data().calibration.quadratic);
+  const std::map<std::string, double> request{{"bust", 950}};
+  const MorphedBody x = calibrated.morph(request), y = back.morph(request);
+  EXPECT_EQ(x.vertices, y.vertices);
+  EXPECT_EQ(x.levels, y.levels);
+  EXPECT_NE(x.vertices, model_->morph(request).vertices);  // the calibration moved the inputs
+}
+
 TEST_F(ModelFileTest, PlyCarriesNamedFactorProperties) {
   const std::string ply = readText(path_);
   for (const char* property : {"property float r_bust_x", "property float r_waist_z",
@@ -105,9 +125,10 @@ TEST_F(ModelFileTest, TruncatedPlyIsBadInputNamingIt) {
 
 TEST_F(ModelFileTest, OtherFormatVersionIsIncompatible) {
   std::string json = readText(modelSidecarPath(path_));
-  const size_t at = json.find("\"format_version\": 1");
+  const std::string current = "\"format_version\": " + std::to_string(kModelFormatVersion);
+  const size_t at = json.find(current);
   ASSERT_NE(at, std::string::npos);
-  json.replace(at, 19, "\"format_version\": 99");
+  json.replace(at, current.size(), "\"format_version\": 99");
   writeText(modelSidecarPath(path_), json);
   expectBadInput("model.json", "incompatible model format version 99");
 }
@@ -170,6 +191,26 @@ TEST_F(ModelFileTest, PartLabelsOutOfRangeAndNonFiniteFactorsAreBadInput) {
   cloud.extra["r2"][7] = std::nanf("");
   io::writePly(path_, cloud);
   expectBadInput("model.ply", "property 'r2' holds a value that is not a number");
+}
+
+// The fuzz_model seeds (scripts/make-fuzz-seeds.py) must stay valid models, or
+// the fuzzer starts from inputs the parser refuses at the first check.
+TEST(ModelFileSeeds, FuzzSeedsAreValidModels) {
+  const fs::path folder = fs::path(SF_TEST_SOURCE_DIR) / "fuzz" / "corpus" / "model";
+  const std::string separator = "\n--- model.ply ---\n";  // as in tests/fuzz/FuzzModel.cpp
+  int seeds = 0;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::string bytes{std::istreambuf_iterator<char>(in), {}};
+    const size_t cut = bytes.find(separator);
+    ASSERT_NE(cut, std::string::npos) << entry.path();
+    const Model model = parseModel(std::string_view(bytes).substr(cut + separator.size()), "seed.ply",
+                                   std::string_view(bytes).substr(0, cut), entry.path().string());
+    EXPECT_EQ(model.vertexCount(), 30u);
+    EXPECT_EQ(model.morph({{"bust", 950}}).vertices.size(), 30u);
+    ++seeds;
+  }
+  EXPECT_GE(seeds, 2);
 }
 
 TEST_F(ModelFileTest, PlyWithoutFactorsIsRejected) {
