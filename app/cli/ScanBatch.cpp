@@ -6,9 +6,13 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
+#include <unordered_map>
+#include <sys/stat.h>
 
 namespace sf::cli {
 namespace {
@@ -23,29 +27,55 @@ std::string summary(const BodyState& s) {
   return text.str();
 }
 
-// An output may not land on any scan of the batch (e.g. a.ply's a.body.ply
-// given as a scan too, with --out next to the inputs): refused before running.
-void ensureNoInputIsOverwritten(const BodyOutputs& outputs, const std::vector<std::string>& inputs) {
-  for (const std::string* path : {&outputs.mesh, &outputs.report, &outputs.parts})
-    if (!path->empty())
-      for (const std::string& input : inputs) io::ensureNotSameFile(input, *path);
+// The batch's scans by file identity (device, inode: hard links and symlinks
+// included), so an output path is checked against every scan in O(log n).
+class ScanIdentities {
+public:
+  explicit ScanIdentities(const std::vector<std::string>& scans) {
+    for (const std::string& scan : scans)
+      if (const auto id = identity(scan)) ids_.emplace(*id, scan);
+  }
+  // An output may not land on any scan of the batch (e.g. a.ply's a.body.ply
+  // given as a scan too, with --out next to the inputs): refused before running.
+  void ensureNotAScan(const BodyOutputs& outputs) const {
+    for (const std::string* path : {&outputs.mesh, &outputs.report, &outputs.parts}) {
+      if (path->empty()) continue;
+      const auto id = identity(*path);
+      const auto hit = id ? ids_.find(*id) : ids_.end();
+      if (hit != ids_.end())
+        throwBadUsage("the output '" + *path + "' is the input file '" + hit->second + "'",
+                      "choose another output path; the input would be overwritten");
+    }
+  }
+
+private:
+  using Id = std::pair<dev_t, ino_t>;
+  static std::optional<Id> identity(const std::string& path) {
+    struct stat info {};
+    if (::stat(path.c_str(), &info) != 0) return std::nullopt;
+    return Id{info.st_dev, info.st_ino};
+  }
+  std::map<Id, std::string> ids_;
+};
+
+// Two scans with one stem (a/x.ply, b/x.ply) would share out/x.*: every later
+// one is refused rather than skipped as "done" or written over the first.
+// Returns, per scan, the index of the first scan with its stem.
+std::vector<size_t> firstScanWithStem(const std::vector<std::string>& scans) {
+  std::unordered_map<std::string, size_t> first;
+  std::vector<size_t> out(scans.size());
+  for (size_t i = 0; i < scans.size(); ++i) out[i] = first.emplace(scanStem(scans[i]), i).first->second;
+  return out;
 }
 
-// Two scans with one stem (a/x.ply, b/x.ply) would share out/x.*: the later
-// one is refused rather than skipped as "done" or written over the first.
-bool sharesStemWithEarlierScan(const std::vector<std::string>& scans, size_t i, ScanOutcome& outcome) {
-  for (size_t j = 0; j < i; ++j)
-    if (scanStem(scans[j]) == scanStem(scans[i])) {
-      outcome = {scans[i], ScanOutcome::Status::Failed,
-                 scans[i] + ": same output name '" + scanStem(scans[i]) + "' as " + scans[j] +
-                     " (process them into different --out folders)", 2};
-      return true;
-    }
-  return false;
+ScanOutcome stemClash(const std::vector<std::string>& scans, size_t i, size_t first) {
+  return {scans[i], ScanOutcome::Status::Failed,
+          scans[i] + ": same output name '" + scanStem(scans[i]) + "' as " + scans[first] +
+              " (process them into different --out folders)", 2};
 }
 
 ScanOutcome processOne(const std::string& scan, const Pipeline& pipeline,
-                       const ScanBatchOptions& opt, const std::vector<std::string>& inputs) {
+                       const ScanBatchOptions& opt, const ScanIdentities& inputs) {
   ScanOutcome outcome{scan};
   const auto start = std::chrono::steady_clock::now();
   const BodyOutputs outputs = bodyOutputPaths(opt.outDir, scanStem(scan), opt.labels);
@@ -58,7 +88,7 @@ ScanOutcome processOne(const std::string& scan, const Pipeline& pipeline,
     return outcome;
   }
   try {
-    ensureNoInputIsOverwritten(outputs, inputs);
+    inputs.ensureNotAScan(outputs);
     BodyState state;
     state.name = scanStem(scan);
     state.scan.sourcePath = scan;
@@ -89,13 +119,15 @@ std::vector<ScanOutcome> processScans(
     const std::vector<std::string>& scans, const Pipeline& pipeline, const ScanBatchOptions& opt,
     const std::function<void(const ScanOutcome&, int, int)>& report) {
   std::vector<ScanOutcome> outcomes(scans.size());
+  const ScanIdentities inputs(scans);
+  const std::vector<size_t> firstWithStem = firstScanWithStem(scans);
   std::atomic<size_t> next{0};
   std::mutex reportMutex;
   int done = 0;
   auto worker = [&] {
     for (size_t i = next++; i < scans.size(); i = next++) {
-      if (!sharesStemWithEarlierScan(scans, i, outcomes[i]))
-        outcomes[i] = processOne(scans[i], pipeline, opt, scans);
+      outcomes[i] = firstWithStem[i] == i ? processOne(scans[i], pipeline, opt, inputs)
+                                          : stemClash(scans, i, firstWithStem[i]);
       std::lock_guard<std::mutex> lock(reportMutex);
       report(outcomes[i], ++done, int(scans.size()));
     }
