@@ -2,6 +2,7 @@
 #include "core/Error.h"
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace sf {
 namespace {
@@ -93,6 +94,32 @@ Vec3 BodyMeasurer::buttockPoint(double low, double high) const {
   return *p;
 }
 
+double BodyMeasurer::buttockPlateauCentre(double low, double high) const {
+  // Most posterior y of each section, sampled from low to high.
+  std::vector<double> backY;
+  const double step = options_.buttockProfileStep;
+  if (!(step > 0))
+    throw Error(ErrorKind::BadUsage, "measure: buttockProfileStep must be > 0", {}, "measure");
+  for (double z = low; z <= high + 1e-9; z += step) {
+    double y = -std::numeric_limits<double>::infinity();
+    for (const Vec2& p : body_.section(z)) y = std::max(y, double(p.y()));
+    backY.push_back(y);
+  }
+  if (backY.empty()) levelNotFound("buttock point (empty hip range)");
+  const size_t peak = size_t(std::max_element(backY.begin(), backY.end()) - backY.begin());
+  if (!std::isfinite(backY[peak])) levelNotFound("buttock point (empty sections)");
+  const double floor = backY[peak] - options_.buttockPlateau;
+  size_t first = peak, last = peak;
+  while (first > 0 && backY[first - 1] >= floor) --first;
+  while (last + 1 < backY.size() && backY[last + 1] >= floor) ++last;
+  return low + 0.5 * double(first + last) * step;
+}
+
+double BodyMeasurer::hipLevel(double low, double high) const {
+  if (options_.buttockPlateau > 0) return buttockPlateauCentre(low, high);
+  return buttockPoint(low, high).z();
+}
+
 Measurements BodyMeasurer::measure(const Landmarks* landmarks) const {
   if (!body_.hasPart(Part::Torso))
     throw Error(ErrorKind::BadInput, "the body has no torso points", {}, "measure",
@@ -126,8 +153,8 @@ Measurements BodyMeasurer::measure(const Landmarks* landmarks) const {
   const double hipLow = crotch + options_.hipStartAboveCrotch;
   const Level w = waist(hipLow, bust.z());
   m.set("waist", w.girth, w.z);
-  const Vec3 buttock = buttockPoint(hipLow, w.z);
-  m.set("hip", body_.girth(buttock.z()), buttock.z());
+  const double hip = hipLevel(hipLow, w.z);
+  m.set("hip", body_.girth(hip), hip);
   const Level hipMax = maxGirth(hipLow, w.z);
   m.set("hip_max", hipMax.girth, hipMax.z);
   return m;

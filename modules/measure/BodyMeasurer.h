@@ -32,6 +32,9 @@ public:
   Level waist(double low, double high) const;
   // Most posterior trunk point between low and high.
   Vec3 buttockPoint(double low, double high) const;
+  // Height of the hip girth: the buttock point's, or the centre of the back's
+  // plateau round it when options.buttockPlateau > 0.
+  double hipLevel(double low, double high) const;
   // Maximum girth between low and high.
   Level maxGirth(double low, double high) const;
 
@@ -39,6 +42,7 @@ private:
   // Coarse-to-fine 1D search of the extreme girth in [low, high].
   Level searchGirth(double low, double high, bool smallest) const;
   Level levelAt(double z) const { return {z, body_.girth(z)}; }
+  double buttockPlateauCentre(double low, double high) const;
 
   const BodySections& body_;
   MeasureOptions options_;

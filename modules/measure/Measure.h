@@ -43,6 +43,15 @@ struct MeasureOptions {
   double levelSearchStep = 5.0;
   // The hip region starts this far above the crotch, mm.
   double hipStartAboveCrotch = 20.0;
+  // 0: the hip level is the most posterior trunk point (the definition, exact
+  // on a clean mesh). > 0, for smoothed meshes (the scan pipeline's body
+  // mesh): the back is flat to a fraction of a mm over 10-20 mm round the
+  // buttock and the smoothing shifts its single maximum (about 4 mm low on
+  // average); the level is then the centre of the contiguous run of heights
+  // whose most posterior point lies within this of the maximum, mm.
+  double buttockPlateau = 0.0;
+  // Height step of the back profile searched for that plateau, mm.
+  double buttockProfileStep = 0.25;
 };
 
 // Throws sf::Error(BadInput) on inconsistent input (sizes, indices), a body

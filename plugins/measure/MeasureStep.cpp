@@ -31,7 +31,11 @@ public:
              {"mesh", "cloud"}},
             {"bust_from_points", ParameterType::Bool, true, 0, 0, "",
              "Bust girth from the scan points at the mesh's bust level: the rings flatten the "
-             "breast apexes a tape touches (docs/measurements.md)"}};
+             "breast apexes a tape touches (docs/measurements.md)"},
+            {"buttock_plateau", ParameterType::Double, 0.2, 0, 5, "mm",
+             "Body mesh: hip level at the centre of the back's plateau within this of the most "
+             "posterior point (smoothing shifts the single maximum down); 0 = that point itself "
+             "(docs/measurements.md)"}};
   }
 
 protected:
@@ -41,8 +45,11 @@ protected:
   void execute(BodyState& s, const ParameterSet& p) const override {
     const bool useMesh = s.mesh && p.getString(parameters(), "source") == "mesh";
     const Landmarks* lm = s.landmarks ? &*s.landmarks : nullptr;
-    Measurements m = useMesh ? measureMesh(s.mesh->vertices, s.mesh->faces, s.mesh->part, lm)
-                             : measureCloud(s.bodyPoints, s.labels->labels, lm);
+    MeasureOptions meshOptions;
+    meshOptions.buttockPlateau = p.getDouble(parameters(), "buttock_plateau");
+    Measurements m = useMesh
+                         ? measureMesh(s.mesh->vertices, s.mesh->faces, s.mesh->part, lm, meshOptions)
+                         : measureCloud(s.bodyPoints, s.labels->labels, lm);
     if (useMesh && s.labels && p.getBool(parameters(), "bust_from_points")) retakeBustOnPoints(s, m);
     // The mesh's top cap sits below the crown the scanner missed; align restored it.
     if (s.frame && s.frame->stature > 0) m.set("stature", s.frame->stature, s.frame->stature);

@@ -131,11 +131,13 @@ TEST(ScanPipeline, PopulationFiguresTopologyCorrespondenceFidelitySizes) {
   EXPECT_LE(mean(scanP95), 5.0);
   EXPECT_LE(mean(truthMean), 3.0);
   // The target for every girth is mean <= 4 mm and max <= 9 mm (ISO
-  // 20685). Waist and bust meet it; underbust and the hip's maximum do not yet
-  // (docs/measurements.md): their bounds here guard what is reached today.
+  // 20685). Waist, bust and hip meet it; underbust does not yet (the fold
+  // under an overhanging breast and the plane through the nipple, which the
+  // mesh smooths away, docs/measurements.md): its bound guards what
+  // is reached today (10.6 / 52.6 mm).
   struct Bound { const char* size; double mean, max; };
-  for (const Bound& b : {Bound{"waist", 4.0, 9.0}, Bound{"bust", 4.0, 9.0}, Bound{"hip", 4.0, 15.0},
-                         Bound{"underbust", 14.0, 60.0}}) {
+  for (const Bound& b : {Bound{"waist", 4.0, 9.0}, Bound{"bust", 4.0, 9.0}, Bound{"hip", 4.0, 9.0},
+                         Bound{"underbust", 11.0, 53.0}}) {
     EXPECT_LE(meanAbs(errors[b.size]), b.mean) << b.size;
     EXPECT_LE(maxAbs(errors[b.size]), b.max) << b.size;
   }
