@@ -21,7 +21,17 @@ struct Body {
   std::vector<int> nearestTruthVertex;  // per body-mesh vertex
   double scanToMeshMean = 0, scanToMeshP95 = 0, meshToTruthMean = 0;
   std::map<std::string, double> sizeError;  // measured - truth, mm
+  std::map<std::string, double> levelError;  // measured - true level, body frame, mm
 };
+
+// The true level of a size in the body frame: canonical z differs from body z
+// by 1-5 mm, so the level is mapped at the landmark that defines it.
+double trueBodyLevel(const sf::test::GroundTruth& gt, const sf::BodyFrame& frame,
+                     const std::string& size, const std::string& landmark) {
+  const Vec3 at = gt.landmarksCanonical.at(landmark);
+  const Vec3 level(at.x(), at.y(), float(gt.heights.at(size)));
+  return sf::toBodyFrame(frame, {sf::test::canonicalToScan(gt, level)}).front().z();
+}
 
 double percentile(std::vector<float> v, double q) {
   if (v.empty()) return 0;
@@ -51,6 +61,9 @@ Body evaluate(const sf::test::PipelineRunner& runner, const std::string& id) {
   for (const Vec3& v : b.mesh.vertices) b.nearestTruthVertex.push_back(truth.nearestVertex(v));
   for (const char* size : {"stature", "bust", "underbust", "waist", "hip", "crotch_height"})
     b.sizeError[size] = s.measurements->get(size).value_or(0) - gt.measurements.at(size);
+  for (const auto& [size, landmark] : {std::pair<const char*, const char*>{"underbust", "bust_point"},
+                                       {"hip", "buttock_point"}})
+    b.levelError[size] = s.measurements->levels.at(size) - trueBodyLevel(gt, *s.frame, size, landmark);
   return b;
 }
 
@@ -95,11 +108,12 @@ TEST(ScanPipeline, PopulationFiguresTopologyCorrespondenceFidelitySizes) {
     scanP95.push_back(float(b.scanToMeshP95));
     truthMean.push_back(float(b.meshToTruthMean));
     for (const auto& [size, e] : b.sizeError) errors[size].push_back(e);
-    std::printf("%s scan->mesh %.2f (p95 %.2f) mesh->truth %.2f | bust %+.1f under %+.1f waist %+.1f "
-                "hip %+.1f stature %+.1f crotch %+.1f\n",
+    std::printf("%s scan->mesh %.2f (p95 %.2f) mesh->truth %.2f | bust %+.1f under %+.1f (level "
+                "%+.1f) waist %+.1f hip %+.1f (level %+.1f) stature %+.1f crotch %+.1f\n",
                 b.id.c_str(), b.scanToMeshMean, b.scanToMeshP95, b.meshToTruthMean,
-                b.sizeError.at("bust"), b.sizeError.at("underbust"), b.sizeError.at("waist"),
-                b.sizeError.at("hip"), b.sizeError.at("stature"), b.sizeError.at("crotch_height"));
+                b.sizeError.at("bust"), b.sizeError.at("underbust"), b.levelError.at("underbust"),
+                b.sizeError.at("waist"), b.sizeError.at("hip"), b.levelError.at("hip"),
+                b.sizeError.at("stature"), b.sizeError.at("crotch_height"));
   }
   const sf::test::GroundTruth first = sf::test::loadGroundTruth(ids.front());
   std::vector<Vec3> common;
