@@ -75,7 +75,10 @@ void CloudTab::buildScene(vtkRenderer* renderer) const {
     options.coloring = render::CloudColoring::Height;
   options.showLandmarkNames = names_->isChecked();
   options.showLandmarks = landmarks.has_value();
-  render::addCloudView(renderer, input, options);
+  // Two levels: while the camera moves the on-screen view draws every k-th
+  // point only (VtkView hides the detail); figures and the still view draw all.
+  const render::CloudLevels levels = render::addCloudLevels(renderer, input, options);
+  if (renderer == view()->renderer()) view()->hideWhileCameraMoves(levels.detail);
 }
 
 }  // namespace sf::studio

@@ -8,6 +8,7 @@
 #include "MoveLandmarkCommand.h"
 #include "PipelineDock.h"
 #include "PipelineRunner.h"
+#include "PluginsDialog.h"
 #include "ProjectFile.h"
 #include "StudioSession.h"
 #include "VtkView.h"
@@ -181,6 +182,16 @@ void MainWindow::buildMenus() {
                       this, [this] { runPipeline({}, {}, true); });
   pipeline->addAction(tr("&Cancel"), QKeySequence(Qt::Key_Escape), runner_,
                       &PipelineRunner::cancel);
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&Plugins…"), this, [this] { showPluginsDialog(); });
+}
+
+PluginsDialog* MainWindow::showPluginsDialog() {
+  auto* dialog = new PluginsDialog(session_->pluginReport(), this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->show();
+  return dialog;
 }
 
 ViewTab* MainWindow::tab(render::ViewKind kind) const {

@@ -23,6 +23,7 @@ class HeatmapTab;
 class MorphTab;
 class PipelineDock;
 class PipelineRunner;
+class PluginsDialog;
 class StudioSession;
 class ViewTab;
 
@@ -57,6 +58,9 @@ public:
   // Message boxes off for scripted runs and tests (errors still go to the log).
   void setInteractive(bool interactive) { interactive_ = interactive; }
   QString logText() const;
+  // Help > Plugins: loaded plugins and the ones that failed, with the reason
+  // (non-modal, deleted on close).
+  PluginsDialog* showPluginsDialog();
   int failedRuns() const { return failedRuns_; }
 
 protected:

@@ -65,6 +65,8 @@ void RingPlot::setRing(const Ring& ring, const Vec3& axis, const QString& title)
     const bool isFilled = size_t(k) < ring.filled.size() && ring.filled[size_t(k)];
     (isFilled ? filled : measured).append({angle, r});
   }
+  // Ray 0 again at 360 degrees: the curve closes between the last ray and the first.
+  if (!curve.isEmpty()) curve.append({360.0, curve.first().y()});
   curve_->replace(curve);
   measured_->replace(measured);
   filled_->replace(filled);
@@ -79,7 +81,11 @@ void RingPlot::clearRing() {
   chart_->setTitle(tr("Click a ring in the view"));
 }
 
-int RingPlot::samplePointCount() const { return int(curve_->count()); }
+int RingPlot::samplePointCount() const { return std::max(int(curve_->count()) - 1, 0); }
+bool RingPlot::curveClosed() const {
+  const int n = int(curve_->count());
+  return n > 1 && curve_->at(n - 1).y() == curve_->at(0).y() && curve_->at(n - 1).x() == 360.0;
+}
 int RingPlot::filledPointCount() const { return int(filled_->count()); }
 int RingPlot::measuredPointCount() const { return int(measured_->count()); }
 

@@ -20,7 +20,8 @@ public:
   // Shows `ring` of a part sliced along `axis`; `title` names it.
   void setRing(const Ring& ring, const Vec3& axis, const QString& title);
   void clearRing();
-  int samplePointCount() const;  // points of the radius curve (= rays)
+  int samplePointCount() const;  // rays on the radius curve (without the closing point)
+  bool curveClosed() const;      // the curve returns to ray 0 after the last ray
   int filledPointCount() const;  // rays marked as empty/filled
   int measuredPointCount() const;
 

@@ -2,6 +2,7 @@
 
 #include "render/Camera.h"
 #include "render/ViewKind.h"
+#include "render/WindowSettings.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -14,6 +15,7 @@
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLState.h>
+#include <vtkProp.h>
 #include <vtkRenderer.h>
 
 #include <cmath>
@@ -46,6 +48,9 @@ VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent) {
   window_->SetReadyForRendering(false);
   window_->SetFrameBlitModeToNoBlit();
   window_->AddRenderer(renderer_);
+  // The same settings as the offscreen views and bench_render (no MSAA: VTK's
+  // default 8 samples made every frame several times slower under llvmpipe).
+  render::applyWindowSettings(window_, renderer_);
 
   interactor_ = vtkSmartPointer<vtkGenericRenderWindowInteractor>::New();
   interactor_->SetRenderWindow(window_);
@@ -53,6 +58,7 @@ VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent) {
   interactor_->SetInteractorStyle(style);
   interactor_->Initialize();
   installWindowObservers();
+  installInteractionObservers(style);
 }
 
 VtkView::~VtkView() {
@@ -86,6 +92,37 @@ void VtkView::installWindowObservers() {
     command->SetCallback(hook.fn);
     window_->AddObserver(hook.event, command);
   }
+}
+
+void VtkView::installInteractionObservers(vtkObject* style) {
+  // The trackball style brackets every camera drag with these two events and
+  // renders right after EndInteractionEvent.
+  auto startFn = [](vtkObject*, unsigned long, void* self, void*) {
+    static_cast<VtkView*>(self)->setCameraMoving(true);
+  };
+  auto endFn = [](vtkObject*, unsigned long, void* self, void*) {
+    static_cast<VtkView*>(self)->setCameraMoving(false);
+  };
+  for (auto [event, fn] : {std::pair{vtkCommand::StartInteractionEvent, +startFn},
+                           std::pair{vtkCommand::EndInteractionEvent, +endFn}}) {
+    auto command = vtkSmartPointer<vtkCallbackCommand>::New();
+    command->SetClientData(this);
+    command->SetCallback(fn);
+    style->AddObserver(event, command);
+  }
+}
+
+void VtkView::hideWhileCameraMoves(vtkProp* prop) {
+  if (!prop) return;
+  hiddenWhileMoving_.emplace_back(prop);
+  prop->SetVisibility(!cameraMoving_);
+}
+
+void VtkView::setCameraMoving(bool moving) {
+  cameraMoving_ = moving;
+  // No render request here: the style renders right after EndInteractionEvent.
+  for (const auto& prop : hiddenWhileMoving_)
+    if (prop) prop->SetVisibility(!moving);
 }
 
 void VtkView::onMakeCurrent() {
@@ -170,6 +207,7 @@ void VtkView::requestRender() {
 
 void VtkView::clearScene() {
   renderer_->RemoveAllViewProps();
+  hiddenWhileMoving_.clear();
   requestRender();
 }
 

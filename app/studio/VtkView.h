@@ -10,6 +10,10 @@
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+#include <vtkWeakPointer.h>
+#include <vector>
+
+class vtkProp;
 
 namespace sf::studio {
 
@@ -28,6 +32,10 @@ public:
   // Camera presets ("front", "side", "back", "iso"); unknown names reset.
   void setCameraPreset(const QString& name);
   void resetCamera();
+  // `prop` is hidden while the camera moves (rotate, pan, zoom drags) and shown
+  // again when it stops: the level of detail of large clouds. Forgotten by clearScene.
+  void hideWhileCameraMoves(vtkProp* prop);
+  bool cameraMoving() const { return cameraMoving_; }
   // Schedules a redraw after the scene or camera changed.
   void requestRender();
   // The widget's current image (renders first if needed).
@@ -53,6 +61,8 @@ protected:
 
 private:
   void installWindowObservers();
+  void installInteractionObservers(vtkObject* style);
+  void setCameraMoving(bool moving);
   void onMakeCurrent();
   void onIsCurrent(void* callData);
   void onFrame();
@@ -69,6 +79,8 @@ private:
   bool initialized_ = false;
   QPoint pressPosition_;
   bool dragged_ = false;
+  bool cameraMoving_ = false;
+  std::vector<vtkWeakPointer<vtkProp>> hiddenWhileMoving_;
 };
 
 }  // namespace sf::studio

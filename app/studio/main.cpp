@@ -3,12 +3,14 @@
 #include "ScriptedStart.h"
 #include "StudioOptions.h"
 #include "SurfaceFormat.h"
+#include "render/WindowSettings.h"
 
 #include <QApplication>
 #include <QTextStream>
 #include <QTimer>
 
 int main(int argc, char** argv) {
+  sf::render::applyProcessSettings();  // the same as bench_render measures with
   // VTK needs its GL format before the application exists (docs/QT6-VTK.md).
   sf::studio::setDefaultSurfaceFormat();
   QApplication app(argc, argv);

@@ -6,7 +6,7 @@ endif()
 sf_add_module(render
   SOURCES
     Camera.cpp CloudView.cpp ColorMap.cpp ContoursView.cpp FigureExport.cpp HeatmapView.cpp
-    ImageCompare.cpp MorphView.cpp RgbaImage.cpp ViewKind.cpp VtkData.cpp
+    ImageCompare.cpp MeshNormals.cpp MorphView.cpp RgbaImage.cpp ViewKind.cpp VtkData.cpp WindowSettings.cpp
   PUBLIC_DEPS sf::core ${VTK_LIBRARIES}
   PRIVATE_DEPS sf::io)
 # Lets always-built code (the CLI's render command) know the module is there.

@@ -42,4 +42,20 @@ struct CloudViewOptions {
 vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
                        const CloudViewOptions& options = {});
 
+// A cloud split into two actors for interactive views: `coarse`, every k-th
+// point (k = ceil(n / coarsePoints)), and `detail`, all the others. Together
+// they draw every point once, with one colour range; hiding `detail` while the
+// camera moves keeps rotation fluid (under llvmpipe a frame costs about
+// 0.5 us of CPU per point) and the still view shows the full cloud. Landmarks
+// and the scalar bar belong to the coarse level. `detail` is null when the
+// cloud has at most coarsePoints points.
+struct CloudLevels {
+  vtkActor* coarse = nullptr;
+  vtkActor* detail = nullptr;
+};
+constexpr size_t kInteractiveCloudPoints = 100000;
+CloudLevels addCloudLevels(vtkRenderer* renderer, const CloudViewInput& input,
+                           const CloudViewOptions& options = {},
+                           size_t coarsePoints = kInteractiveCloudPoints);
+
 }  // namespace sf::render

@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "render/Camera.h"
+#include "render/WindowSettings.h"
 
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
@@ -63,10 +64,10 @@ OffscreenView::OffscreenView(int width, int height, bool transparent,
   requireDisplay();
   vtkRenderWindow* w = impl_->window;
   w->SetOffScreenRendering(1);
-  w->SetMultiSamples(0);  // identical pixels run to run, for baselines
   w->SetAlphaBitPlanes(transparent ? 1 : 0);
   w->SetSize(width, height);
   w->AddRenderer(impl_->renderer);
+  applyWindowSettings(w, impl_->renderer);
   impl_->renderer->SetBackground(background[0], background[1], background[2]);
   impl_->renderer->SetBackgroundAlpha(transparent ? 0.0 : 1.0);
 }

@@ -1,6 +1,7 @@
 #include "render/MorphView.h"
 
 #include "core/Error.h"
+#include "render/MeshNormals.h"
 #include "render/VtkData.h"
 
 #include <vtkActor.h>
@@ -18,31 +19,47 @@ namespace sf::render {
 
 namespace {
 
+// Compact columns: the text is scaled to fit a corner box, so every
+// character saved makes it larger. Names longer than 10 characters are cut
+// with a final '.'.
+std::string shortName(const std::string& name) {
+  return name.size() <= 10 ? name : name.substr(0, 9) + ".";
+}
+
 std::string sizeText(const MorphViewInput& input) {
   std::string text = input.title;
   if (!input.sizes.empty()) {
     if (!text.empty()) text += "\n";
-    text += "size        requested  achieved";
+    text += "size (mm)    req.   ach.";
   }
   for (const SizeLine& s : input.sizes) {
     char line[160];
-    std::snprintf(line, sizeof line, "\n%-10s %9.1f %9.1f mm", s.name.c_str(), s.requested,
+    std::snprintf(line, sizeof line, "\n%-10s%7.1f%7.1f", shortName(s.name).c_str(), s.requested,
                   s.achieved);
     text += line;
   }
   return text;
 }
 
-void addText(vtkRenderer* renderer, const std::string& text, int fontSize) {
+// Bottom-left, scaled with the view to fit a box of kTextBox (fractions of the
+// viewport): the body stands in the middle and its legs leave that corner
+// free in the front, back, side and iso views, so the text never covers the
+// head or arms however narrow the view (a fixed font size did).
+constexpr double kTextBox[4] = {0.015, 0.015, 0.37, 0.24};  // x, y, width, height
+
+void addText(vtkRenderer* renderer, const std::string& text) {
   auto actor = vtkSmartPointer<vtkTextActor>::New();
   actor->SetInput(text.c_str());
   vtkTextProperty* p = actor->GetTextProperty();
   p->SetFontFamilyToCourier();
-  p->SetFontSize(fontSize);
   p->SetColor(0.1, 0.1, 0.1);
-  p->SetVerticalJustificationToTop();
+  p->SetJustificationToLeft();
+  p->SetVerticalJustificationToBottom();
+  actor->SetTextScaleModeToProp();
   actor->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  actor->GetPositionCoordinate()->SetValue(0.02, 0.98);
+  actor->GetPositionCoordinate()->SetValue(kTextBox[0], kTextBox[1]);
+  actor->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
+  actor->GetPosition2Coordinate()->SetValue(kTextBox[2], kTextBox[3]);
   renderer->AddActor2D(actor);
 }
 
@@ -64,7 +81,7 @@ vtkActor* addMorphView(vtkRenderer* renderer, const MorphViewInput& input,
   p->SetSpecularPower(20);
   renderer->AddActor(actor);
   const std::string text = sizeText(input);
-  if (!text.empty()) addText(renderer, text, options.fontSize);
+  if (!text.empty()) addText(renderer, text);
   return actor;
 }
 
@@ -73,8 +90,10 @@ void updateMeshVertices(vtkActor* meshActor, const std::vector<Vec3>& vertices) 
   vtkPolyData* mesh = shadedMeshSource(meshActor);
   if (!mesh || !mesh->GetPoints())
     throwBadUsage("render: the actor is not a mesh made by addMorphView or addHeatmapView");
+  // Only the points and normals change (not the polydata as a whole), so the
+  // mapper keeps its index buffer and re-uploads the vertex buffer alone.
   copyIntoVtkPoints(vertices, mesh->GetPoints());
-  mesh->Modified();
+  updateVertexNormals(mesh);
 }
 
 }  // namespace sf::render

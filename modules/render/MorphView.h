@@ -19,13 +19,13 @@ struct SizeLine {
 struct MorphViewInput {
   const std::vector<Vec3>* vertices = nullptr;   // required
   const std::vector<Triangle>* faces = nullptr;  // required
-  std::vector<SizeLine> sizes;                   // shown top-left if not empty
+  std::vector<SizeLine> sizes;                   // shown bottom-left if not empty (scaled
+                                                 // with the view, clear of the body)
   std::string title;                             // shown above the sizes if not empty
 };
 
 struct MorphViewOptions {
   std::array<double, 3> color{0.85, 0.72, 0.62};
-  int fontSize = 16;  // points at 72 dpi; export scales it with the DPI
 };
 
 // Adds fresh actors; returns the mesh actor. Throws BadUsage for missing inputs.

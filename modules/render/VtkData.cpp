@@ -1,16 +1,17 @@
 #include "render/VtkData.h"
 
 #include "core/Error.h"
+#include "render/MeshNormals.h"
 
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkLookupTable.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkActor.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkTriangleMeshPointNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
@@ -133,14 +134,12 @@ void addScalarBar(vtkRenderer* renderer, vtkLookupTable* table, const std::strin
 }
 
 // Smooth shading: normals are computed per vertex, without splitting at sharp
-// edges (the mesh topology must stay the one of the input, for fast updates).
+// edges, into the mesh's own array (updateVertexNormals): the topology stays
+// the input's, so moving vertices re-uploads only the vertex buffer.
 vtkSmartPointer<vtkActor> newShadedMeshActor(vtkSmartPointer<vtkPolyData> mesh) {
-  // Area-weighted point normals of a triangle mesh: several times faster than
-  // vtkPolyDataNormals on the ~140k-vertex body, which matters when morphing.
-  auto normals = vtkSmartPointer<vtkTriangleMeshPointNormals>::New();
-  normals->SetInputData(mesh);
+  updateVertexNormals(mesh);
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputConnection(normals->GetOutputPort());
+  mapper->SetInputData(mesh);
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   actor->GetProperty()->SetInterpolationToPhong();
@@ -150,9 +149,10 @@ vtkSmartPointer<vtkActor> newShadedMeshActor(vtkSmartPointer<vtkPolyData> mesh) 
 }
 
 vtkPolyData* shadedMeshSource(vtkActor* actor) {
-  vtkMapper* mapper = actor ? actor->GetMapper() : nullptr;
-  auto* normals = mapper ? vtkTriangleMeshPointNormals::SafeDownCast(mapper->GetInputAlgorithm()) : nullptr;
-  return normals ? vtkPolyData::SafeDownCast(normals->GetInputDataObject(0, 0)) : nullptr;
+  auto* mapper = actor ? vtkPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;
+  vtkPolyData* mesh = mapper ? mapper->GetInput() : nullptr;
+  const bool shaded = mesh && mesh->GetNumberOfPolys() > 0 && mesh->GetPointData()->GetNormals();
+  return shaded ? mesh : nullptr;
 }
 
 void requireInput(const void* pointer, const char* what) {

@@ -26,9 +26,8 @@ vtkSmartPointer<vtkPolyData> newTrianglePolyData(const std::vector<Vec3>& vertic
 
 vtkSmartPointer<vtkFloatArray> toFloatArray(const std::vector<float>& values, const char* name);
 
-// polydata -> per-vertex normals (vtkTriangleMeshPointNormals, no splitting,
-// so vertex updates stay cheap) -> mapper -> actor with Phong shading; shared
-// by the heatmap and morph views.
+// Polydata with its own per-vertex normals (updateVertexNormals) -> mapper ->
+// actor with Phong shading; shared by the heatmap and morph views.
 vtkSmartPointer<vtkActor> newShadedMeshActor(vtkSmartPointer<vtkPolyData> mesh);
 // The source polydata of an actor made by newShadedMeshActor, or null.
 vtkPolyData* shadedMeshSource(vtkActor* actor);

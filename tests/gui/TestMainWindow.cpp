@@ -143,6 +143,7 @@ TEST_F(StudioWindow, ClickedRingIsPlottedWithAllItsRays) {
   contours->selectRing(*ring);
   EXPECT_EQ(contours->plot()->samplePointCount(), 72);
   EXPECT_EQ(contours->plot()->filledPointCount() + contours->plot()->measuredPointCount(), 72);
+  EXPECT_TRUE(contours->plot()->curveClosed()) << "gap between the last ray and ray 0";
   settle(200);  // the chart lays its title out on the next event loop pass
   contours->plot()->grab().save(test::outputPath("ring_plot.png"));
 }

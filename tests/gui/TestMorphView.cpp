@@ -11,6 +11,7 @@
 #include "VtkView.h"
 #include "core/Error.h"
 #include "shapefactor/Model.h"
+#include "shapefactor/PopulationBody.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -36,10 +37,8 @@ std::shared_ptr<const shapefactor::Model> oneSizeModel(const BodyState& state, d
   d.population.covariance = {400.0};
   d.members = {state.name};
   d.layout = *state.mesh;
-  const Landmarks& l = *state.landmarks;
-  d.referencePoints = d.layout.vertices;
-  for (const Landmark* m : {&l.leftArmpit, &l.rightArmpit, &l.crotch, &l.neck})
-    d.referencePoints.push_back(m->position);
+  // Vertices, landmarks and girth-level markers, as the fit makes them.
+  d.referencePoints = shapefactor::fitPoints(d.layout, *state.landmarks, *state.measurements, state.name);
   Eigen::Vector2f centre = Eigen::Vector2f::Zero();
   int torso = 0;
   for (size_t v = 0; v < d.layout.vertices.size(); ++v)

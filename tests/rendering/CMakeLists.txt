@@ -4,6 +4,8 @@
 sf_add_test(test_render_image_tools SOURCES TestImageTools.cpp
   DEPS sf::render LABELS rendering)
 vtk_module_autoinit(TARGETS test_render_image_tools MODULES ${VTK_LIBRARIES})
+sf_add_test(test_render_scene_data SOURCES TestSceneData.cpp DEPS sf::render LABELS rendering)
+vtk_module_autoinit(TARGETS test_render_scene_data MODULES ${VTK_LIBRARIES})
 
 if(NOT EXISTS "${SF_SHARED_DATA_DIR}/population/f001.scan.ply")
   message(WARNING "No population scans at ${SF_SHARED_DATA_DIR}: view baseline tests not built")

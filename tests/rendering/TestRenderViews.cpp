@@ -10,6 +10,7 @@
 #include "render/ImageCompare.h"
 #include "render/MorphView.h"
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <filesystem>
 
 namespace {
@@ -135,6 +136,44 @@ TEST(RenderViews, MorphMatchesBaseline) {
   const double share = foregroundShare(image, kWhite);
   EXPECT_GT(share, 0.08);
   EXPECT_LT(share, 0.6);
+}
+
+// The size table must not cover the body, even in a narrow view: every pixel
+// the text changes is background in the same view without text.
+TEST(RenderViews, MorphSizeTextStaysClearOfTheBodyInNarrowViews) {
+  auto scene = [](bool withText) {
+    return [withText](vtkRenderer* r) {
+      const test::TruthBody& b = test::truthBody();
+      MorphViewInput in;
+      in.vertices = &b.meshVertices;
+      in.faces = &b.meshFaces;
+      if (withText) {
+        in.title = "morph";
+        for (const char* name : {"stature", "bust", "underbust", "waist", "hip", "crotch_height"})
+          in.sizes.push_back({name, 1000.0, 1000.4});
+      }
+      addMorphView(r, in);
+    };
+  };
+  for (const auto& [width, camera] : {std::pair{260, CameraPreset::Front},
+                                      std::pair{300, CameraPreset::Iso},
+                                      std::pair{700, CameraPreset::Front}}) {
+    FigureOptions options;
+    options.width = width;
+    options.height = 600;
+    options.camera = camera;
+    const RgbaImage body = renderFigure(scene(false), options);
+    const RgbaImage both = renderFigure(scene(true), options);
+    size_t textPixels = 0, overBody = 0;
+    for (size_t i = 0; i + 3 < body.pixels.size(); i += 4) {
+      const bool changed = !std::equal(&body.pixels[i], &body.pixels[i] + 3, &both.pixels[i]);
+      const bool background = body.pixels[i] == 255 && body.pixels[i + 1] == 255 && body.pixels[i + 2] == 255;
+      textPixels += changed;
+      overBody += changed && !background;
+    }
+    EXPECT_GT(textPixels, 300u) << "no size text drawn at width " << width;
+    EXPECT_EQ(overBody, 0u) << "size text covers the body at width " << width;
+  }
 }
 
 TEST(RenderExport, PngHasTheExactSizeAndScaleDoublesIt) {

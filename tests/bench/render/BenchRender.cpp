@@ -1,20 +1,42 @@
 // Interactive speed of the views (not a test; run under Xvfb):
 //   xvfb-run -a -s "-screen 0 1920x1080x24" build/<dir>/bin/bench_render
-// Each iteration is one frame: the camera turns 5 degrees and the window
-// re-renders (the 320k-point dense scan: all points, and thinned to 100k as the
-// GUI does while the camera moves), or the ~137k-vertex body-layout mesh
-// moves all its vertices and re-renders (normals recomputed). The "fps"
-// counter is frames per second; targets: cloud >= 10, mesh >= 20 (llvmpipe).
+// Each iteration is one frame of an 800x1200 view with the Studio's window
+// settings (render::applyWindowSettings, used by OffscreenView):
+//  - BM_RotateDenseCloud: the 320k-point dense scan, camera turning 5 degrees
+//    per frame, built as the Studio's cloud view builds it (addCloudLevels).
+//    still: every point drawn (what the view shows when the camera stops);
+//    moving: the detail level hidden, as the Studio does while the camera moves.
+//  - BM_MorphSlider: what one move of a size slider costs in the Studio's
+//    morph view: requested size -> Model::morphInto -> updateMeshVertices
+//    (points + normals in place) -> render. The model is $SF_MODEL (a
+//    shapefactor model .ply with its .json; default /tmp/sf-bench/model.ply,
+//    e.g. made by `shapefactor fit BODIES... --sizes bust,waist,hip,stature`).
+//    Re-measuring the morph (morphToSizes, several ms) is not per frame: the
+//    Studio does it once the slider pauses (MorphTab's 250 ms timer).
+// Counters: fps (frames per second, real time) and cpu_ms_all_threads (CPU
+// of the whole process per frame, llvmpipe's threads included; steadier than
+// fps when the machine is busy). Targets (llvmpipe): cloud while rotating
+// >= 10 fps, slider >= 20 fps.
 #include "io/PartsFile.h"
+#include "core/Error.h"
 #include "io/ScanReader.h"
 #include "render/Camera.h"
 #include "render/CloudView.h"
 #include "render/FigureExport.h"
 #include "render/MorphView.h"
+#include "render/WindowSettings.h"
+#include "shapefactor/Model.h"
+#include "shapefactor/ModelFile.h"
 #include <benchmark/benchmark.h>
+#include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkDataSet.h>
+#include <vtkMapper.h>
 #include <vtkRenderer.h>
-#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <sys/resource.h>
 
 namespace {
 
@@ -22,76 +44,101 @@ using namespace sf;
 
 constexpr int kWidth = 800, kHeight = 1200;
 
-// A closed tube of 1900 rings x 72 rays (the body mesh's vertex count and
-// strip layout), 1700 mm tall, radius wobbling with phase.
-std::vector<Vec3> tubeVertices(int rings, int rays, float phase) {
-  std::vector<Vec3> v;
-  v.reserve(size_t(rings) * rays);
-  for (int r = 0; r < rings; ++r)
-    for (int k = 0; k < rays; ++k) {
-      const float a = 2.f * float(M_PI) * float(k) / float(rays);
-      const float z = 1700.f * float(r) / float(rings - 1);
-      const float radius = 150.f + 30.f * std::sin(z / 120.f + phase) + 10.f * std::cos(3 * a);
-      v.emplace_back(radius * std::cos(a), radius * std::sin(a), z);
-    }
-  return v;
+double processCpuMs() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto ms = [](const timeval& t) { return double(t.tv_sec) * 1e3 + double(t.tv_usec) / 1e3; };
+  return ms(usage.ru_utime) + ms(usage.ru_stime);
 }
 
-std::vector<Triangle> tubeFaces(int rings, int rays) {
-  std::vector<Triangle> f;
-  for (int r = 0; r + 1 < rings; ++r)
-    for (int k = 0; k < rays; ++k) {
-      const int a = r * rays + k, b = r * rays + (k + 1) % rays;
-      f.push_back({a, b, a + rays});
-      f.push_back({b, b + rays, a + rays});
-    }
-  return f;
+// Runs `frame` once per iteration and sets the fps and CPU counters.
+template <class Frame>
+void timeFrames(benchmark::State& state, Frame frame) {
+  const double cpuStart = processCpuMs();
+  for (auto _ : state) frame();
+  state.counters["cpu_ms_all_threads"] = (processCpuMs() - cpuStart) / double(state.iterations());
+  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
+
+enum CloudCamera { kStill = 0, kMoving = 1 };
 
 void BM_RotateDenseCloud(benchmark::State& state) {
   const std::string base = std::string(SF_SHARED_DATA_DIR) + "/bench/dense.scan";
   const PointCloud scan = io::readScan(base + ".ply");
   const std::vector<uint8_t> parts = io::readParts(base + ".parts", scan.size());
   render::OffscreenView view(kWidth, kHeight);
-  render::CloudViewOptions options;
-  options.pointSize = 2.f;
-  options.maxPoints = size_t(state.range(0));
-  render::addCloudView(view.renderer(), {&scan.points, &parts, nullptr, nullptr}, options);
+  render::CloudViewOptions options;  // the Studio's defaults (part colours, 2 px points)
+  const render::CloudLevels levels =
+      render::addCloudLevels(view.renderer(), {&scan.points, &parts, nullptr, nullptr}, options);
+  if (state.range(0) == kMoving && levels.detail) levels.detail->VisibilityOff();
   render::applyCamera(view.renderer(), render::CameraPreset::Front);
   view.render();  // uploads the points once
-  for (auto _ : state) {
+  timeFrames(state, [&] {
     view.renderer()->GetActiveCamera()->Azimuth(5);
     view.render();
-  }
+  });
   state.counters["points"] = double(scan.size());
-  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["points_drawn"] =
+      double(levels.coarse->GetMapper()->GetInput()->GetNumberOfPoints() +
+             (state.range(0) == kStill && levels.detail
+                  ? levels.detail->GetMapper()->GetInput()->GetNumberOfPoints()
+                  : 0));
 }
-BENCHMARK(BM_RotateDenseCloud)->ArgName("max_points")->Arg(0)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_RotateDenseCloud)->ArgName("moving")->Arg(kStill)->Arg(kMoving)
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
-void BM_MoveMeshVertices(benchmark::State& state) {
-  constexpr int kRings = 1900, kRays = 72;
-  const std::vector<Triangle> faces = tubeFaces(kRings, kRays);
-  std::vector<Vec3> vertices = tubeVertices(kRings, kRays, 0.f);
-  render::OffscreenView view(kWidth, kHeight);
-  render::MorphViewInput in;
-  in.vertices = &vertices;
-  in.faces = &faces;
-  vtkActor* actor = render::addMorphView(view.renderer(), in);
-  render::applyCamera(view.renderer(), render::CameraPreset::Iso);
-  view.render();
-  // Precomputed poses, so the timing is the render module's (copy, normals, draw).
-  std::vector<std::vector<Vec3>> poses;
-  for (int i = 0; i < 8; ++i) poses.push_back(tubeVertices(kRings, kRays, 0.3f * float(i)));
-  size_t frame = 0;
-  for (auto _ : state) {
-    render::updateMeshVertices(actor, poses[frame++ % poses.size()]);
-    view.render();
-  }
-  state.counters["vertices"] = double(vertices.size());
-  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+std::string modelPath() {
+  const char* env = std::getenv("SF_MODEL");
+  return env ? env : "/tmp/sf-bench/model.ply";
 }
-BENCHMARK(BM_MoveMeshVertices)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+
+void BM_MorphSlider(benchmark::State& state) {
+  if (!std::filesystem::exists(modelPath())) {
+    state.SkipWithError(("no model at " + modelPath() + " (set $SF_MODEL)").c_str());
+    return;
+  }
+  std::optional<shapefactor::Model> loaded;
+  try {
+    loaded.emplace(shapefactor::readModel(modelPath()));
+  } catch (const Error& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  const shapefactor::Model& model = *loaded;
+  const std::string size = model.sizes().front();
+  std::map<std::string, double> requested;
+  for (size_t k = 0; k < model.sizes().size(); ++k) requested[model.sizes()[k]] = model.data().gRef[k];
+  shapefactor::MorphedBody body;
+  model.morphInto(model.sizeVector(requested), body);
+
+  render::OffscreenView view(kWidth, kHeight);
+  render::MorphViewInput input;
+  input.vertices = &body.vertices;
+  input.faces = &model.referenceMesh().faces;
+  vtkActor* actor = render::addMorphView(view.renderer(), input);
+  render::applyCamera(view.renderer(), render::CameraPreset::Front);
+  view.render();
+  // The slider sweeps the first size over +-60 mm around the reference, 1 mm a step.
+  const double reference = requested[size];
+  int step = 0;
+  timeFrames(state, [&] {
+    requested[size] = reference + double((step++ % 240) - 120) * 0.5;
+    model.morphInto(model.sizeVector(requested), body);
+    render::updateMeshVertices(actor, body.vertices);
+    view.render();
+  });
+  state.counters["vertices"] = double(model.vertexCount());
+}
+BENCHMARK(BM_MorphSlider)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// BENCHMARK_MAIN with the Studio's process settings (its main() applies them too).
+int main(int argc, char** argv) {
+  sf::render::applyProcessSettings();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
