@@ -1,9 +1,12 @@
 #!/usr/bin/env python3
-"""Writes the small seed inputs of the libFuzzer harnesses to tests/fuzz/corpus/<reader>/.
+"""Writes the small seed inputs of the libFuzzer harnesses to tests/fuzz/corpus/<harness>/.
 
 One valid file per encoding a reader supports (a tetrahedron and a few points),
-so the fuzzer starts from inputs that reach the deep parsing code.
+a tiny but complete model (docs/model-file.md) and studio projects, so the
+fuzzer starts from inputs that reach the deep parsing code. The unit tests
+parse the model and project seeds, so a format change that breaks them fails.
 """
+import json
 import os
 import struct
 import sys
@@ -73,7 +76,100 @@ def pcd_seeds():
     write("pcd", "binary-f8.pcd", pcd_header("binary", "F F F", "8 8 8").encode() + body)
 
 
+# fuzz_model reads one input as sidecar JSON, this line, then the PLY (tests/fuzz/FuzzModel.cpp).
+MODEL_SEPARATOR = b"\n--- model.ply ---\n"
+MODEL_SIZES = ["bust", "hip"]
+MODEL_LANDMARKS = ["left_armpit", "right_armpit", "crotch", "neck"]  # shapefactor::kLandmarkNames
+MODEL_LEVELS = ["bust", "underbust", "waist", "hip"]  # shapefactor::kLevelNames
+MODEL_RAYS, MODEL_PARTS = 3, 6  # one ring of 3 rays per part: 6 * (3 + 2) = 30 vertices
+
+
+def model_vertices():
+    """Per part: a ring of MODEL_RAYS points plus the two caps, stacked in z."""
+    rows = []
+    for part in range(MODEL_PARTS):
+        ring = [(10.0 * r, 5.0 * (r % 2), 200.0 * part + 50.0) for r in range(MODEL_RAYS)]
+        for x, y, z in ring + [(0.0, 0.0, 200.0 * part), (0.0, 0.0, 200.0 * part + 100.0)]:
+            rows.append((x, y, z, part))
+    return rows
+
+
+def model_faces():
+    per_part = MODEL_RAYS + 2
+    faces = []
+    for part in range(MODEL_PARTS):
+        o = part * per_part
+        faces += [(o, o + 1, o + 2), (o, o + 1, o + 3), (o + 1, o + 2, o + 4)]
+    return faces
+
+
+def model_columns():
+    names = ["r_%s_%s" % (size, axis) for size in MODEL_SIZES for axis in "xyz"]
+    return names + ["r2_" + size for size in MODEL_SIZES] + ["r2", "resid_rms"]
+
+
+def model_ply(fmt):
+    vertices, faces, columns = model_vertices(), model_faces(), model_columns()
+    header = "ply\nformat %s 1.0\nelement vertex %d\nproperty float x\nproperty float y\nproperty float z\n" \
+             "property uchar part\n" % (fmt, len(vertices))
+    header += "".join("property float %s\n" % c for c in columns)
+    header += "element face %d\nproperty list uchar int vertex_indices\nend_header\n" % len(faces)
+    values = [[0.01 * (i + k) for k in range(len(columns))] for i in range(len(vertices))]
+    if fmt == "ascii":
+        body = "".join("%g %g %g %d " % v + " ".join("%g" % x for x in row) + "\n"
+                       for v, row in zip(vertices, values))
+        body += "".join("3 %d %d %d\n" % f for f in faces)
+        return (header + body).encode()
+    body = b"".join(struct.pack("<3fB", *v) + struct.pack("<%df" % len(row), *row)
+                    for v, row in zip(vertices, values))
+    body += b"".join(struct.pack("<B3i", 3, *f) for f in faces)
+    return header.encode() + body
+
+
+def model_sidecar(mode, calibrated):
+    m = len(MODEL_SIZES)
+    point = {"reference": [1.0, 2.0, 3.0], "factors": {s: [0.1, 0.2, 0.3] for s in MODEL_SIZES},
+             "r2_per_size": [0.5] * m, "r2": 0.9, "resid_rms": 1.5}
+    sidecar = {
+        "format": "shapefactor-model", "format_version": 2, "ply": "model.ply", "mode": mode,
+        "sizes": MODEL_SIZES, "g_ref": [900.0, 1000.0], "reference": "mean", "ridge": 0.0,
+        "population": {"n": 3, "members": ["a", "b", "c"], "mean": [900.0, 1000.0],
+                       "min": [850.0, 950.0], "max": [950.0, 1050.0],
+                       "covariance": [400.0, 100.0, 100.0, 300.0]},
+        "mesh": {"vertices": len(model_vertices()), "faces": len(model_faces()), "rays": MODEL_RAYS,
+                 "rings_per_part": [1] * MODEL_PARTS},
+        "landmarks": {name: point for name in MODEL_LANDMARKS},
+        "girth_levels": {name: point for name in MODEL_LEVELS}}
+    if calibrated:
+        sidecar["size_jacobian"] = [1.0, 0.1, 0.05, 1.0]
+        sidecar["size_calibration"] = {"offset": [0.5, -0.5], "inverse_jacobian": [1.0, -0.1, -0.05, 1.0],
+                                       "quadratic": [0.001 * i for i in range(m * m * m)]}
+    return json.dumps(sidecar, indent=1).encode()
+
+
+def model_seeds():
+    write("model", "joint-binary.model",
+          model_sidecar("joint", True) + MODEL_SEPARATOR + model_ply("binary_little_endian"))
+    write("model", "paper-ascii.model", model_sidecar("paper", False) + MODEL_SEPARATOR + model_ply("ascii"))
+
+
+def project_seeds():
+    # Checked against tests/unit/project/ProjectTestSteps.h: one "<kind>.test" step per kind.
+    full = {
+        "format": "shapefactor-studio-project", "version": 1, "current": 1,
+        "scans": [{"path": "scans/f001.ply", "manual_landmarks": {"neck": [1.5, -2, 1500],
+                                                                  "crotch": [0, 0, 800]}},
+                  {"path": "../other dir/f002.xyz"}],
+        "steps": {"slice": "slice.test", "mesh": "mesh.test"},
+        "parameters": {"slice.test": {"smooth": False, "rays": 128, "spacing": 0.7, "method": "exact",
+                                      "label": "a \"quoted\" label"},
+                       "mesh.test": {"rays": 3}}}
+    write("project", "full.sfproj", json.dumps(full, indent=2))
+    write("project", "minimal.sfproj", json.dumps({"format": "shapefactor-studio-project", "version": 1,
+                                                   "scans": []}))
+
+
 if __name__ == "__main__":
-    for make in (ply_seeds, obj_seeds, stl_seeds, xyz_seeds, pcd_seeds):
+    for make in (ply_seeds, obj_seeds, stl_seeds, xyz_seeds, pcd_seeds, model_seeds, project_seeds):
         make()
     sys.exit(0)
