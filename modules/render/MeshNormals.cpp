@@ -52,6 +52,22 @@ void accumulateFaceNormals(const float* p, const Id* offsets, const Id* ids, vtk
   }
 }
 
+template <class Id>
+double sumTripleProducts(const float* p, const Id* offsets, const Id* ids, vtkIdType cellCount) {
+  double sum = 0;
+  for (vtkIdType c = 0; c < cellCount; ++c) {
+    if (offsets[c + 1] - offsets[c] != 3) continue;
+    const Id* f = ids + offsets[c];
+    const float* a = p + 3 * f[0];
+    const float* b = p + 3 * f[1];
+    const float* d = p + 3 * f[2];
+    sum += double(a[0]) * (double(b[1]) * d[2] - double(b[2]) * d[1]) +
+           double(a[1]) * (double(b[2]) * d[0] - double(b[0]) * d[2]) +
+           double(a[2]) * (double(b[0]) * d[1] - double(b[1]) * d[0]);
+  }
+  return sum;
+}
+
 void normalise(float* n, vtkIdType vertexCount) {
   for (vtkIdType i = 0; i < vertexCount; ++i, n += 3) {
     const float length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
@@ -85,6 +101,18 @@ void updateVertexNormals(vtkPolyData* mesh) {
                           polys->GetConnectivityArray32()->GetPointer(0), cellCount, n);
   normalise(n, vertexCount);
   normals->Modified();
+}
+
+double signedVolume6(vtkPolyData* mesh) {
+  auto* points = mesh && mesh->GetPoints() ? vtkFloatArray::SafeDownCast(mesh->GetPoints()->GetData()) : nullptr;
+  if (!points || !mesh->GetPolys()) return 0.0;
+  vtkCellArray* polys = mesh->GetPolys();
+  const float* p = points->GetPointer(0);
+  if (polys->IsStorage64Bit())
+    return sumTripleProducts(p, polys->GetOffsetsArray64()->GetPointer(0),
+                             polys->GetConnectivityArray64()->GetPointer(0), polys->GetNumberOfCells());
+  return sumTripleProducts(p, polys->GetOffsetsArray32()->GetPointer(0),
+                           polys->GetConnectivityArray32()->GetPointer(0), polys->GetNumberOfCells());
 }
 
 }  // namespace sf::render

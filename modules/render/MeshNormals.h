@@ -12,4 +12,8 @@ namespace sf::render {
 // a vertex without a face of non-zero area gets +Z. Only triangles are read.
 void updateVertexNormals(vtkPolyData* mesh);
 
+// Six times the signed volume enclosed by the triangles (sum of v0 . (v1 x v2)):
+// positive for a closed mesh wound outwards, negative if wound inwards.
+double signedVolume6(vtkPolyData* mesh);
+
 }  // namespace sf::render

@@ -18,6 +18,7 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include <cmath>
 #include <cstring>
 
 namespace sf::render {
@@ -133,6 +134,27 @@ void addScalarBar(vtkRenderer* renderer, vtkLookupTable* table, const std::strin
   renderer->AddActor2D(caption);
 }
 
+namespace {
+
+// A closed mesh (the body's parts are capped tubes) never shows the inside of
+// its faces: culling them halves the triangles llvmpipe rasterises, the main
+// cost of a morph frame. The winding decides which side is the inside; an
+// open or degenerate mesh keeps both sides (lit from both, so an inward-wound
+// one does not render black).
+void cullHiddenSide(vtkPolyData* mesh, vtkProperty* property) {
+  double bounds[6];
+  mesh->GetBounds(bounds);
+  const double box = (bounds[1] - bounds[0]) * (bounds[3] - bounds[2]) * (bounds[5] - bounds[4]);
+  const double volume = signedVolume6(mesh) / 6.0;
+  property->BackfaceCullingOff();
+  property->FrontfaceCullingOff();
+  if (!(box > 0) || std::abs(volume) < 0.05 * box) return;
+  if (volume > 0) property->BackfaceCullingOn();
+  else property->FrontfaceCullingOn();
+}
+
+}  // namespace
+
 // Smooth shading: normals are computed per vertex, without splitting at sharp
 // edges, into the mesh's own array (updateVertexNormals): the topology stays
 // the input's, so moving vertices re-uploads only the vertex buffer.
@@ -143,8 +165,7 @@ vtkSmartPointer<vtkActor> newShadedMeshActor(vtkSmartPointer<vtkPolyData> mesh) 
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   actor->GetProperty()->SetInterpolationToPhong();
-  // Lit from both sides so an inward-wound mesh does not render black.
-  actor->GetProperty()->BackfaceCullingOff();
+  cullHiddenSide(mesh, actor->GetProperty());
   return actor;
 }
 
