@@ -151,7 +151,7 @@ void MorphTab::onSizeEdited() {
   for (size_t k = 0; k < spins_.size(); ++k) requested_[model_->sizes()[k]] = spins_[k]->value();
   // Live: the linear morph is about a millisecond; re-measuring waits for a pause.
   shapefactor::MorphedBody body;
-  model_->morphInto(model_->sizeVector(requested_), body);
+  model_->morphInto(model_->inputsFor(model_->sizeVector(requested_)), body);  // as morphToSizes: calibrated
   morphed_ = std::move(body.vertices);
   if (meshActor_) {
     render::updateMeshVertices(meshActor_, morphed_);

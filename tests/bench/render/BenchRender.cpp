@@ -7,7 +7,7 @@
 //    still: every point drawn (what the view shows when the camera stops);
 //    moving: the detail level hidden, as the Studio does while the camera moves.
 //  - BM_MorphSlider: what one move of a size slider costs in the Studio's
-//    morph view: requested size -> Model::morphInto -> updateMeshVertices
+//    morph view: requested size -> Model::inputsFor -> morphInto -> updateMeshVertices
 //    (points + normals in place) -> render. The model is $SF_MODEL (a
 //    shapefactor model .ply with its .json; default /tmp/sf-bench/model.ply,
 //    e.g. made by `shapefactor fit BODIES... --sizes bust,waist,hip,stature`).
@@ -109,7 +109,7 @@ void BM_MorphSlider(benchmark::State& state) {
   std::map<std::string, double> requested;
   for (size_t k = 0; k < model.sizes().size(); ++k) requested[model.sizes()[k]] = model.data().gRef[k];
   shapefactor::MorphedBody body;
-  model.morphInto(model.sizeVector(requested), body);
+  model.morphInto(model.inputsFor(model.sizeVector(requested)), body);
 
   render::OffscreenView view(kWidth, kHeight);
   render::MorphViewInput input;
@@ -123,7 +123,7 @@ void BM_MorphSlider(benchmark::State& state) {
   int step = 0;
   timeFrames(state, [&] {
     requested[size] = reference + double((step++ % 240) - 120) * 0.5;
-    model.morphInto(model.sizeVector(requested), body);
+    model.morphInto(model.inputsFor(model.sizeVector(requested)), body);
     render::updateMeshVertices(actor, body.vertices);
     view.render();
   });
