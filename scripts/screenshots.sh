@@ -3,7 +3,7 @@
 # studio's scriptable start, under Xvfb. Usage:
 #   scripts/screenshots.sh [BUILD_DIR] [SCAN] [MODEL]
 # BUILD_DIR defaults to build/release; SCAN to the first population scan;
-# MODEL (from `shapefactor fit`) is fitted on the first 8 population scans
+# MODEL (from `shapefactor fit`) is fitted on all 30 population scans
 # into a temporary folder when not given.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -22,8 +22,8 @@ work="$(mktemp -d)"
 trap 'rm -rf "$XDG_CONFIG_HOME" "$work"' EXIT
 if [[ -z "$model" ]]; then
   population="$(dirname "$scan")"
-  mapfile -t members < <(ls "$population"/f00[1-8].scan.ply)
-  "$build/bin/shapefactor" fit "${members[@]}" --sizes bust,waist,hip --work "$work/bodies" \
+  mapfile -t members < <(ls "$population"/f0[0-9][0-9].scan.ply)
+  "$build/bin/shapefactor" fit "${members[@]}" --sizes bust,waist,hip,stature --work "$work/bodies" \
     --out "$work/model.ply"
   model="$work/model.ply"
 fi
