@@ -1,5 +1,7 @@
 #include "measure/BodySections.h"
 #include "measure/ConvexHull.h"
+#include "core/Error.h"
+#include <string>
 #include <cmath>
 #include <limits>
 
@@ -7,6 +9,10 @@ namespace sf {
 
 BodySections::BodySections(const std::vector<Vec3>& points, const std::vector<uint8_t>& parts)
     : points_(points), parts_(parts) {
+  // Before the loop below reads parts[i] (the subclasses' own checks come later).
+  if (parts.size() != points.size())
+    throwBadInput({}, "measure: " + std::to_string(parts.size()) + " part labels for " +
+                          std::to_string(points.size()) + " points");
   zMin_ = std::numeric_limits<double>::infinity();
   zMax_ = -zMin_;
   for (size_t i = 0; i < points.size(); ++i) {

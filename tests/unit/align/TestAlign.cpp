@@ -69,7 +69,9 @@ INSTANTIATE_TEST_SUITE_P(YawUpUnits, AlignOnPhantom,
                                            std::make_tuple(33.0, false, true)));
 
 TEST(Align, RefusesCloudsThatAreNotStandingHumans) {
-  const auto sphere = cloud(5000, [](std::mt19937& r) {
+  // "-> sf::Vec3": without it the lambda returns an Eigen expression that
+  // refers to the dead normalized() temporary (ASan: stack-use-after-scope).
+  const auto sphere = cloud(5000, [](std::mt19937& r) -> sf::Vec3 {
     std::normal_distribution<float> n;
     return sf::Vec3(n(r), n(r), n(r)).normalized() * 400.f;
   });

@@ -89,7 +89,8 @@ TEST(Resample, SharpConvexEndsOfANarrowEllipseKeepTheirRadius) {
   ResampleOptions linearAndSmoothed;
   linearAndSmoothed.fitDegree = 1;
   linearAndSmoothed.smoothAcrossAngle = true;
-  const Ring& flattened = torso(ringsOf(pts, linearAndSmoothed)).rings[20];
+  const RingStack smoothed = ringsOf(pts, linearAndSmoothed);  // a reference into a temporary dangled (ASan)
+  const Ring& flattened = torso(smoothed).rings[20];
   EXPECT_LT(rayRadius(flattened, 18), 148.5f);  // what the old estimator did
 }
 
