@@ -23,6 +23,15 @@ namespace {
 
 const fs::path kRoot = fs::path(SF_BINARY_DIR) / "tests" / "robustness";
 constexpr long kTwoGigabytesKb = 2L * 1024 * 1024;
+// "Refused before reading the points": far below what reading them costs.
+// Under AddressSanitizer (the sanitize preset) the RSS also holds the shadow
+// memory and the freed-memory quarantine, hundreds of MB that say nothing
+// about our allocations, so the small bound is wider there.
+#ifdef __SANITIZE_ADDRESS__
+constexpr long kRefusedEarlyKb = 600L * 1024;
+#else
+constexpr long kRefusedEarlyKb = 200L * 1024;
+#endif
 
 struct Measured {
   int exitCode = -1;
@@ -99,7 +108,7 @@ TEST_F(MemoryBound, ConfiguredMaxPointsRefusesTheScanEarly) {
   EXPECT_TRUE(contains(m.err, "dense.ply")) << m.err;
   EXPECT_TRUE(contains(m.err, "5000000")) << "the line says how many points: " << m.err;
   EXPECT_TRUE(contains(m.err, "--load.max_points")) << "and how to raise the limit: " << m.err;
-  EXPECT_LT(m.peakRssKb, 200 * 1024) << "refused before reading the points";
+  EXPECT_LT(m.peakRssKb, kRefusedEarlyKb) << "refused before reading the points";
 }
 
 TEST_F(MemoryBound, HugeDeclaredCountIsRefusedBeforeAllocation) {
@@ -113,5 +122,5 @@ TEST_F(MemoryBound, HugeDeclaredCountIsRefusedBeforeAllocation) {
   ASSERT_TRUE(m.finished) << m.err;
   EXPECT_EQ(m.exitCode, 3) << m.err;
   EXPECT_TRUE(contains(m.err, "huge-count.ply")) << m.err;
-  EXPECT_LT(m.peakRssKb, 200 * 1024);
+  EXPECT_LT(m.peakRssKb, kRefusedEarlyKb);
 }
