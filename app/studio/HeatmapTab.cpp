@@ -1,11 +1,18 @@
 #include "HeatmapTab.h"
 
 #include "ScanEntry.h"
+#include "StudioSession.h"
+#include "VertexPlot.h"
+#include "VtkView.h"
 #include "render/HeatmapView.h"
 #include "shapefactor/Model.h"
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QVBoxLayout>
+#include <vtkCellPicker.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
 #include <algorithm>
 
 namespace sf::studio {
@@ -37,8 +44,31 @@ HeatmapTab::HeatmapTab(QWidget* parent) : ViewTab(render::ViewKind::Heatmap, par
   field_->setMinimumContentsLength(28);
   controls()->addWidget(new QLabel(tr("Field")));
   controls()->addWidget(field_);
+  colorMap_ = new QComboBox;
+  colorMap_->setObjectName("heatmapColorMap");
+  colorMap_->addItem(tr("Automatic (Viridis; diverging for signed fields)"), -1);
+  colorMap_->addItem(tr("Viridis (perceptually uniform)"), int(render::ColorMapKind::Viridis));
+  colorMap_->addItem(tr("Diverging (blue-white-red)"), int(render::ColorMapKind::Diverging));
+  controls()->addWidget(new QLabel(tr("Colours")));
+  controls()->addWidget(colorMap_);
   controls()->addStretch(1);
-  connect(field_, &QComboBox::currentIndexChanged, this, &HeatmapTab::refresh);
+  plot_ = new VertexPlot;
+  plotNote_ = new QLabel;
+  plotNote_->setObjectName("vertexPlotNote");
+  plotNote_->setWordWrap(true);
+  sidePanel()->addWidget(plot_, 1);
+  sidePanel()->addWidget(plotNote_);
+  plot_->setVisible(false);
+  plotNote_->setText(tr("Open a model to plot a vertex's sizes."));
+  connect(field_, &QComboBox::currentIndexChanged, this, [this] {
+    refresh();
+    if (selected_ >= 0) selectVertex(selected_);
+  });
+  connect(colorMap_, &QComboBox::currentIndexChanged, this, &HeatmapTab::refresh);
+  connect(view(), &VtkView::clicked, this, [this](QPoint position) {
+    const int vertex = vertexAt(position);
+    if (vertex >= 0) selectVertex(vertex);
+  });
   fillFields();
 }
 
@@ -46,6 +76,14 @@ void HeatmapTab::setModel(std::shared_ptr<const shapefactor::Model> model) {
   model_ = std::move(model);
   fillFields();
   refresh();
+  selectVertex(-1);
+  plot_->setVisible(model_ != nullptr);
+  if (!model_) plotNote_->setText(tr("Open a model to plot a vertex's sizes."));
+}
+
+void HeatmapTab::scanChanged() {
+  fillFields();
+  if (selected_ >= 0) selectVertex(selected_);
 }
 
 void HeatmapTab::fillFields() {
@@ -119,6 +157,7 @@ void HeatmapTab::buildScene(vtkRenderer* renderer) const {
     values = modelField(id, title, unit);
   }
   const bool signedField = id.startsWith("normal:");
+  const render::ColorMapKind colorMap = colorMapKind();
   render::HeatmapViewInput input;
   input.vertices = &mesh->vertices;
   input.faces = &mesh->faces;
@@ -126,10 +165,94 @@ void HeatmapTab::buildScene(vtkRenderer* renderer) const {
   input.fieldName = title.toStdString();
   input.unit = unit.toStdString();
   render::HeatmapViewOptions options;
-  options.colorMap = signedField ? render::ColorMapKind::Diverging : render::ColorMapKind::Viridis;
+  options.colorMap = colorMap;
   options.range = id.startsWith("r2") ? std::array<double, 2>{0.0, 1.0}
                                       : robustRange(values, signedField);
   render::addHeatmapView(renderer, input, options);
 }
+
+render::ColorMapKind HeatmapTab::colorMapKind() const {
+  const int chosen = colorMap_->currentData().toInt();
+  if (chosen >= 0) return render::ColorMapKind(chosen);
+  return field_->currentData().toString().startsWith("normal:") ? render::ColorMapKind::Diverging
+                                                                : render::ColorMapKind::Viridis;
+}
+
+bool HeatmapTab::showsModel() const {
+  return model_ && hasContent() && field_->currentData().toString() != kFitError;
+}
+
+int HeatmapTab::vertexAt(QPoint position) const {
+  if (!showsModel()) return -1;
+  vtkRenderer* renderer = view()->renderer();
+  if (!renderer->GetRenderWindow()) return -1;
+  const double dpr = view()->devicePixelRatioF();
+  const int heightPx = renderer->GetRenderWindow()->GetSize()[1];
+  vtkNew<vtkCellPicker> picker;
+  picker->SetTolerance(0.002);
+  if (!picker->Pick(position.x() * dpr, heightPx - 1 - position.y() * dpr, 0.0, renderer))
+    return -1;
+  double picked[3];
+  picker->GetPickPosition(picked);
+  const Vec3 at{float(picked[0]), float(picked[1]), float(picked[2])};
+  // Nearest reference vertex to the picked surface point (the mesh shown).
+  const std::vector<Vec3>& vertices = model_->referenceMesh().vertices;
+  int best = -1;
+  float bestDistance = 1e30f;
+  for (size_t v = 0; v < vertices.size(); ++v) {
+    const float d = (vertices[v] - at).squaredNorm();
+    if (d < bestDistance) bestDistance = d, best = int(v);
+  }
+  return best;
+}
+
+std::string HeatmapTab::plottedSize() const {
+  const QString id = field_->currentData().toString();
+  if (id.contains(':')) return id.section(':', 1).toStdString();
+  return model_->sizes().empty() ? std::string() : model_->sizes().front();
+}
+
+void HeatmapTab::selectVertex(int vertex) {
+  selected_ = -1;
+  plot_->clearData();
+  plotNote_->clear();
+  if (!model_ || vertex < 0 || size_t(vertex) >= model_->vertexCount()) return;
+  const std::string size = plottedSize();
+  const int k = model_->sizeIndex(size);
+  if (k < 0) return;
+  selected_ = vertex;
+  const Vec3 ref = model_->referenceMesh().vertices[size_t(vertex)];
+  const Vec3 normal = model_->referenceNormals()[size_t(vertex)];
+  VertexPlotData data;
+  data.vertex = vertex;
+  data.size = QString::fromStdString(size);
+  data.gRef = model_->data().gRef[size_t(k)];
+  data.slope = model_->factor(size_t(vertex), k).dot(normal);
+  data.r2 = model_->r2(size)[size_t(vertex)];
+  // The session's processed bodies with the model's mesh layout (body frame).
+  for (int i = 0; session_ && i < session_->scanCount(); ++i) {
+    const BodyState& state = session_->scan(i).state;
+    if (!state.mesh || !state.measurements || state.mesh->vertices.size() != model_->vertexCount())
+      continue;
+    const std::optional<double> g = state.measurements->get(size);
+    if (!g) continue;
+    const double along = (state.mesh->vertices[size_t(vertex)] - ref).dot(normal);
+    data.bodies.append(QPointF(*g, along));
+  }
+  const auto& population = model_->data().population;
+  data.xMin = size_t(k) < population.min.size() ? population.min[size_t(k)] : data.gRef * 0.9;
+  data.xMax = size_t(k) < population.max.size() ? population.max[size_t(k)] : data.gRef * 1.1;
+  for (const QPointF& p : data.bodies)
+    data.xMin = std::min(data.xMin, p.x()), data.xMax = std::max(data.xMax, p.x());
+  plot_->setData(data);
+  if (data.bodies.isEmpty())
+    plotNote_->setText(tr("Process the population's scans to see their points."));
+  else
+    plotNote_->setText(tr("%1 processed bodies of this session.").arg(data.bodies.size()));
+}
+
+int HeatmapTab::vertexPlotPointCount() const { return plot_->bodyPointCount(); }
+QString HeatmapTab::vertexPlotTitle() const { return plot_->titleText(); }
+QString HeatmapTab::vertexPlotNote() const { return plotNote_->text(); }
 
 }  // namespace sf::studio

@@ -29,6 +29,8 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QGridLayout>
+#include <QStackedWidget>
 #include <QUndoStack>
 
 namespace sf::studio {
@@ -61,7 +63,17 @@ MainWindow::MainWindow(QWidget* parent)
   allTabs_ = {cloud_, contours_, heatmap_, morph_};
   for (ViewTab* tab : allTabs_) tabs_->addTab(tab, tab->name());
   stale_.assign(allTabs_.size(), true);
-  setCentralWidget(tabs_);
+  heatmap_->setSession(session_);
+  splitPage_ = new QWidget;
+  splitPage_->setObjectName("splitViews");
+  grid_ = new QGridLayout(splitPage_);
+  grid_->setContentsMargins(0, 0, 0, 0);
+  centre_ = new QStackedWidget;
+  centre_->addWidget(tabs_);
+  centre_->addWidget(splitPage_);
+  setCentralWidget(centre_);
+  for (ViewTab* tab : allTabs_)
+    connect(tab->view(), &VtkView::cameraChanged, this, [this, tab] { syncCameras(tab); });
 
   buildDocks();
   buildMenus();
@@ -69,7 +81,10 @@ MainWindow::MainWindow(QWidget* parent)
                                .arg(session_->registry().size())
                                .arg(session_->pluginReport().count("loaded")));
 
-  connect(tabs_, &QTabWidget::currentChanged, this, [this] { refreshViews(false); });
+  connect(tabs_, &QTabWidget::currentChanged, this, [this](int index) {
+    if (index >= 0) currentView_ = index;
+    refreshViews(false);
+  });
   connect(session_, &StudioSession::scansChanged, this, &MainWindow::refreshPopulationList);
   connect(session_, &StudioSession::currentChanged, this, &MainWindow::onCurrentScanChanged);
   connect(session_, &StudioSession::scanUpdated, this, &MainWindow::onScanUpdated);
@@ -168,12 +183,19 @@ void MainWindow::buildMenus() {
     QString label = render::cameraPresetName(preset);
     label[0] = label[0].toUpper();
     view->addAction(tr("Camera: %1").arg(label), this, [this, preset] {
-      if (ViewTab* tab = currentTab()) tab->setCameraPreset(preset);
+      if (ViewTab* tab = currentTab()) tab->setCameraPreset(preset), syncCameras(tab);
     });
   }
   view->addAction(tr("Reset camera"), QKeySequence(Qt::Key_R | Qt::CTRL), this, [this] {
-    if (ViewTab* tab = currentTab()) tab->setCameraPreset(tab->cameraPreset());
+    if (ViewTab* tab = currentTab()) tab->setCameraPreset(tab->cameraPreset()), syncCameras(tab);
   });
+  view->addSeparator();
+  splitAction_ = view->addAction(tr("&Split views"), this, &MainWindow::setSplitViews);
+  splitAction_->setCheckable(true);
+  splitAction_->setObjectName("splitViewsAction");
+  linkAction_ = view->addAction(tr("&Link cameras"), this, &MainWindow::setCamerasLinked);
+  linkAction_->setCheckable(true);
+  linkAction_->setObjectName("linkCamerasAction");
 
   QMenu* pipeline = menuBar()->addMenu(tr("&Pipeline"));
   pipeline->addAction(tr("Run &all steps"), QKeySequence(Qt::Key_F5), this,
@@ -200,10 +222,61 @@ ViewTab* MainWindow::tab(render::ViewKind kind) const {
   return nullptr;
 }
 
-ViewTab* MainWindow::currentTab() const { return static_cast<ViewTab*>(tabs_->currentWidget()); }
+ViewTab* MainWindow::currentTab() const {
+  return currentView_ >= 0 && size_t(currentView_) < allTabs_.size() ? allTabs_[size_t(currentView_)]
+                                                                       : nullptr;
+}
 
 void MainWindow::showView(render::ViewKind kind) {
+  for (size_t i = 0; i < allTabs_.size(); ++i)
+    if (allTabs_[i]->kind() == kind) currentView_ = int(i);
+  if (split_) return;
   if (ViewTab* t = tab(kind)) tabs_->setCurrentWidget(t);
+}
+
+void MainWindow::setSplitViews(bool split) {
+  if (splitAction_ && splitAction_->isChecked() != split) {
+    const QSignalBlocker block(splitAction_);
+    splitAction_->setChecked(split);
+  }
+  QSettings().setValue("window/split", split);
+  if (split == split_) return;
+  split_ = split;
+  // Moving a view re-parents its QOpenGLWidget; VtkView re-creates its VTK
+  // window's GL state when Qt gives it a new context.
+  const QSignalBlocker block(tabs_);
+  if (split) {
+    while (tabs_->count() > 0) tabs_->removeTab(0);
+    for (size_t i = 0; i < allTabs_.size(); ++i) {
+      grid_->addWidget(allTabs_[i], int(i / 2), int(i % 2));
+      allTabs_[i]->show();
+    }
+    centre_->setCurrentWidget(splitPage_);
+  } else {
+    for (ViewTab* t : allTabs_) {
+      grid_->removeWidget(t);
+      tabs_->addTab(t, t->name());
+    }
+    tabs_->setCurrentIndex(currentView_);
+    centre_->setCurrentWidget(tabs_);
+  }
+  refreshViews(false);
+}
+
+void MainWindow::setCamerasLinked(bool linked) {
+  if (linkAction_ && linkAction_->isChecked() != linked) {
+    const QSignalBlocker block(linkAction_);
+    linkAction_->setChecked(linked);
+  }
+  QSettings().setValue("window/linkCameras", linked);
+  linked_ = linked;
+  if (linked) syncCameras(currentTab());
+}
+
+void MainWindow::syncCameras(const ViewTab* source) {
+  if (!linked_ || !source) return;
+  for (ViewTab* t : allTabs_)
+    if (t != source) t->view()->copyCamera(*source->view());
 }
 
 void MainWindow::log(const QString& text, bool error) {
@@ -330,10 +403,18 @@ void MainWindow::refreshPopulationList() {
 
 void MainWindow::refreshViews(bool all) {
   if (all) stale_.assign(allTabs_.size(), true);
+  if (split_) {
+    for (size_t i = 0; i < allTabs_.size(); ++i) refreshTab(i);
+    return;
+  }
   const int current = tabs_->currentIndex();
-  if (current < 0 || !stale_[size_t(current)]) return;
-  stale_[size_t(current)] = false;
-  allTabs_[size_t(current)]->setScan(session_->currentScan(), session_->currentIndex());
+  if (current >= 0) refreshTab(size_t(current));
+}
+
+void MainWindow::refreshTab(size_t index) {
+  if (!stale_[index]) return;
+  stale_[index] = false;
+  allTabs_[index]->setScan(session_->currentScan(), session_->currentIndex());
 }
 
 void MainWindow::onCurrentScanChanged(int index) {
@@ -458,13 +539,16 @@ void MainWindow::restoreLayout() {
   if (!restoreGeometry(settings.value("window/geometry").toByteArray())) resize(1500, 950);
   restoreState(settings.value("window/state").toByteArray());
   tabs_->setCurrentIndex(settings.value("window/view", 0).toInt());
+  currentView_ = std::max(0, tabs_->currentIndex());
+  setSplitViews(settings.value("window/split", false).toBool());
+  setCamerasLinked(settings.value("window/linkCameras", false).toBool());
 }
 
 void MainWindow::saveLayout() {
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
   settings.setValue("window/state", saveState());
-  settings.setValue("window/view", tabs_->currentIndex());
+  settings.setValue("window/view", currentView_);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -1,5 +1,6 @@
 #pragma once
-// The studio main window: population list (left), views in tabs (centre),
+// The studio main window: population list (left), views in tabs or a 2 x 2
+// split (centre, View > Split views), optionally with linked cameras,
 // pipeline dock (right), log (bottom). Layout, recent files and the last view
 // are remembered (QSettings).
 #include "FigureSettings.h"
@@ -9,7 +10,10 @@
 #include <string>
 #include <vector>
 
+class QAction;
+class QGridLayout;
 class QListWidget;
+class QStackedWidget;
 class QMenu;
 class QPlainTextEdit;
 class QTabWidget;
@@ -44,6 +48,12 @@ public:
   ViewTab* tab(render::ViewKind kind) const;
   ViewTab* currentTab() const;
   void showView(render::ViewKind kind);
+  // View > Split views: the four views in a 2 x 2 grid instead of tabs (remembered).
+  void setSplitViews(bool split);
+  bool splitViews() const { return split_; }
+  // View > Link cameras: a camera change in one view is copied to the others (remembered).
+  void setCamerasLinked(bool linked);
+  bool camerasLinked() const { return linked_; }
 
   // Dialog-free entry points (menus, drag and drop, scripted start, tests).
   // They report problems in the log and, when interactive, a message box.
@@ -79,6 +89,8 @@ private:
   void fillRecentMenu();
   void refreshPopulationList();
   void refreshViews(bool all);
+  void refreshTab(size_t index);
+  void syncCameras(const ViewTab* source);
   void onCurrentScanChanged(int index);
   void onScanUpdated(int index);
   void onLandmarkEdited(int scanIndex, std::string name, Landmark before, Vec3 position);
@@ -93,6 +105,14 @@ private:
   PipelineRunner* runner_;
   QUndoStack* undo_;
   QTabWidget* tabs_;
+  QStackedWidget* centre_;
+  QWidget* splitPage_;
+  QGridLayout* grid_;
+  QAction* splitAction_ = nullptr;
+  QAction* linkAction_ = nullptr;
+  bool split_ = false;
+  bool linked_ = false;
+  int currentView_ = 0;
   CloudTab* cloud_;
   ContoursTab* contours_;
   HeatmapTab* heatmap_;

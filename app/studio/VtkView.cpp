@@ -123,6 +123,14 @@ void VtkView::setCameraMoving(bool moving) {
   // No render request here: the style renders right after EndInteractionEvent.
   for (const auto& prop : hiddenWhileMoving_)
     if (prop) prop->SetVisibility(!moving);
+  if (!moving) emit cameraChanged();
+}
+
+void VtkView::copyCamera(const VtkView& source) {
+  if (&source == this) return;
+  renderer_->GetActiveCamera()->DeepCopy(source.renderer()->GetActiveCamera());
+  renderer_->ResetCameraClippingRange();
+  requestRender();
 }
 
 void VtkView::onMakeCurrent() {

@@ -44,6 +44,14 @@ public:
 signals:
   // Emitted for a left click that did not drag (display coords, Y down).
   void clicked(QPoint position);
+  // Emitted when the user finished moving the camera (drag or wheel), or a
+  // caller announced a camera change (notifyCameraChanged).
+  void cameraChanged();
+
+public:
+  void notifyCameraChanged() { emit cameraChanged(); }
+  // Copies `source`'s camera into this view's and redraws.
+  void copyCamera(const VtkView& source);
 
 protected:
   void initializeGL() override;

@@ -125,3 +125,26 @@ TEST(VtkView, UsesTheBenchmarkedWindowSettings) {
   EXPECT_FALSE(view.renderer()->GetUseFXAA());
   EXPECT_FALSE(view.renderer()->GetUseDepthPeeling());
 }
+
+// Moving a view into another top-level window gives it a new GL context (the
+// split layout re-parents views): the scene must still be drawn afterwards.
+TEST(VtkView, StillDrawsAfterMovingToAnotherWindow) {
+  test::ensureApplication();
+  QWidget first, second;
+  first.resize(400, 300);
+  second.resize(400, 300);
+  auto* view = new VtkView(&first);
+  view->resize(400, 300);
+  addRedSphere(*view);
+  ASSERT_TRUE(test::showAndWait(&first));
+  ASSERT_GT(test::foregroundShare(view->screenshot()), 0.15);
+  view->setParent(&second);
+  view->show();
+  ASSERT_TRUE(test::showAndWait(&second));
+  first.hide();
+  const QImage moved = view->screenshot();
+  moved.save(test::outputPath("vtkview_reparented.png"));
+  EXPECT_GT(test::foregroundShare(moved), 0.15) << "the sphere is drawn in the new context";
+  EXPECT_GT(moved.pixelColor(200, 150).red(), 120);
+  EXPECT_LT(moved.pixelColor(200, 150).green(), 80);
+}
