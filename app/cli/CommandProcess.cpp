@@ -19,7 +19,7 @@ public:
   std::string help() const override {
     return "usage: shapefactor process SCAN... --out DIR [options]\n"
            "  --out DIR               where <stem>.body.ply and <stem>.report.json go\n"
-           "  --units auto|mm|m       units of the scans (default auto: from the height)\n"
+           "  --units auto|mm|cm|m    units of the scans (default auto: from the height)\n"
            "  --labels                also write <stem>.parts (uint8 part per input point)\n"
            "  --landmarks PLUGIN-ID   the landmark detector to use (see `shapefactor plugins`)\n"
            "  --landmarks-file JSON   manual left_armpit/right_armpit/crotch (scan frame, mm)\n"

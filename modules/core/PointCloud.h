@@ -9,8 +9,13 @@
 
 namespace sf {
 
-enum class Units { Millimetres, Metres };
-inline const char* unitsName(Units u) { return u == Units::Metres ? "m" : "mm"; }
+enum class Units { Millimetres, Centimetres, Metres };
+inline const char* unitsName(Units u) {
+  return u == Units::Metres ? "m" : u == Units::Centimetres ? "cm" : "mm";
+}
+inline double millimetresPer(Units u) {
+  return u == Units::Metres ? 1000.0 : u == Units::Centimetres ? 10.0 : 1.0;
+}
 
 struct PointCloud {
   std::vector<Vec3> points;

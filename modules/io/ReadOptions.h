@@ -4,7 +4,7 @@
 
 namespace sf::io {
 
-enum class UnitsChoice { Auto, Millimetres, Metres };
+enum class UnitsChoice { Auto, Millimetres, Centimetres, Metres };
 
 struct ReadOptions {
   UnitsChoice units = UnitsChoice::Auto;  // Auto: detectUnits() from the body's height

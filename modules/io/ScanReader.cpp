@@ -33,7 +33,8 @@ Parser parserFor(const std::string& ext) {
 }
 
 void scaleToMillimetres(PointCloud& cloud) {
-  for (Vec3& p : cloud.points) p *= 1000.0f;
+  const float scale = float(millimetresPer(cloud.sourceUnits));
+  for (Vec3& p : cloud.points) p *= scale;
 }
 
 }  // namespace
@@ -53,7 +54,7 @@ PointCloud readScan(const std::string& path, const ReadOptions& opts) {
   } catch (const Error& e) {
     throw e.withFile(path);
   }
-  if (cloud.sourceUnits == Units::Metres) scaleToMillimetres(cloud);
+  if (cloud.sourceUnits != Units::Millimetres) scaleToMillimetres(cloud);
   cloud.sourcePath = path;
   return cloud;
 }

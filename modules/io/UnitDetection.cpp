@@ -17,20 +17,18 @@ float largestExtent(const std::vector<Vec3>& points) {
 Units detectUnits(const std::vector<Vec3>& points) {
   const float extent = largestExtent(points);
   if (extent >= 0.5f && extent <= 3.0f) return Units::Metres;
+  if (extent >= 50.0f && extent <= 300.0f) return Units::Centimetres;
   if (extent >= 500.0f && extent <= 3000.0f) return Units::Millimetres;
   std::ostringstream reason;
-  reason << "cannot tell the units: the largest extent of the scan is " << extent;
-  if (extent >= 50.0f && extent <= 300.0f) {
-    reason << ", which looks like centimetres (not supported)";
-    throw Error(ErrorKind::BadInput, reason.str(), {}, {}, "convert the scan to mm or m");
-  }
-  reason << ", which is neither a body height in metres [0.5, 3] nor in mm [500, 3000]";
+  reason << "cannot tell the units: the largest extent of the scan is " << extent
+         << ", which is not a body height in m [0.5, 3], cm [50, 300] or mm [500, 3000]";
   throw Error(ErrorKind::BadInput, reason.str(), {}, {}, "pass --units mm or --units m");
 }
 
 Units resolveUnits(const std::vector<Vec3>& points, UnitsChoice choice) {
   switch (choice) {
     case UnitsChoice::Millimetres: return Units::Millimetres;
+    case UnitsChoice::Centimetres: return Units::Centimetres;
     case UnitsChoice::Metres: return Units::Metres;
     case UnitsChoice::Auto: break;
   }

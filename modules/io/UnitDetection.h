@@ -6,9 +6,10 @@
 
 namespace sf::io {
 
-// Largest extent of the bounding box in [0.5, 3.0] -> Metres, in [500, 3000]
-// -> Millimetres. Anything else throws BadInput (without a file name; readScan
-// adds it) with a hint to pass --units; [50, 300] is reported as centimetres.
+// Largest extent of the bounding box in [0.5, 3.0] -> Metres, [50, 300] ->
+// Centimetres, [500, 3000] -> Millimetres (the ranges cannot overlap). Anything
+// else throws BadInput (without a file name; readScan adds it) with a hint to
+// pass --units.
 Units detectUnits(const std::vector<Vec3>& points);
 
 // Largest bounding-box extent (0 for fewer than two points).

@@ -1,9 +1,23 @@
 #include "AlignPlugin.h"
 #include "align/Align.h"
 #include "core/Error.h"
+#include <optional>
+#include <string>
 
 namespace sf::plugins {
 namespace {
+
+// Which scan axis the body's up is, when it is not the scan's +Z: what was
+// assumed for a lying, upside-down or Y-up scan, for the user to check.
+std::optional<std::string> upAxisNote(const BodyFrame& frame) {
+  const Eigen::Vector3d up = frame.scanToBody.topLeftCorner<3, 3>().row(2).transpose();  // in scan axes
+  Eigen::Index axis = 0;
+  up.cwiseAbs().maxCoeff(&axis);
+  if (axis == 2 && up.z() > 0) return std::nullopt;
+  const char* names[] = {"X", "Y", "Z"};
+  return std::string("assumed up = the scan's ") + (up(axis) > 0 ? "+" : "-") + names[axis] +
+         " axis (the body's longest extent, head told from feet by shape)";
+}
 
 class AlignStep : public Step {
 public:
@@ -31,9 +45,10 @@ protected:
     o.floorPoints = p.getInt(schema, "floor_points");
     o.headCapMm = p.getDouble(schema, "head_cap_mm");
     BodyFrame frame = alignBody(s.scan.points, o);
-    frame.unitScale = s.scan.sourceUnits == Units::Metres ? 1000.0 : 1.0;
+    frame.unitScale = millimetresPer(s.scan.sourceUnits);
     s.bodyPoints = toBodyFrame(frame, s.scan.points);
     s.frame = frame;
+    if (auto note = upAxisNote(frame)) s.warnings.push_back(*note);
   }
 };
 

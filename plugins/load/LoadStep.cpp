@@ -9,12 +9,12 @@ class LoadStep : public Step {
 public:
   StepInfo info() const override {
     return {"load.file", "load", "Load scan file",
-            "Reads PLY, OBJ, STL, XYZ/CSV/TXT or PCD; resolves millimetres or metres."};
+            "Reads PLY, OBJ, STL, XYZ/CSV/TXT or PCD in millimetres, centimetres or metres."};
   }
   ParameterSchema parameters() const override {
     return {{"units", ParameterType::Choice, std::string("auto"), 0, 0, "",
              "Units of the file: auto detects them from the height of a standing body",
-             {"auto", "mm", "m"}},
+             {"auto", "mm", "cm", "m"}},
             {"min_points", ParameterType::Int, 300, 1, 1e9, "points",
              "Fewer points than this cannot be a body scan"},
             {"max_points", ParameterType::Int, 50'000'000, 1000, 2e9, "points",
@@ -29,12 +29,16 @@ protected:
     const auto schema = parameters();
     io::ReadOptions opts;
     const std::string units = p.getString(schema, "units");
-    opts.units = units == "mm"  ? io::UnitsChoice::Millimetres
-                 : units == "m" ? io::UnitsChoice::Metres
-                                : io::UnitsChoice::Auto;
+    opts.units = units == "mm"   ? io::UnitsChoice::Millimetres
+                 : units == "cm" ? io::UnitsChoice::Centimetres
+                 : units == "m"  ? io::UnitsChoice::Metres
+                                 : io::UnitsChoice::Auto;
     opts.minPoints = size_t(p.getInt(schema, "min_points"));
     opts.maxPoints = size_t(p.getInt(schema, "max_points"));
     s.scan = io::readScan(s.scan.sourcePath, opts);
+    if (opts.units == io::UnitsChoice::Auto && s.scan.sourceUnits != Units::Millimetres)
+      s.warnings.push_back(std::string("assumed the scan is in ") + unitsName(s.scan.sourceUnits) +
+                           " (from the body's height); pass --units to override");
   }
 };
 

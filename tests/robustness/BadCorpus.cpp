@@ -133,9 +133,10 @@ public:
     writeBytes(path, bytes);
     record(name, path, expect, std::move(reason), std::move(note));
   }
+  // `assumed`: the note a usable body's run must print ("" for none).
   void addBody(const std::string& name, const std::string& file, const std::string& bytes,
-               Expect expect, float stature, std::string note) {
-    add(name, file, bytes, expect, "", std::move(note));
+               Expect expect, float stature, std::string assumed, std::string note) {
+    add(name, file, bytes, expect, std::move(assumed), std::move(note));
     if (expect == Expect::Usable) entries_.back().statureMm = stature;
   }
   void record(const std::string& name, const fs::path& path, Expect expect, std::string reason,
@@ -200,13 +201,15 @@ void addBodies(CorpusWriter& c, const Body& body) {
   for (const Vec3& p : body.points) two.push_back(p + Vec3(700, 0, 0));
   c.add("two-bodies", "two-bodies.ply", plyBinary(two), Expect::BadData, "not shaped like a standing human");
   c.addBody("lying-down", "lying-down.ply", plyBinary(transformed(body.points, aboutX, Vec3::Zero())),
-        Expect::Usable, body.stature, "up = the direction of largest spread (PCA), whatever the file's axes");
+        Expect::Usable, body.stature, "assumed up = the scan's -Y axis",
+        "up = the direction of largest spread (PCA), whatever the file's axes");
   c.addBody("upside-down", "upside-down.ply", plyBinary(transformed(body.points, flip, Vec3::Zero())),
-        Expect::Usable, body.stature, "head/feet told apart by the body's shape, not by the file's +Z");
+        Expect::Usable, body.stature, "assumed up = the scan's -Z axis",
+        "head/feet told apart by the body's shape, not by the file's +Z");
   c.addBody("metres", "metres.ply", plyBinary(transformed(body.points, id, Vec3::Zero(), 0.001f)),
-        Expect::Usable, body.stature, "unit detection: a 1.7 high cloud is in metres");
-  c.add("centimetres", "centimetres.ply", plyBinary(transformed(body.points, id, Vec3::Zero(), 0.1f)),
-        Expect::BadData, "looks like centimetres", "no cm unit: the detector refuses ~170-unit heights with a hint");
+        Expect::Usable, body.stature, "assumed the scan is in m", "unit detection: a 1.7 high cloud is in metres");
+  c.addBody("centimetres", "centimetres.ply", plyBinary(transformed(body.points, id, Vec3::Zero(), 0.1f)),
+        Expect::Usable, body.stature, "assumed the scan is in cm", "unit detection: a 170 high cloud is in centimetres");
   c.add("one-arm-missing", "one-arm-missing.ply",
         plyBinary(keep(body, [](const Vec3&, uint8_t part, float) { return part != uint8_t(Part::LeftArm); })),
         Expect::BadData, "no gap between the left arm and the torso");
@@ -214,7 +217,7 @@ void addBodies(CorpusWriter& c, const Body& body) {
         plyBinary(keep(body, [](const Vec3& p, uint8_t, float stature) { return p.z() >= 0.28f * stature; })),
         Expect::BadData, "no gap between the legs");
   c.addBody("spaces-and-non-ascii", u8"dir with spaces/sc\u00e4n \u00e9t\u00e9 \u4f53.ply",
-        plyBinary(body.points), Expect::Usable, body.stature, "paths are passed through untouched");
+        plyBinary(body.points), Expect::Usable, body.stature, "", "paths are passed through untouched");
 }
 
 void addSpecialFiles(CorpusWriter& c) {
@@ -273,7 +276,7 @@ std::vector<CorpusEntry> writeBadCorpus(const fs::path& dir) {
 
 const std::vector<CorpusEntry>& sharedBadCorpus(const fs::path& root) {
   static const std::vector<CorpusEntry> entries = [&] {
-    const fs::path dir = root / "bad-corpus-v1";
+    const fs::path dir = root / "bad-corpus-v2";
     if (fs::exists(dir / "manifest.tsv")) return readManifest(dir);
     const fs::path scratch = root / ("bad-corpus-tmp-" + std::to_string(::getpid()));
     fs::remove_all(scratch);

@@ -19,7 +19,7 @@ struct CorpusEntry {
   std::string name;    // short id, also the test's label
   std::string file;    // path under the corpus directory
   Expect expect = Expect::BadData;
-  std::string reason;  // a part of the error line the user must see
+  std::string reason;  // a part of the error line the user must see (usable: of the note saying what was assumed)
   std::string note;    // why this outcome is the right one
   double statureMm = 0;  // Usable entries: the body's height, to check the result
 };

@@ -63,6 +63,8 @@ void expectOutcome(const std::string& name) {
     const std::string stem = fs::u8path(e.file).stem().u8string();
     EXPECT_NEAR(reportedStature(out / (stem + ".report.json")), e.statureMm, 30.0) << e.note;
     EXPECT_TRUE(fs::exists(out / (stem + ".body.ply")));
+    EXPECT_TRUE(contains(r.out + r.err, e.reason)) << "the run says what it assumed: '" << e.reason << "'\n"
+                                                   << r.out << r.err;
   } else {
     EXPECT_EQ(r.exitCode, e.expect == Expect::BadData ? 3 : 2) << r.err;
     ASSERT_EQ(failures.size(), 1u) << "one line per failure\n" << r.err;

@@ -7,22 +7,16 @@
 using namespace sf;
 using namespace sf::test;
 
-TEST(UnitDetection, BodyHeightDecidesMillimetresOrMetres) {
+TEST(UnitDetection, BodyHeightDecidesTheUnits) {
   EXPECT_EQ(io::detectUnits(bodyPoints(50)), Units::Millimetres);
+  EXPECT_EQ(io::detectUnits(bodyPoints(50, 0.1f)), Units::Centimetres);  // 170
   EXPECT_EQ(io::detectUnits(bodyPoints(50, 0.001f)), Units::Metres);
   EXPECT_EQ(io::detectUnits(bodyPoints(50, 2300.0f / 1700.0f)), Units::Millimetres);  // tall person
   EXPECT_EQ(io::detectUnits(bodyPoints(50, 0.6f / 1700.0f)), Units::Metres);          // small child
 }
 
 TEST(UnitDetection, UnclearSizesAskForUnits) {
-  try {
-    io::detectUnits(bodyPoints(50, 0.1f));  // 170: centimetres
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::BadInput);
-    EXPECT_NE(e.message().find("centimetres"), std::string::npos) << e.message();
-  }
-  for (float scale : {0.0001f, 0.01f, 10.0f}) {  // 0.17, 17, 17000
+  for (float scale : {0.0001f, 0.01f, 0.2f, 10.0f}) {  // 0.17, 17, 340, 17000
     try {
       io::detectUnits(bodyPoints(50, scale));
       FAIL() << "no error for scale " << scale;
@@ -36,9 +30,14 @@ TEST(UnitDetection, UnclearSizesAskForUnits) {
 TEST(UnitDetection, ReadScanNamesTheFileAndExplicitUnitsSkipDetection) {
   TempDir dir;
   PointCloud cloud;
-  cloud.points = bodyPoints(400, 0.1f);  // 170 units tall: ambiguous
+  cloud.points = bodyPoints(400, 0.01f);  // 17 units tall: no body unit
   io::writePly(dir.file("cm.ply"), cloud);
-  expectError([&] { io::readScan(dir.file("cm.ply")); }, dir.file("cm.ply"), "centimetres");
+  expectError([&] { io::readScan(dir.file("cm.ply")); }, dir.file("cm.ply"), "--units");
+  cloud.points = bodyPoints(400, 0.1f);  // 170 units tall: centimetres
+  io::writePly(dir.file("cm.ply"), cloud);
+  const PointCloud detected = io::readScan(dir.file("cm.ply"));
+  EXPECT_EQ(detected.sourceUnits, Units::Centimetres);
+  EXPECT_NEAR(detected.points[1].z(), 1700.0f, 0.5f);
 
   io::ReadOptions metres;
   metres.units = io::UnitsChoice::Metres;
