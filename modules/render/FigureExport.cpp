@@ -15,6 +15,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <X11/Xlib.h>
 #include <cstdlib>
 
 namespace sf::render {
@@ -32,6 +33,20 @@ void requireDisplay() {
   if (!display || !*display)
     throw Error(ErrorKind::Internal, "rendering needs an X display (none in $DISPLAY)", {},
                 "render", "run under xvfb-run -a -s \"-screen 0 1920x1080x24\"");
+}
+
+// Every offscreen window shares one X connection, opened once and kept for the
+// process. VTK would open and close one per window, and an Xvfb whose last
+// client has gone resets and refuses the next connection for a moment: a run
+// that renders several figures in a row aborted in vtkXOpenGLRenderWindow.
+// Figures are rendered from one thread at a time (the connection is not
+// made thread-safe with XInitThreads).
+void* sharedDisplayId() {
+  static Display* const display = XOpenDisplay(nullptr);  // closed at exit
+  if (!display)
+    throw Error(ErrorKind::Internal, "cannot connect to the X display $DISPLAY", {}, "render",
+                "run under xvfb-run -a -s \"-screen 0 1920x1080x24\"");
+  return display;
 }
 
 void checkSize(int width, int height, int scale) {
@@ -63,6 +78,7 @@ OffscreenView::OffscreenView(int width, int height, bool transparent,
     : impl_(std::make_unique<Impl>()) {
   requireDisplay();
   vtkRenderWindow* w = impl_->window;
+  w->SetDisplayId(sharedDisplayId());
   w->SetOffScreenRendering(1);
   w->SetAlphaBitPlanes(transparent ? 1 : 0);
   w->SetSize(width, height);

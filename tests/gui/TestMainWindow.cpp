@@ -236,7 +236,7 @@ TEST_F(StudioWindow, ParameterFormFollowsTheSchemaAndStoresValues) {
   auto* minPoints = form->findChild<QSpinBox*>("min_points");
   ASSERT_NE(units, nullptr);
   ASSERT_NE(minPoints, nullptr);
-  EXPECT_EQ(units->count(), 3);
+  EXPECT_EQ(units->count(), 4);
   EXPECT_TRUE(minPoints->suffix().contains("points"));
   EXPECT_FALSE(minPoints->toolTip().isEmpty());
   minPoints->setValue(500);
