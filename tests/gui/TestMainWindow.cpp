@@ -292,6 +292,9 @@ TEST(StudioErrors, AFailingStepGoesToTheLogAndTheAppStaysUsable) {
   ASSERT_TRUE(window.runner().waitForFinished(120000));
   EXPECT_EQ(window.failedRuns(), 1);
   EXPECT_TRUE(window.logText().contains("ERROR"));
+  // The same line as `shapefactor process` gives: the file and the reason.
+  EXPECT_TRUE(window.logText().contains("not_a_body.xyz")) << window.logText().toStdString();
+  EXPECT_TRUE(window.logText().contains("cannot tell the units")) << window.logText().toStdString();
   EXPECT_FALSE(window.session().scan(0).lastError.isEmpty());
   // Still usable: a second run starts and ends.
   window.runPipeline({}, {}, false);
