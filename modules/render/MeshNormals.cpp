@@ -28,44 +28,36 @@ vtkFloatArray* normalsArray(vtkPolyData* mesh, vtkIdType vertexCount) {
   return fresh;
 }
 
+// Calls visit(i, j, k) with the vertex indices of every triangle of `polys`,
+// reading the cell array's 32- or 64-bit storage directly.
+template <class Visit>
+void forEachTriangle(vtkCellArray* polys, Visit&& visit) {
+  const vtkIdType cellCount = polys->GetNumberOfCells();
+  auto run = [&](const auto* offsets, const auto* ids) {
+    for (vtkIdType c = 0; c < cellCount; ++c) {
+      if (offsets[c + 1] - offsets[c] != 3) continue;
+      const auto* f = ids + offsets[c];
+      visit(vtkIdType(f[0]), vtkIdType(f[1]), vtkIdType(f[2]));
+    }
+  };
+  if (polys->IsStorage64Bit())
+    run(polys->GetOffsetsArray64()->GetPointer(0), polys->GetConnectivityArray64()->GetPointer(0));
+  else
+    run(polys->GetOffsetsArray32()->GetPointer(0), polys->GetConnectivityArray32()->GetPointer(0));
+}
+
 // Adds each triangle's cross product (twice its area along its normal) to its
-// three vertices. `Ids` is the cell array's 32- or 64-bit connectivity.
-template <class Id>
-void accumulateFaceNormals(const float* p, const Id* offsets, const Id* ids, vtkIdType cellCount,
-                           float* n) {
-  for (vtkIdType c = 0; c < cellCount; ++c) {
-    if (offsets[c + 1] - offsets[c] != 3) continue;
-    const Id* f = ids + offsets[c];
-    const float* a = p + 3 * f[0];
-    const float* b = p + 3 * f[1];
-    const float* d = p + 3 * f[2];
+// three vertices.
+void accumulateFaceNormals(vtkCellArray* polys, const float* p, float* n) {
+  forEachTriangle(polys, [&](vtkIdType i, vtkIdType j, vtkIdType k) {
+    const float *a = p + 3 * i, *b = p + 3 * j, *d = p + 3 * k;
     const float u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
     const float v[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
     const float cross[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
                             u[0] * v[1] - u[1] * v[0]};
-    for (int k = 0; k < 3; ++k) {
-      float* out = n + 3 * f[k];
-      out[0] += cross[0];
-      out[1] += cross[1];
-      out[2] += cross[2];
-    }
-  }
-}
-
-template <class Id>
-double sumTripleProducts(const float* p, const Id* offsets, const Id* ids, vtkIdType cellCount) {
-  double sum = 0;
-  for (vtkIdType c = 0; c < cellCount; ++c) {
-    if (offsets[c + 1] - offsets[c] != 3) continue;
-    const Id* f = ids + offsets[c];
-    const float* a = p + 3 * f[0];
-    const float* b = p + 3 * f[1];
-    const float* d = p + 3 * f[2];
-    sum += double(a[0]) * (double(b[1]) * d[2] - double(b[2]) * d[1]) +
-           double(a[1]) * (double(b[2]) * d[0] - double(b[0]) * d[2]) +
-           double(a[2]) * (double(b[0]) * d[1] - double(b[1]) * d[0]);
-  }
-  return sum;
+    for (const vtkIdType vertex : {i, j, k})
+      for (int axis = 0; axis < 3; ++axis) n[3 * vertex + axis] += cross[axis];
+  });
 }
 
 void normalise(float* n, vtkIdType vertexCount) {
@@ -90,15 +82,7 @@ void updateVertexNormals(vtkPolyData* mesh) {
   vtkFloatArray* normals = normalsArray(mesh, vertexCount);
   float* n = normals->GetPointer(0);
   std::fill(n, n + 3 * vertexCount, 0.f);
-  vtkCellArray* polys = mesh->GetPolys();
-  const vtkIdType cellCount = polys->GetNumberOfCells();
-  const float* p = points->GetPointer(0);
-  if (polys->IsStorage64Bit())
-    accumulateFaceNormals(p, polys->GetOffsetsArray64()->GetPointer(0),
-                          polys->GetConnectivityArray64()->GetPointer(0), cellCount, n);
-  else
-    accumulateFaceNormals(p, polys->GetOffsetsArray32()->GetPointer(0),
-                          polys->GetConnectivityArray32()->GetPointer(0), cellCount, n);
+  accumulateFaceNormals(mesh->GetPolys(), points->GetPointer(0), n);
   normalise(n, vertexCount);
   normals->Modified();
 }
@@ -106,13 +90,15 @@ void updateVertexNormals(vtkPolyData* mesh) {
 double signedVolume6(vtkPolyData* mesh) {
   auto* points = mesh && mesh->GetPoints() ? vtkFloatArray::SafeDownCast(mesh->GetPoints()->GetData()) : nullptr;
   if (!points || !mesh->GetPolys()) return 0.0;
-  vtkCellArray* polys = mesh->GetPolys();
   const float* p = points->GetPointer(0);
-  if (polys->IsStorage64Bit())
-    return sumTripleProducts(p, polys->GetOffsetsArray64()->GetPointer(0),
-                             polys->GetConnectivityArray64()->GetPointer(0), polys->GetNumberOfCells());
-  return sumTripleProducts(p, polys->GetOffsetsArray32()->GetPointer(0),
-                           polys->GetConnectivityArray32()->GetPointer(0), polys->GetNumberOfCells());
+  double sum = 0;  // a . (b x d) per triangle: six times the signed volume
+  forEachTriangle(mesh->GetPolys(), [&](vtkIdType i, vtkIdType j, vtkIdType k) {
+    const float *a = p + 3 * i, *b = p + 3 * j, *d = p + 3 * k;
+    sum += double(a[0]) * (double(b[1]) * d[2] - double(b[2]) * d[1]) +
+           double(a[1]) * (double(b[2]) * d[0] - double(b[0]) * d[2]) +
+           double(a[2]) * (double(b[0]) * d[1] - double(b[1]) * d[0]);
+  });
+  return sum;
 }
 
 }  // namespace sf::render

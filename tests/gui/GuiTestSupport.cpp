@@ -1,12 +1,17 @@
 #include "GuiTestSupport.h"
 
 #include "SurfaceFormat.h"
+#include "pipeline/BodyState.h"
+#include "shapefactor/Model.h"
+#include "shapefactor/PopulationBody.h"
 
 #include <QApplication>
 #include <QDir>
 #include <QFileInfo>
 #include <QTest>
 #include <QWidget>
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 namespace sf::studio::test {
@@ -72,6 +77,41 @@ QString outputPath(const QString& fileName) {
 QString sampleScanPath() {
   const QString population = QString(SF_SHARED_DATA_DIR) + "/population/f001.scan.ply";
   return QFileInfo::exists(population) ? population : QString();
+}
+
+std::shared_ptr<const shapefactor::Model> radialBustModel(const BodyState& state, double bust, int members) {
+  shapefactor::ModelData d;
+  d.mode = shapefactor::FitMode::Paper;
+  d.sizes = {"bust"};
+  d.gRef = {bust};
+  d.population.count = members;
+  d.population.mean = {bust};
+  d.population.min = {bust - 50};
+  d.population.max = {bust + 50};
+  d.population.covariance = {400.0};
+  d.members = {state.name};
+  d.layout = *state.mesh;
+  // Vertices, landmarks and girth-level markers, as the fit makes them.
+  d.referencePoints = shapefactor::fitPoints(d.layout, *state.landmarks, *state.measurements, state.name);
+  Eigen::Vector2f centre = Eigen::Vector2f::Zero();
+  int torso = 0;
+  for (size_t v = 0; v < d.layout.vertices.size(); ++v)
+    if (d.layout.part[v] == uint8_t(Part::Torso)) centre += d.layout.vertices[v].head<2>(), ++torso;
+  centre /= float(std::max(torso, 1));
+  const size_t points = d.referencePoints.size();
+  d.factors.assign(points * 3, 0.f);
+  for (size_t v = 0; v < d.layout.vertices.size(); ++v) {
+    if (d.layout.part[v] != uint8_t(Part::Torso)) continue;
+    Eigen::Vector2f out = d.layout.vertices[v].head<2>() - centre;
+    if (out.norm() < 1e-3f) continue;
+    out = out.normalized() / float(2 * M_PI);
+    d.factors[v * 3 + 0] = out.x();
+    d.factors[v * 3 + 1] = out.y();
+  }
+  d.r2PerSize.assign(points, 0.5f);
+  d.r2Fit.assign(points, 0.5f);
+  d.residualRms.assign(points, 3.f);
+  return std::make_shared<const shapefactor::Model>(std::move(d));
 }
 
 }  // namespace sf::studio::test

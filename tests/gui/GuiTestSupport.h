@@ -5,8 +5,14 @@
 #include <QImage>
 #include <QRectF>
 #include <QString>
+#include <memory>
 
 class QWidget;
+
+namespace sf {
+struct BodyState;
+namespace shapefactor { class Model; }
+}  // namespace sf
 
 namespace sf::studio::test {
 
@@ -22,5 +28,10 @@ QRectF foregroundBox(const QImage& image, QColor background = Qt::white, int tol
 QString outputPath(const QString& fileName);
 // The phantom or a population scan, whichever exists ("" if none).
 QString sampleScanPath();
+// A one-size (bust) model made from a processed scan: the factor moves every
+// torso vertex horizontally outwards from the torso's centre by 1/(2 pi) mm
+// per mm, so a morph's bust grows about 1:1 with the request. R^2 is 0.5
+// everywhere; `members` is the population size it claims.
+std::shared_ptr<const shapefactor::Model> radialBustModel(const BodyState& state, double bust, int members);
 
 }  // namespace sf::studio::test

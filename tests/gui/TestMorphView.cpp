@@ -23,45 +23,6 @@
 using namespace sf;
 using namespace sf::studio;
 
-namespace {
-
-std::shared_ptr<const shapefactor::Model> oneSizeModel(const BodyState& state, double bust) {
-  shapefactor::ModelData d;
-  d.mode = shapefactor::FitMode::Paper;
-  d.sizes = {"bust"};
-  d.gRef = {bust};
-  d.population.count = 10;
-  d.population.mean = {bust};
-  d.population.min = {bust - 50};
-  d.population.max = {bust + 50};
-  d.population.covariance = {400.0};
-  d.members = {state.name};
-  d.layout = *state.mesh;
-  // Vertices, landmarks and girth-level markers, as the fit makes them.
-  d.referencePoints = shapefactor::fitPoints(d.layout, *state.landmarks, *state.measurements, state.name);
-  Eigen::Vector2f centre = Eigen::Vector2f::Zero();
-  int torso = 0;
-  for (size_t v = 0; v < d.layout.vertices.size(); ++v)
-    if (d.layout.part[v] == uint8_t(Part::Torso)) centre += d.layout.vertices[v].head<2>(), ++torso;
-  centre /= float(std::max(torso, 1));
-  const size_t points = d.referencePoints.size();
-  d.factors.assign(points * 3, 0.f);
-  for (size_t v = 0; v < d.layout.vertices.size(); ++v) {
-    if (d.layout.part[v] != uint8_t(Part::Torso)) continue;
-    Eigen::Vector2f out = d.layout.vertices[v].head<2>() - centre;
-    if (out.norm() < 1e-3f) continue;
-    out = out.normalized() / float(2 * M_PI);
-    d.factors[v * 3 + 0] = out.x();
-    d.factors[v * 3 + 1] = out.y();
-  }
-  d.r2PerSize.assign(points, 0.5f);
-  d.r2Fit.assign(points, 0.5f);
-  d.residualRms.assign(points, 3.f);
-  return std::make_shared<const shapefactor::Model>(std::move(d));
-}
-
-}  // namespace
-
 TEST(MorphView, SizeControlsMorphLiveAndReportRequestedVsAchieved) {
   test::ensureApplication();
   const QString scan = test::sampleScanPath();
@@ -77,7 +38,7 @@ TEST(MorphView, SizeControlsMorphLiveAndReportRequestedVsAchieved) {
   ASSERT_TRUE(state.mesh && state.landmarks && state.measurements);
 
   MorphTab* morph = window.morphTab();
-  morph->setModel(oneSizeModel(state, 900.0));
+  morph->setModel(test::radialBustModel(state, 900.0, 10));
   window.showView(render::ViewKind::Morph);
   QTest::qWait(300);
   ASSERT_TRUE(morph->hasModel());
@@ -105,7 +66,7 @@ TEST(MorphView, SizeControlsMorphLiveAndReportRequestedVsAchieved) {
   EXPECT_THROW(morph->exportMesh(test::outputPath("morph.docx")), Error);
 
   HeatmapTab* heatmap = window.heatmapTab();
-  heatmap->setModel(oneSizeModel(state, 900.0));
+  heatmap->setModel(test::radialBustModel(state, 900.0, 10));
   window.showView(render::ViewKind::Heatmap);
   const int normalField = heatmap->field()->findData("normal:bust");
   ASSERT_GE(normalField, 0);

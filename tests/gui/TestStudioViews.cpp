@@ -27,36 +27,6 @@ using namespace sf::studio;
 
 namespace {
 
-std::shared_ptr<const shapefactor::Model> bustModel(const BodyState& state) {
-  shapefactor::ModelData d;
-  d.mode = shapefactor::FitMode::Paper;
-  d.sizes = {"bust"};
-  const double bust = state.measurements->get("bust").value_or(900.0);
-  d.gRef = {bust};
-  d.population.count = 3;
-  d.population.mean = {bust};
-  d.population.min = {bust - 50};
-  d.population.max = {bust + 50};
-  d.population.covariance = {400.0};
-  d.members = {state.name};
-  d.layout = *state.mesh;
-  d.referencePoints = shapefactor::fitPoints(d.layout, *state.landmarks, *state.measurements, state.name);
-  const size_t points = d.referencePoints.size();
-  d.factors.assign(points * 3, 0.f);
-  for (size_t v = 0; v < d.layout.vertices.size(); ++v) {
-    if (d.layout.part[v] != uint8_t(Part::Torso)) continue;
-    Eigen::Vector2f out = d.layout.vertices[v].head<2>();
-    if (out.norm() < 1e-3f) continue;
-    out = out.normalized() / float(2 * M_PI);
-    d.factors[v * 3 + 0] = out.x();
-    d.factors[v * 3 + 1] = out.y();
-  }
-  d.r2PerSize.assign(points, 0.5f);
-  d.r2Fit.assign(points, 0.5f);
-  d.residualRms.assign(points, 3.f);
-  return std::make_shared<const shapefactor::Model>(std::move(d));
-}
-
 QStringList populationScans(int count) {
   QStringList paths;
   for (int i = 1; i <= count; ++i) {
@@ -96,7 +66,7 @@ protected:
     ranOk_ = window_->runner().waitForFinished(500000) && window_->failedRuns() == 0;
     if (!ranOk_) return;
     const BodyState& first = window_->session().scan(0).state;
-    model_ = bustModel(first);
+    model_ = test::radialBustModel(first, first.measurements->get("bust").value_or(900.0), 3);
     window_->heatmapTab()->setModel(model_);
   }
   static void TearDownTestSuite() {
