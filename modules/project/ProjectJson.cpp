@@ -8,6 +8,7 @@
 #include <QJsonObject>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace sf::project {
 namespace {
@@ -89,9 +90,12 @@ private:
 
   Vec3 position(const std::string& landmark, const QJsonValue& value) const {
     const QJsonArray xyz = value.toArray();
-    const auto finite = [](const QJsonValue& v) { return v.isDouble() && std::isfinite(v.toDouble()); };
+    // Stored as float: 1e300 is a finite double but no float (found by fuzz_project).
+    const auto finite = [](const QJsonValue& v) {
+      return v.isDouble() && std::abs(v.toDouble()) <= double(std::numeric_limits<float>::max());
+    };
     if (xyz.size() != 3 || !std::all_of(xyz.begin(), xyz.end(), finite))
-      fail("landmark '" + landmark + "' needs [x, y, z] numbers");
+      fail("landmark '" + landmark + "' needs [x, y, z] numbers (mm, within float range)");
     return Vec3(float(xyz[0].toDouble()), float(xyz[1].toDouble()), float(xyz[2].toDouble()));
   }
 

@@ -98,6 +98,11 @@ TEST_F(ProjectJsonTest, ScanWithoutPathOrLandmarkWithoutNumbersIsRefused) {
   expectBadInput(R"({"format":"shapefactor-studio-project",
                      "scans":[{"path":"a.ply","manual_landmarks":{"neck":[1,"2",3]}}]})",
                  "landmark 'neck' needs [x, y, z] numbers");
+  // fuzz_project: a finite double beyond float range was accepted, then saved
+  // as inf, which the saved project could not load again.
+  expectBadInput(R"({"format":"shapefactor-studio-project",
+                     "scans":[{"path":"a.ply","manual_landmarks":{"neck":[1.5,1e300,800]}}]})",
+                 "landmark 'neck' needs [x, y, z] numbers");
 }
 
 // The fuzz_project seeds (scripts/make-fuzz-seeds.py) must stay valid projects.
