@@ -11,6 +11,9 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 [ $# -gt 0 ] && shift
 harnesses=${*:-ply obj stl xyz pcd model project}
+# A fixed seed makes a CI run reproducible (a finding recurs on a rerun);
+# SF_FUZZ_SEED=0 lets libFuzzer pick one, for longer exploratory runs.
+seed=${SF_FUZZ_SEED:-1}
 
 start=$(date +%s)
 cmake --preset fuzz >/dev/null
@@ -23,7 +26,7 @@ for harness in $harnesses; do
   log=build/fuzz/$harness.log
   dict=tests/fuzz/dict/$harness.dict
   mkdir -p "$work" build/fuzz/artifacts
-  set -- -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -max_len=65536 \
+  set -- -max_total_time="$seconds" -seed="$seed" -rss_limit_mb=2048 -timeout=10 -max_len=65536 \
          -print_final_stats=1 -artifact_prefix="build/fuzz/artifacts/$harness-"
   [ -f "$dict" ] && set -- "$@" -dict="$dict"
   echo "== fuzz_$harness for ${seconds}s"

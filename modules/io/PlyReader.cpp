@@ -4,6 +4,7 @@
 #include "io/PlyHeader.h"
 #include "io/SizeLimits.h"
 #include "io/TextCursor.h"
+#include <cmath>
 #include <cstring>
 
 namespace sf::io {
@@ -175,12 +176,15 @@ void readRecordSequentially(const std::string& path, Source& source, const PlyEl
     }
     if (!source.read(p.countType, value)) throwTruncated(path, el, record);
     if (value < 0) throwBadInput(path, "negative list length in element '" + el.name + "'");
-    auto length = static_cast<size_t>(value);
-    if (length > source.remaining()) throwTruncated(path, el, record);
+    // Checked as a double: an ascii count of 1e300 or nan cannot reach the cast (fuzz_ply).
+    if (!(value <= double(source.remaining()))) throwTruncated(path, el, record);
+    const auto length = static_cast<size_t>(value);
     bool isFace = plan[i].role == Role::FaceIndices;
     if (isFace) target.polygon.clear();
     for (size_t k = 0; k < length; ++k) {
       if (!source.read(p.type, value)) throwTruncated(path, el, record);
+      if (isFace && !(std::abs(value) < 9.0e18))  // beyond int64: no vertex index
+        throwBadInput(path, "face index out of range in element '" + el.name + "'");
       if (isFace) target.polygon.push_back(static_cast<int64_t>(value));
     }
     if (isFace) finishPolygon(path, target, record);
