@@ -150,9 +150,10 @@ bool MorphTab::setRequestedSize(const std::string& name, double value) {
 void MorphTab::onSizeEdited() {
   for (size_t k = 0; k < spins_.size(); ++k) requested_[model_->sizes()[k]] = spins_[k]->value();
   // Live: the linear morph is about a millisecond; re-measuring waits for a pause.
-  shapefactor::MorphedBody body;
-  model_->morphInto(model_->inputsFor(model_->sizeVector(requested_)), body);  // as morphToSizes: calibrated
-  morphed_ = std::move(body.vertices);
+  // As morphToSizes (calibrated inputs). The two vertex buffers swap, so a
+  // slider move allocates nothing.
+  model_->morphInto(model_->inputsFor(model_->sizeVector(requested_)), live_);
+  morphed_.swap(live_.vertices);
   if (meshActor_) {
     render::updateMeshVertices(meshActor_, morphed_);
     view()->requestRender();

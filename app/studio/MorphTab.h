@@ -6,6 +6,7 @@
 // Exports the shown mesh as PLY/OBJ/STL.
 #include "ViewTab.h"
 #include "core/BodyMesh.h"
+#include "shapefactor/Model.h"
 #include <QTimer>
 #include <vtkActor.h>
 #include <vtkWeakPointer.h>
@@ -18,10 +19,6 @@ class QGridLayout;
 class QLabel;
 class QSlider;
 class QTableWidget;
-
-namespace sf::shapefactor {
-class Model;
-}
 
 namespace sf::studio {
 
@@ -66,6 +63,7 @@ private:
   QTimer remeasureTimer_;
   std::shared_ptr<const shapefactor::Model> model_;
   std::vector<Vec3> morphed_;               // current morph (model mode)
+  shapefactor::MorphedBody live_;           // the slider's morph buffer, swapped with morphed_
   std::map<std::string, double> requested_;
   std::map<std::string, double> achieved_;
   QStringList warnings_;
