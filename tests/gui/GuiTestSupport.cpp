@@ -8,6 +8,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QSettings>
 #include <QTest>
 #include <QWidget>
 #include <algorithm>
@@ -27,6 +28,10 @@ void ensureApplication() {
   new QApplication(argc, argv);  // lives until the process exits
   QApplication::setOrganizationName("ShapeFactorTests");
   QApplication::setApplicationName("studio-tests");
+  // Settings of this process only: ctest runs gui tests in parallel, and one
+  // test's remembered layout (split views, linked cameras) must not reach another.
+  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope,
+                     QDir::tempPath() + "/sf-gui-settings-" + QString::number(QCoreApplication::applicationPid()));
 }
 
 bool showAndWait(QWidget* widget) {
