@@ -16,6 +16,16 @@ option(SF_BUILD_GUI "Build the Qt6/VTK studio and VTK figure rendering" ON)
 option(SF_BUILD_TESTS "Build the test suite" ON)
 option(SF_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SF_BUILD_FUZZERS "Build libFuzzer harnesses (needs clang)" OFF)
+option(SF_WARNINGS_AS_ERRORS "Fail the build on any compiler warning (CI)" OFF)
+
+# Rebuilds (and other checkouts of the same tree) reuse compiled objects.
+# Paths are hashed relative to the source tree, so clones share the cache.
+find_program(SF_CCACHE ccache)
+if(SF_CCACHE)
+  set(SF_LAUNCHER "${CMAKE_COMMAND}" -E env "CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}" "${SF_CCACHE}")
+  set(CMAKE_C_COMPILER_LAUNCHER ${SF_LAUNCHER})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SF_LAUNCHER})
+endif()
 set(SF_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Realistic scans with ground truth (population/, bench/); tests read them in place")
 
@@ -47,6 +57,9 @@ include(cmake/ShapeFactor.cmake)
 
 # Every folder with a CMakeLists.txt is a part of the build, so adding a
 # module or plugin never edits this file.
+# `apps`: what a user runs (the CLI, the Studio, the step plugins), without the
+# tests and benchmarks; scripts/demo.sh builds only this.
+add_custom_target(apps)
 sf_add_subdirectories(modules)
 sf_add_subdirectories(plugins)
 add_subdirectory(app)
