@@ -1,5 +1,6 @@
 #include "BodyMeshFile.h"
 #include "ScanBatch.h"
+#include "bodyfile/BodyFile.h"
 #include "core/Error.h"
 #include <cmath>
 #include <filesystem>
@@ -34,11 +35,7 @@ std::vector<std::string> processToBodies(CommandContext& ctx, const std::vector<
 
 }  // namespace
 
-bool isBodyMeshFile(const std::string& path) {
-  const std::string suffix = ".body.ply";
-  return path.size() > suffix.size() &&
-         path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
+bool isBodyMeshFile(const std::string& path) { return isBodyFile(path); }
 
 std::vector<shapefactor::PopulationBody> loadBodies(CommandContext& ctx,
                                                     const std::vector<std::string>& inputs,

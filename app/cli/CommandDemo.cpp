@@ -5,8 +5,8 @@
 #include "Command.h"
 #include "ScanBatch.h"
 #include "core/Error.h"
-#include "io/ObjWriter.h"
 #include "io/PlyWriter.h"
+#include "shapefactor/BodyFile.h"
 #include "phantom/PhantomScan.h"
 #include "phantom/PopulationSampler.h"
 #include "shapefactor/LeaveOneOut.h"
@@ -106,15 +106,14 @@ void fitAndMorph(const std::vector<DemoBody>& bodies, const std::string& out, st
   options.closedLoop = true;
   for (const auto& [name, request] : requests) {
     const shapefactor::MorphOutcome m = shapefactor::morphToSizes(model, request, options);
-    PointCloud body;
-    body.points = m.body.vertices;
-    body.faces = model.referenceMesh().faces;
     const std::string path = out + "/morphs/" + name + ".obj";
-    io::writeObj(path, body);
+    shapefactor::writeMorphFile(path, model, m.body);
+    // What `shapefactor measure` reads on the written file.
+    const Measurements measured = shapefactor::measureBodyFile(*readBodyFile(path), path);
     log << "  " << path << ":";
     for (const auto& [size, wanted] : request)
       log << "  " << size << " " << int(wanted) << " -> " << std::fixed << std::setprecision(1)
-          << m.achieved.at(size);
+          << *measured.get(size);
     log << "\n";
     for (const std::string& w : m.warnings) log << "    warning: " << w << "\n";
   }
@@ -159,8 +158,8 @@ public:
     fitAndMorph(bodies, out, ctx.out());
     ctx.out() << "\nOutputs in " << out << "/: scans/, bodies/ (<stem>.body.ply, "
               << "<stem>.report.json), model.ply (+ model.json), morphs/\n"
-              << "Look at them: shapefactor-studio " << out << "/scans/*.ply --model " << out
-              << "/model.ply --run\n";
+              << "Next: build/release/bin/shapefactor-studio " << out
+              << "   (the scans, their landmarks and contours, and the fitted model's heatmap and morph views)\n";
     return failed ? 1 : 0;
   }
 };

@@ -1,9 +1,11 @@
-// `shapefactor measure FILE [--json]`: the tape measures of a scan (through the
-// whole pipeline) or of a body mesh written by `process` (with its report).
+// `shapefactor measure FILE [--json]`: the tape measures of a body file (what
+// process, morph, grade or the Studio wrote: the same numbers they gave) or of a
+// scan (through the whole pipeline).
 #include "Command.h"
 #include "ScanBatch.h"
 #include "core/Error.h"
-#include "shapefactor/PopulationBody.h"
+#include "shapefactor/BodyFile.h"
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <cstdio>
@@ -11,19 +13,6 @@
 
 namespace sf::cli {
 namespace {
-
-bool endsWith(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
-// A body mesh is measured in the frame and with the landmarks of its report;
-// stature is the report's (align restores the crown the mesh's cap misses).
-Measurements measureBodyMesh(const std::string& meshPath) {
-  const shapefactor::PopulationBody body = shapefactor::loadPopulationBody(meshPath);
-  Measurements result = body.sizes;
-  if (const auto stature = body.reportSizes.get("stature")) result.set("stature", *stature, *stature);
-  return result;
-}
 
 Measurements measureScan(CommandContext& ctx, const std::string& scan) {
   Pipeline pipeline(ctx.registry());
@@ -40,8 +29,9 @@ public:
   std::string summary() const override { return "tape measures of a scan or a body mesh"; }
   std::string help() const override {
     return "usage: shapefactor measure FILE [--json]\n"
-           "  FILE    a scan (runs the whole pipeline) or a <stem>.body.ply from `process`\n"
-           "          (measured with the landmarks and frame of its <stem>.report.json)\n"
+           "  FILE    a body file (.ply/.obj/.stl written by process, morph, grade or the\n"
+           "          Studio: measured at its carried levels and landmarks, so it reads what\n"
+           "          they reported) or a scan (runs the whole pipeline)\n"
            "  --json  print {\"file\", \"measurements\": {name: mm}, \"levels\": {name: mm}}\n";
   }
   int run(CommandContext& ctx) const override {
@@ -51,14 +41,16 @@ public:
     args.finish();
     if (files.size() != 1) throwBadUsage("measure takes exactly one file");
     const std::string& file = files.front();
-    const Measurements m =
-        endsWith(file, ".body.ply") ? measureBodyMesh(file) : measureScan(ctx, file);
+    const std::optional<BodyFile> body = readBodyFile(file);
+    const Measurements m = body ? shapefactor::measureBodyFile(*body, file) : measureScan(ctx, file);
     if (json) {
       QJsonObject values, levels;
       for (const auto& [k, v] : m.values) values[QString::fromStdString(k)] = v;
       for (const auto& [k, v] : m.levels) levels[QString::fromStdString(k)] = v;
+      QJsonArray fromScan;
+      for (const std::string& name : m.fromScan) fromScan.append(QString::fromStdString(name));
       const QJsonObject root{{"file", QString::fromStdString(file)},
-                             {"measurements", values}, {"levels", levels}};
+                             {"measurements", values}, {"levels", levels}, {"from_scan", fromScan}};
       ctx.out() << QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
       return 0;
     }

@@ -3,9 +3,7 @@
 #include "Command.h"
 #include "core/Error.h"
 #include "io/AtomicFile.h"
-#include "io/ObjWriter.h"
-#include "io/PlyWriter.h"
-#include "io/StlWriter.h"
+#include "shapefactor/BodyFile.h"
 #include "shapefactor/ModelFile.h"
 #include "shapefactor/Morpher.h"
 #include <QJsonArray>
@@ -28,25 +26,6 @@ std::string extensionOf(const std::string& path) {
   return ext;
 }
 
-void writeMesh(const std::string& path, const Model& model, const MorphedBody& body) {
-  PointCloud cloud;
-  cloud.points = body.vertices;
-  cloud.faces = model.referenceMesh().faces;
-  const std::string ext = extensionOf(path);
-  if (ext == "ply") {
-    const std::vector<uint8_t>& part = model.referenceMesh().part;
-    cloud.extra["part"] = std::vector<float>(part.begin(), part.end());
-    cloud.extraTypes["part"] = "uchar";
-    io::writePly(path, cloud);
-  } else if (ext == "obj") {
-    io::writeObj(path, cloud);
-  } else if (ext == "stl") {
-    io::writeStl(path, cloud);
-  } else {
-    throwBadUsage("morph writes .ply, .obj or .stl, not '" + path + "'");
-  }
-}
-
 QJsonObject sizesJson(const std::map<std::string, double>& sizes) {
   QJsonObject o;
   for (const auto& [name, value] : sizes) o[QString::fromStdString(name)] = value;
@@ -63,7 +42,8 @@ public:
            "  --predict-unset   unset sizes follow the population's size regression instead\n"
            "  --closed-loop     adjust the model inputs until every requested size is met (0.1 mm)\n"
            "  --json OUT        requested, inputs, achieved and warnings as JSON\n"
-           "The body is written in the model's body frame (mm, Z up, floor z=0).\n"
+           "The body is written in the model's body frame (mm, Z up, floor z=0), with its\n"
+           "levels and landmarks, so `shapefactor measure FILE` reads the achieved sizes.\n"
            "Prints requested vs achieved sizes (measured again on the morph).\n";
   }
 
@@ -90,7 +70,7 @@ public:
       requested[s.substr(0, eq)] = parseNumber(s.substr(eq + 1), "--set " + s.substr(0, eq));
     }
     const MorphOutcome outcome = morphToSizes(model, requested, options);
-    writeMesh(*out, model, outcome.body);
+    writeMorphFile(*out, model, outcome.body);
     print(ctx, model, outcome, options);
     if (json) io::writeTextAtomically(*json, outcomeJson(outcome, options));
     return 0;

@@ -18,7 +18,7 @@ struct ScanBatchOptions {
 struct ScanOutcome {
   std::string scan;
   enum class Status { Done, Skipped, Failed } status = Status::Done;
-  std::string message;   // error line, or a summary
+  std::string message = {};  // error line, or a summary
   int exitCode = 0;
   double seconds = 0;
 };

@@ -3,10 +3,9 @@
 #include "ScanEntry.h"
 #include "VtkView.h"
 #include "core/Error.h"
-#include "io/ObjWriter.h"
-#include "io/PlyWriter.h"
-#include "io/StlWriter.h"
 #include "render/MorphView.h"
+#include "report/BodyReport.h"
+#include "shapefactor/BodyFile.h"
 #include "shapefactor/Morpher.h"
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -245,17 +244,10 @@ void MorphTab::buildScene(vtkRenderer* renderer) const {
 void MorphTab::exportMesh(const QString& path) const {
   const BodyMesh* layout = shownLayout();
   if (!layout) throwBadUsage("no body mesh to export; run the pipeline up to 'mesh' or open a model");
-  PointCloud cloud;
-  cloud.points = model_ ? morphed_ : layout->vertices;
-  cloud.faces = layout->faces;
-  cloud.extra["part"] = std::vector<float>(layout->part.begin(), layout->part.end());
-  cloud.extraTypes["part"] = "uchar";
-  const QString suffix = QFileInfo(path).suffix().toLower();
+  // Body files, so `shapefactor measure` of the export reads the sizes shown here.
   const std::string file = path.toStdString();
-  if (suffix == "ply") io::writePly(file, cloud);
-  else if (suffix == "obj") io::writeObj(file, cloud);
-  else if (suffix == "stl") io::writeStl(file, cloud);
-  else throwBadUsage("unknown mesh format '" + suffix.toStdString() + "'", "use .ply, .obj or .stl");
+  if (model_) shapefactor::writeMorphFile(file, *model_, shapefactor::morphToSizes(*model_, requested_).body);
+  else writeBodyFile(file, *layout, bodyFileMeta(scan()->state));
 }
 
 }  // namespace sf::studio

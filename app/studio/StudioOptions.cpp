@@ -1,6 +1,8 @@
 #include "StudioOptions.h"
 
 #include "render/ViewKind.h"
+#include <QDir>
+#include <QFileInfo>
 
 namespace sf::studio {
 namespace {
@@ -22,11 +24,26 @@ bool takeValue(const QStringList& args, int& i, const QString& name, QString& va
   return true;
 }
 
+// An output folder of `shapefactor demo` (or any folder laid out alike): its
+// scans/ (else the scans in it), its model.ply unless --model names one, and
+// run the pipeline, so the Studio shows every view without further steps.
+void openFolder(const QString& folder, StudioOptions& o) {
+  const QDir dir(folder);
+  const QDir scans(dir.filePath("scans"));
+  const QStringList patterns = {"*.ply", "*.obj", "*.stl", "*.xyz", "*.csv", "*.txt", "*.pcd"};
+  const QDir& from = scans.exists() ? scans : dir;
+  for (const QString& name : from.entryList(patterns, QDir::Files, QDir::Name))
+    if (name != "model.ply") o.files.append(from.filePath(name));
+  if (o.model.isEmpty() && QFileInfo::exists(dir.filePath("model.ply"))) o.model = dir.filePath("model.ply");
+  o.run = true;
+}
+
 }  // namespace
 
 StudioOptions StudioOptions::parse(const QStringList& args) {
   StudioOptions o;
   QString size;
+  QStringList folders;
   for (int i = 1; i < args.size() && o.error.isEmpty(); ++i) {
     const QString& arg = args[i];
     if (arg == "--run") o.run = true;
@@ -40,9 +57,11 @@ StudioOptions StudioOptions::parse(const QStringList& args) {
     else if (takeValue(args, i, "--figure", o.figure, o.error)) {}
     else if (takeValue(args, i, "--window", size, o.error)) {}
     else if (arg.startsWith("--")) o.error = "unknown option " + arg;
+    else if (QFileInfo(arg).isDir()) folders.append(arg);
     else o.files.append(arg);
   }
   if (!o.error.isEmpty()) return o;
+  for (const QString& folder : folders) openFolder(folder, o);
   if (!o.view.isEmpty() && !render::parseViewKind(o.view.toStdString()))
     o.error = "--view must be cloud, contours, heatmap or morph, not '" + o.view + "'";
   else if (!o.camera.isEmpty() && !render::parseCameraPreset(o.camera.toStdString()))
@@ -62,7 +81,8 @@ QString StudioOptions::usage() {
          "                          [--view NAME]"
          " [--camera front|side|back|iso] [--window WxH]\n"
          "                          [--screenshot PNG] [--figure PNG] [--quit]\n"
-         "  FILES         scans to open (PLY, OBJ, STL, XYZ/CSV/TXT, PCD)\n"
+         "  FILES         scans to open (PLY, OBJ, STL, XYZ/CSV/TXT, PCD), or a folder such\n"
+         "                as demo-output/ (its scans/, its model.ply, and --run)\n"
          "  --project P   open a studio project (.sfproj JSON) first\n"
          "  --model M     open a shape-factor model (heatmap and morph views)\n"
          "  --run         run every step on every scan\n"

@@ -1,6 +1,6 @@
 #pragma once
 // The studio's command line (scriptable start):
-//   shapefactor-studio [FILES...] [--project P] [--model M] [--run] [--view NAME]
+//   shapefactor-studio [FILES... | FOLDER] [--project P] [--model M] [--run] [--view NAME]
 //                      [--camera front|side|back|iso] [--window WxH]
 //                      [--screenshot PNG] [--figure PNG] [--quit]
 #include <QSize>

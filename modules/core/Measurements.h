@@ -4,6 +4,7 @@
 // crotch_height, armpit_left_height, armpit_right_height.
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 namespace sf {
@@ -11,6 +12,9 @@ namespace sf {
 struct Measurements {
   std::map<std::string, double> values;  // name -> mm
   std::map<std::string, double> levels;  // name -> height of the section, mm
+  // Sizes taken on the scan points rather than the mesh (stature to the crown,
+  // bust over the breast apexes); body files carry them (bodyfile/BodyFile.h).
+  std::set<std::string> fromScan;
 
   std::optional<double> get(const std::string& name) const {
     auto it = values.find(name);

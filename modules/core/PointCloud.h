@@ -25,6 +25,9 @@ struct PointCloud {
   // PLY type name ("uchar", "float", ...) of each extra property as read, so a
   // writer can store it back with the same type; missing entries mean "float".
   std::map<std::string, std::string> extraTypes;
+  // Header comments (PLY "comment" lines, OBJ "#" lines before the data), without
+  // the keyword; writers store them back. Body files carry their metadata here.
+  std::vector<std::string> comments;
   std::string sourcePath;                              // where it was read from
   Units sourceUnits = Units::Millimetres;              // units of the file on disk
 

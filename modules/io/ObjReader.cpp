@@ -63,7 +63,11 @@ PointCloud parseObj(const FileBuffer& file, const ReadOptions& opts) {
   while (lines.nextLine(line)) {
     ++lineNo;
     TextCursor fields(line.data(), line.data() + line.size());
-    if (!fields.nextToken(keyword) || keyword[0] == '#') continue;
+    if (!fields.nextToken(keyword)) continue;
+    if (keyword[0] == '#') {
+      if (cloud.points.empty()) cloud.comments.push_back(commentText(line));
+      continue;
+    }
     if (keyword == "v") {
       cloud.points.push_back(parseVertex(path, lineNo, fields));
       checkPointCount(path, cloud.points.size(), opts.maxPoints, sizeof(Vec3));

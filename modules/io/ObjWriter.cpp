@@ -20,6 +20,8 @@ void appendVector(std::string& text, const char* keyword, const Vec3& v) {
 void writeObj(const std::string& path, const PointCloud& cloud) {
   checkWritable(cloud, path);
   std::string text = "# ShapeFactor\n";
+  for (const std::string& c : cloud.comments)
+    if (c != "ShapeFactor") text += "# " + c + "\n";
   text.reserve(cloud.points.size() * 40 + cloud.faces.size() * 30);
   for (const Vec3& p : cloud.points) appendVector(text, "v", p);
   for (const Vec3& n : cloud.normals) appendVector(text, "vn", n);

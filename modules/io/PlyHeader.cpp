@@ -93,7 +93,11 @@ PlyHeader parsePlyHeader(const FileBuffer& file) {
   bool haveFormat = false;
   while (cursor.nextLine(line)) {
     std::vector<std::string> w = words(line);
-    if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
+    if (!w.empty() && w[0] == "comment") {
+      header.comments.push_back(commentText(line));
+      continue;
+    }
+    if (w.empty() || w[0] == "obj_info") continue;
     if (w[0] == "end_header") {
       if (!haveFormat) throwBadInput(path, "PLY header has no 'format' line");
       header.dataOffset = static_cast<size_t>(cursor.position() - file.data());

@@ -30,6 +30,7 @@ struct PlyHeader {
   PlyEncoding encoding = PlyEncoding::BinaryLittleEndian;
   std::vector<PlyElement> elements;
   size_t dataOffset = 0;  // first byte after "end_header\n"
+  std::vector<std::string> comments;  // "comment" lines, without the keyword
 };
 
 // Parses the header at the start of `file`; throws BadInput naming the file.

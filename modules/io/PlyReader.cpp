@@ -302,6 +302,7 @@ PointCloud parsePly(const FileBuffer& file, const ReadOptions& opts) {
   PlyHeader header = parsePlyHeader(file);
   checkHeader(path, header, opts);
   PointCloud cloud;
+  cloud.comments = std::move(header.comments);
   Target target{cloud, {}, {}};
   const char* begin = file.data() + header.dataOffset;
   const char* end = file.data() + file.size();

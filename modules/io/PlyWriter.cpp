@@ -38,6 +38,8 @@ const char* encodingName(PlyEncoding encoding) {
 
 std::string header(const PointCloud& cloud, const std::vector<Column>& extras, PlyEncoding encoding) {
   std::string h = "ply\nformat " + std::string(encodingName(encoding)) + " 1.0\ncomment ShapeFactor\n";
+  for (const std::string& c : cloud.comments)
+    if (c != "ShapeFactor") h += "comment " + c + "\n";
   h += "element vertex " + std::to_string(cloud.points.size()) + "\n";
   h += "property float x\nproperty float y\nproperty float z\n";
   if (!cloud.normals.empty()) h += "property float nx\nproperty float ny\nproperty float nz\n";

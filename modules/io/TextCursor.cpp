@@ -51,4 +51,17 @@ bool looksBinary(std::string_view head) {
   return false;
 }
 
+std::string commentText(std::string_view line) {
+  const auto isSpace = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+  size_t begin = 0;
+  while (begin < line.size() && isSpace(line[begin])) ++begin;
+  if (begin < line.size() && line[begin] == '#') ++begin;
+  else
+    while (begin < line.size() && !isSpace(line[begin])) ++begin;  // the keyword
+  while (begin < line.size() && isSpace(line[begin])) ++begin;
+  size_t end = line.size();
+  while (end > begin && isSpace(line[end - 1])) --end;
+  return std::string(line.substr(begin, end - begin));
+}
+
 }  // namespace sf::io

@@ -2,6 +2,7 @@
 // Whitespace-separated tokens over an in-memory text, with locale-independent
 // number parsing (std::from_chars), for the ASCII readers.
 #include <cstddef>
+#include <string>
 #include <string_view>
 
 namespace sf::io {
@@ -28,6 +29,10 @@ private:
 // validator can report them); a leading '+' is allowed.
 bool parseNumber(std::string_view token, double& value);
 bool parseNumber(std::string_view token, float& value);
+
+// The text of a comment line ("comment text" in PLY, "# text" in OBJ): the
+// keyword and the white space round the text removed.
+std::string commentText(std::string_view line);
 
 // True for bytes that never occur in a text file (NUL and most controls).
 bool looksBinary(std::string_view head);

@@ -20,7 +20,7 @@ struct ParameterSpec {
   double maximum = 0.0;      // Int and Double only; minimum == maximum means unbounded
   std::string unit;          // "mm", "deg", "" ...
   std::string description;   // one sentence, shown as tooltip and in --help
-  std::vector<std::string> choices;  // Choice only
+  std::vector<std::string> choices = {};  // Choice only (the initialiser lets specs omit it)
 };
 
 using ParameterSchema = std::vector<ParameterSpec>;

@@ -2,7 +2,7 @@
 #include "core/Error.h"
 #include "io/AtomicFile.h"
 #include "io/PartsFile.h"
-#include "io/PlyWriter.h"
+#include "bodyfile/BodyFile.h"
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -77,15 +77,17 @@ QJsonObject qualityJson(const RingStack& rings) {
 
 }  // namespace
 
-PointCloud bodyMeshInScanFrame(const BodyState& s) {
-  if (!s.mesh || !s.frame) throw Error(ErrorKind::Internal, "no body mesh to write", s.name);
-  PointCloud cloud;
-  cloud.points.reserve(s.mesh->vertices.size());
-  for (const Vec3& v : s.mesh->vertices) cloud.points.push_back(s.frame->toScan(v));
-  cloud.faces = s.mesh->faces;
-  cloud.extra["part"] = std::vector<float>(s.mesh->part.begin(), s.mesh->part.end());
-  cloud.extraTypes["part"] = "uchar";
-  return cloud;
+BodyFileMeta bodyFileMeta(const BodyState& s) {
+  if (!s.mesh || !s.frame || !s.landmarks || !s.measurements)
+    throw Error(ErrorKind::Internal, "no measured body mesh to write", s.name);
+  BodyFileMeta meta;
+  meta.fileToBody = s.frame->scanToBody;
+  const Landmarks& lm = *s.landmarks;
+  meta.landmarks = {{"left_armpit", lm.leftArmpit.position}, {"right_armpit", lm.rightArmpit.position},
+                    {"crotch", lm.crotch.position}, {"neck", lm.neck.position}};
+  meta.levels = s.measurements->levels;
+  for (const std::string& name : s.measurements->fromScan) meta.fromScan[name] = s.measurements->values.at(name);
+  return meta;
 }
 
 std::string bodyReportJson(const BodyState& s) {
@@ -143,7 +145,7 @@ BodyOutputs bodyOutputPaths(const std::string& dir, const std::string& stem, boo
 void writeBodyOutputs(const BodyState& s, const BodyOutputs& out) {
   for (const std::string* path : {&out.mesh, &out.report, &out.parts})
     if (!path->empty()) io::ensureNotSameFile(s.scan.sourcePath, *path);
-  io::writePly(out.mesh, bodyMeshInScanFrame(s));
+  writeBodyFile(out.mesh, *s.mesh, bodyFileMeta(s));
   if (!out.parts.empty()) io::writeParts(out.parts, s.labels->labels);
   // The report last: its presence marks a finished body (batch skipping).
   io::writeTextAtomically(out.report, bodyReportJson(s));

@@ -6,9 +6,11 @@
 #include <string>
 
 namespace sf {
+struct BodyFileMeta;
 
-// The body mesh mapped back into the input scan's frame (mm), with 'part'.
-PointCloud bodyMeshInScanFrame(const BodyState& state);
+// What the body file carries to be measured alike (frame, landmarks, levels,
+// the sizes taken on the scan); needs a measured body.
+BodyFileMeta bodyFileMeta(const BodyState& state);
 
 // The report: landmarks and levels in the scan frame (mm), scan_to_body,
 // units, measurements, part counts, ring-quality summary, warnings, timings.

@@ -31,8 +31,7 @@ struct PopulationBody {
   std::string name;            // the file stem, e.g. "f001.scan"
   BodyMesh mesh;               // body frame
   Landmarks landmarks;         // body frame
-  Measurements sizes;          // measureMesh on `mesh` (see docs/model-file.md)
-  Measurements reportSizes;    // as written in the report (for reference only)
+  Measurements sizes;          // measureBodyFile: what `measure` reads on the file
   Mat4d scanToBody = Mat4d::Identity();
 };
 
@@ -46,13 +45,10 @@ std::vector<Vec3> fitPoints(const PopulationBody& body);
 Landmarks landmarksFromPoints(const std::vector<Vec3>& points, size_t vertexCount);
 GirthLevels levelsFromPoints(const std::vector<Vec3>& points, size_t vertexCount);
 
-// "<dir>/<stem>.report.json" for "<dir>/<stem>.body.ply".
-std::string reportPathFor(const std::string& bodyPly);
-
-// Reads <stem>.body.ply (scan frame) and its sibling report.json, maps both to
-// the body frame with the report's scan_to_body and measures the mesh. Throws
-// sf::Error(BadInput) naming the file that is missing or malformed.
-PopulationBody loadPopulationBody(const std::string& bodyPly, const MeasureOptions& measure = {});
+// Reads a body file (shapefactor/BodyFile.h) into the body frame and measures
+// it as `measure` does. Throws sf::Error(BadInput) naming the file that is
+// missing, malformed or not a body file.
+PopulationBody loadPopulationBody(const std::string& path, const MeasureOptions& measure = {});
 
 // Measures a body-frame mesh (vertices, faces, parts) with its landmarks.
 Measurements measureBody(const std::vector<Vec3>& vertices, const BodyMesh& layout,

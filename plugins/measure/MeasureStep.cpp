@@ -16,6 +16,7 @@ void retakeBustOnPoints(const BodyState& s, Measurements& m) {
   const CloudSections points(s.bodyPoints, s.labels->labels, defaults.slabHalfWidth,
                              defaults.profileHalfWidth);
   m.set("bust", points.girth(level->second), level->second);
+  m.fromScan.insert("bust");
 }
 
 class MeasureStep : public Step {
@@ -52,7 +53,10 @@ protected:
                          : measureCloud(s.bodyPoints, s.labels->labels, lm);
     if (useMesh && s.labels && p.getBool(parameters(), "bust_from_points")) retakeBustOnPoints(s, m);
     // The mesh's top cap sits below the crown the scanner missed; align restored it.
-    if (s.frame && s.frame->stature > 0) m.set("stature", s.frame->stature, s.frame->stature);
+    if (s.frame && s.frame->stature > 0) {
+      m.set("stature", s.frame->stature, s.frame->stature);
+      m.fromScan.insert("stature");
+    }
     s.measurements = m;
   }
 };

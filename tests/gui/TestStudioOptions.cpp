@@ -1,5 +1,8 @@
 #include "StudioOptions.h"
 
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
 #include <gtest/gtest.h>
 
 using sf::studio::StudioOptions;
@@ -26,4 +29,20 @@ TEST(StudioOptions, RejectsBadUsageWithAReason) {
   EXPECT_TRUE(StudioOptions::parse({"studio", "--frobnicate"}).error.contains("unknown option"));
   EXPECT_TRUE(StudioOptions::parse({"studio", "--window", "big"}).error.contains("--window"));
   EXPECT_TRUE(StudioOptions::parse({"studio", "--camera", "top"}).error.contains("--camera"));
+}
+
+// `shapefactor-studio demo-output`: the demo's scans, its model, and run.
+TEST(StudioOptions, AnOutputFolderOpensItsScansAndModel) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(QDir(dir.path()).mkpath("scans"));
+  for (const char* name : {"scans/b.scan.ply", "scans/a.scan.ply", "model.ply", "scans/notes.md"}) {
+    QFile file(dir.filePath(name));
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+  }
+  const StudioOptions o = StudioOptions::parse({"studio", dir.path()});
+  EXPECT_TRUE(o.error.isEmpty()) << o.error.toStdString();
+  EXPECT_EQ(o.files, QStringList({dir.filePath("scans/a.scan.ply"), dir.filePath("scans/b.scan.ply")}));
+  EXPECT_EQ(o.model, dir.filePath("model.ply"));
+  EXPECT_TRUE(o.run);
+  EXPECT_EQ(StudioOptions::parse({"studio", dir.path(), "--model", "m.ply"}).model, "m.ply");
 }

@@ -2,11 +2,14 @@
 // by `shapefactor process` into a temporary folder: leave-one-out vertex
 // errors (joint vs paper vs baseline), distance to the clean ground-truth
 // surfaces, and requested vs achieved sizes with and without the closed loop.
+#include "shapefactor/BodyFile.h"
 #include "shapefactor/FitAccumulator.h"
 #include "shapefactor/LeaveOneOut.h"
 #include "shapefactor/SurfaceDistance.h"
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
+#include <nlohmann/json.hpp>
+#include <fstream>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -193,6 +196,56 @@ TEST_F(ModelPopulation, RequestedSizesAreAchieved) {
     EXPECT_EQ(gaps.closedMet, 20);
     EXPECT_LE(gaps.closedWorst, 0.5);
   }
+}
+
+// One number per size (issue 11): a written morph, in every format, measures
+// what morphToSizes reported for it, and a processed scan body what its
+// report.json holds, for every size.
+void expectSameSizes(const std::map<std::string, double>& expected, const Measurements& measured,
+                     const std::string& what) {
+  for (const auto& [name, value] : expected) {
+    ASSERT_TRUE(measured.get(name)) << what << ": no " << name;
+    EXPECT_NEAR(*measured.get(name), value, 0.5) << what << ": " << name;
+  }
+}
+
+double largestDifference(const std::map<std::string, double>& expected, const Measurements& measured) {
+  double worst = 0;
+  for (const auto& [name, value] : expected) worst = std::max(worst, std::abs(*measured.get(name) - value));
+  return worst;
+}
+
+TEST_F(ModelPopulation, MeasureOfAWrittenMorphReadsTheSizesMorphReported) {
+  const Model model = fitAll(FitMode::Joint);
+  double worst = 0;
+  int files = 0;
+  for (const auto& request : requestsInside(model)) {
+    const MorphOutcome morph = morphToSizes(model, request);
+    for (const char* ext : {"ply", "obj", "stl"}) {
+      const std::string path = dir_ + "/morph." + ext;
+      writeMorphFile(path, model, morph.body);
+      const std::optional<BodyFile> file = readBodyFile(path);
+      ASSERT_TRUE(file) << path;
+      const Measurements measured = measureBodyFile(*file, path);
+      expectSameSizes(morph.achieved, measured, path);
+      worst = std::max(worst, largestDifference(morph.achieved, measured));
+      ++files;
+    }
+  }
+  std::printf("measure of %d written morphs (ply, obj, stl) vs morph's achieved: worst %.4f mm\n", files, worst);
+}
+
+TEST_F(ModelPopulation, MeasureOfAProcessedBodyReadsItsReport) {
+  double worst = 0;
+  for (const PopulationBody& body : bodies_) {
+    std::ifstream in(dir_ + "/" + body.name + ".report.json");
+    const nlohmann::json report = nlohmann::json::parse(in);
+    std::map<std::string, double> reported;
+    for (const auto& [name, value] : report.at("measurements").items()) reported[name] = value.get<double>();
+    expectSameSizes(reported, body.sizes, body.name);
+    worst = std::max(worst, largestDifference(reported, body.sizes));
+  }
+  std::printf("measure of 30 processed bodies vs their report.json: worst %.4f mm\n", worst);
 }
 
 }  // namespace

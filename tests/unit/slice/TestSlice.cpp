@@ -41,7 +41,9 @@ TEST(Slice, TorsoSlabsEveryStepHoldEachPointOnceWithinHalfAStep) {
   EXPECT_LE(torso.slabs.size(), 52u);
   size_t total = 0;
   for (size_t s = 0; s < torso.slabs.size(); ++s) {
-    if (s > 0) EXPECT_FLOAT_EQ(torso.slabs[s].level - torso.slabs[s - 1].level, 2.f);
+    if (s > 0) {
+      EXPECT_FLOAT_EQ(torso.slabs[s].level - torso.slabs[s - 1].level, 2.f);
+    }
     for (int32_t i : torso.slabs[s].points) EXPECT_LE(std::fabs(pts[i].z() - torso.slabs[s].level), 1.0001f);
     total += torso.slabs[s].points.size();
   }
