@@ -190,6 +190,7 @@ std::optional<BodyFile> readBodyFile(const std::string& path) {
   if (!meta) return std::nullopt;
   io::ReadOptions options;
   options.units = io::UnitsChoice::Millimetres;  // body files are always in mm
+  options.minPoints = 3;                         // the layout check below decides
   const PointCloud cloud = io::readScan(path, options);
   BodyFile body;
   body.mesh = bodyMesh(cloud, *meta, lowerExtension(path) == "stl", path);
