@@ -1,7 +1,9 @@
 #pragma once
-// Body sizes in mm, each with the level (height above the floor) it was taken
-// at. Names follow METHOD.md: stature, bust, underbust, waist, hip,
-// crotch_height, armpit_left_height, armpit_right_height.
+// Body sizes, each with the level (height above the floor) it was taken at,
+// and the landmarks the measure step found on the body. Names and definitions:
+// docs/measurements.md. Girths, lengths and heights are in mm;
+// body_volume_l in litres, body_mass_kg in kg.
+#include "core/Types.h"
 #include <map>
 #include <optional>
 #include <string>
@@ -9,8 +11,11 @@
 namespace sf {
 
 struct Measurements {
-  std::map<std::string, double> values;  // name -> mm
+  std::map<std::string, double> values;  // name -> mm (or L, kg: see the name)
   std::map<std::string, double> levels;  // name -> height of the section, mm
+  // Landmarks found while measuring (Landmarks::kNames names), body frame, mm.
+  std::map<std::string, Vec3> points;
+  double density = 0;  // kg/L used for body_mass_kg (0: not computed)
 
   std::optional<double> get(const std::string& name) const {
     auto it = values.find(name);

@@ -120,6 +120,13 @@ double BodyMeasurer::hipLevel(double low, double high) const {
   return buttockPoint(low, high).z();
 }
 
+Vec3 BodyMeasurer::navel(double crotchZ, double armpitZ, double xPlane) const {
+  const double z = crotchZ + options_.navelShare * (armpitZ - crotchZ);
+  const auto y = body_.frontY(z, xPlane);
+  if (!y) levelNotFound("navel (nothing on the front midline)");
+  return Vec3(float(xPlane), float(*y), float(z));
+}
+
 Measurements BodyMeasurer::measure(const Landmarks* landmarks) const {
   if (!body_.hasPart(Part::Torso))
     throw Error(ErrorKind::BadInput, "the body has no torso points", {}, "measure",
@@ -157,6 +164,12 @@ Measurements BodyMeasurer::measure(const Landmarks* landmarks) const {
   m.set("hip", body_.girth(hip), hip);
   const Level hipMax = maxGirth(hipLow, w.z);
   m.set("hip_max", hipMax.girth, hipMax.z);
+  const double midX = landmarkUsable(landmarks)
+                          ? 0.5 * (landmarks->leftArmpit.position.x() + landmarks->rightArmpit.position.x())
+                          : 0.0;
+  const Vec3 navelPoint = navel(crotch, chestTop, midX);
+  m.set("waist_navel", body_.girth(navelPoint.z()), navelPoint.z());
+  m.points["navel"] = navelPoint;
   return m;
 }
 

@@ -37,6 +37,9 @@ public:
   double hipLevel(double low, double high) const;
   // Maximum girth between low and high.
   Level maxGirth(double low, double high) const;
+  // The navel: on the front midline (x = xPlane) at options.navelShare of the
+  // way from the crotch to the armpits.
+  Vec3 navel(double crotchZ, double armpitZ, double xPlane) const;
 
 private:
   // Coarse-to-fine 1D search of the extreme girth in [low, high].

@@ -26,6 +26,9 @@ public:
   // Most anterior y of the arms-excluded body at height h where it crosses the
   // sagittal plane x = xPlane; empty when nothing crosses there.
   virtual std::optional<double> frontY(double h, double xPlane) const = 0;
+  // Most posterior y there (the back's profile); empty when nothing crosses
+  // or the sections cannot tell.
+  virtual std::optional<double> backY(double, double) const { return std::nullopt; }
 
   double girth(double h) const;
   double lowestZ() const { return zMin_; }

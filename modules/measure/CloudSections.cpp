@@ -38,15 +38,23 @@ std::vector<Vec2> CloudSections::section(double h) const {
   return std::vector<Vec2>(sortedXY_.begin() + lo, sortedXY_.begin() + hi);
 }
 
-std::optional<double> CloudSections::frontY(double h, double xPlane) const {
+std::optional<double> CloudSections::extremeYInStrip(double h, double xPlane, int direction) const {
   const auto [lo, hi] = slab(h);
   std::optional<double> best;
   for (size_t i = lo; i < hi; ++i) {
     const Vec2& p = sortedXY_[i];
     if (std::abs(p.x() - xPlane) > profileHalfWidth_) continue;
-    if (!best || p.y() < *best) best = p.y();
+    if (!best || (direction < 0 ? p.y() < *best : p.y() > *best)) best = p.y();
   }
   return best;
+}
+
+std::optional<double> CloudSections::frontY(double h, double xPlane) const {
+  return extremeYInStrip(h, xPlane, -1);
+}
+
+std::optional<double> CloudSections::backY(double h, double xPlane) const {
+  return extremeYInStrip(h, xPlane, +1);
 }
 
 }  // namespace sf

@@ -16,9 +16,11 @@ public:
 
   std::vector<Vec2> section(double h) const override;
   std::optional<double> frontY(double h, double xPlane) const override;
+  std::optional<double> backY(double h, double xPlane) const override;
 
 private:
   std::pair<size_t, size_t> slab(double h) const;
+  std::optional<double> extremeYInStrip(double h, double xPlane, int direction) const;
 
   double slabHalfWidth_, profileHalfWidth_;
   std::vector<float> sortedZ_;   // non-arm points, ascending z

@@ -52,6 +52,29 @@ struct MeasureOptions {
   double buttockPlateau = 0.0;
   // Height step of the back profile searched for that plateau, mm.
   double buttockProfileStep = 0.25;
+
+  // Limb and neck searches (docs/measurements.md): coarse step along the
+  // limb, mm, and the plateau tolerance: the level is the centre of the run
+  // of sections within this of the extreme girth, mm.
+  double limbSearchStep = 2.0;
+  double limbPlateau = 1.0;
+  // The thigh girth is the largest leg girth between these distances below
+  // the crotch, mm.
+  double thighBelowCrotchMin = 10.0, thighBelowCrotchMax = 60.0;
+  // The neck base is where the girth, going down from the neck's smallest,
+  // has grown by this fraction of it (the flare into the shoulders).
+  double neckBaseFlare = 0.1;
+  // The acromion is where the shoulder's top outline, coming in from over
+  // the arm, gets flatter than this slope (dz/dx; 0.7 = 35 degrees: the
+  // shoulder's top slopes 15-25 degrees, an arm abducted 45 degrees or less
+  // 45 or more); the slope is taken over a chord this long, mm.
+  double acromionSlope = 0.7;
+  double acromionSlopeBase = 6.0;
+  // The navel level as a fraction of the way from the crotch to the armpits
+  // (docs/measurements.md: the meshes have no pit at the navel).
+  double navelShare = 0.495;
+  // body_mass_kg = body_volume_l * density (kg/L).
+  double density = 1.04;
 };
 
 // Throws sf::Error(BadInput) on inconsistent input (sizes, indices), a body

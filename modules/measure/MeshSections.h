@@ -1,7 +1,7 @@
 #pragma once
-// Horizontal sections of a triangle mesh with a part per vertex. Triangles are
-// binned by height once, so each section only visits the few hundred triangles
-// that can cross its plane.
+// Horizontal sections of a triangle mesh with a part per vertex, arms left
+// out (AxisSections along Z over the kept triangles).
+#include "measure/AxisSections.h"
 #include "measure/BodySections.h"
 
 namespace sf {
@@ -12,6 +12,11 @@ enum class ArmTriangleRule {
   MajorityArm,   // a triangle is arm when at least two of its vertices are
 };
 
+// The triangles with between minVertices and maxVertices vertices in the given parts.
+std::vector<Triangle> trianglesOfParts(const std::vector<Triangle>& faces,
+                                       const std::vector<uint8_t>& vertexPart, PartMask parts,
+                                       int minVertices, int maxVertices = 3);
+
 class MeshSections : public BodySections {
 public:
   // Throws sf::Error(BadInput) on a face index out of range or a part count
@@ -21,17 +26,12 @@ public:
 
   std::vector<Vec2> section(double h) const override;
   std::optional<double> frontY(double h, double xPlane) const override;
+  std::optional<double> backY(double h, double xPlane) const override;
 
 private:
-  struct Segment { Vec2 a, b; };
-  // Calls visit(segment) for every kept triangle crossing z = h.
-  template <class Visit> void forEachSegment(double h, Visit&& visit) const;
-  void buildBins();
+  std::optional<double> extremeYOnPlane(double h, double xPlane, int direction) const;
 
-  std::vector<Triangle> kept_;     // non-arm triangles
-  double binZ0_ = 0, binWidth_ = 1;
-  std::vector<uint32_t> binStart_; // CSR: triangles of bin b are binTri_[binStart_[b]..[b+1])
-  std::vector<uint32_t> binTri_;
+  AxisSections horizontal_;  // the non-arm triangles
 };
 
 }  // namespace sf

@@ -18,12 +18,25 @@ void retakeBustOnPoints(const BodyState& s, Measurements& m) {
   m.set("bust", points.girth(level->second), level->second);
 }
 
+// The landmarks the sizes were found at join the landmark step's (a
+// landmark the user placed by hand stays where it is).
+void keepMeasuredLandmarks(const Measurements& m, Landmarks& landmarks) {
+  for (const auto& [name, point] : m.points) {
+    const size_t i = Landmarks::indexOf(name);
+    if (i == Landmarks::kCount || landmarks.at(i).manual) continue;
+    landmarks.at(i).position = point;
+    landmarks.at(i).confidence = 1.0;
+    landmarks.at(i).located = true;
+  }
+}
+
 class MeasureStep : public Step {
 public:
   StepInfo info() const override {
     return {"measure.tape", "measure", "Tape measures",
-            "Stature, bust, underbust, waist, hip girths (convex-hull perimeters, arms "
-            "excluded), crotch and armpit heights."};
+            "Stature, trunk, neck and limb girths (convex-hull perimeters), heights, "
+            "lengths, body volume and mass, and the landmarks they rest on "
+            "(docs/measurements.md)."};
   }
   ParameterSchema parameters() const override {
     return {{"source", ParameterType::Choice, std::string("mesh"), 0, 0, "",
@@ -35,7 +48,9 @@ public:
             {"buttock_plateau", ParameterType::Double, 0.2, 0, 5, "mm",
              "Body mesh: hip level at the centre of the back's plateau within this of the most "
              "posterior point (smoothing shifts the single maximum down); 0 = that point itself "
-             "(docs/measurements.md)"}};
+             "(docs/measurements.md)"},
+            {"density", ParameterType::Double, 1.04, 0.5, 2.0, "kg/L",
+             "Body density for body_mass_kg = body_volume_l x density"}};
   }
 
 protected:
@@ -47,12 +62,14 @@ protected:
     const Landmarks* lm = s.landmarks ? &*s.landmarks : nullptr;
     MeasureOptions meshOptions;
     meshOptions.buttockPlateau = p.getDouble(parameters(), "buttock_plateau");
+    meshOptions.density = p.getDouble(parameters(), "density");
     Measurements m = useMesh
                          ? measureMesh(s.mesh->vertices, s.mesh->faces, s.mesh->part, lm, meshOptions)
                          : measureCloud(s.bodyPoints, s.labels->labels, lm);
     if (useMesh && s.labels && p.getBool(parameters(), "bust_from_points")) retakeBustOnPoints(s, m);
     // The mesh's top cap sits below the crown the scanner missed; align restored it.
     if (s.frame && s.frame->stature > 0) m.set("stature", s.frame->stature, s.frame->stature);
+    if (s.landmarks) keepMeasuredLandmarks(m, *s.landmarks);
     s.measurements = m;
   }
 };

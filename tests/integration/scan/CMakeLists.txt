@@ -1,7 +1,7 @@
 sf_add_test(test_scan_steps SOURCES TestFrameLandmarksParts.cpp
   DEPS sf_test_support sf::align sf::landmarks sf::segment LABELS integration TIMEOUT 600)
 sf_add_test(test_scan_pipeline SOURCES TestBodyMeshes.cpp
-  DEPS sf_test_support sf::mesh sf::align LABELS integration TIMEOUT 900)
+  DEPS sf_test_support sf::mesh sf::align sf::measure LABELS integration TIMEOUT 900)
 # The pipeline test loads the real step plugins from the build tree.
 add_dependencies(test_scan_pipeline sf_step_load sf_step_align sf_step_landmarks sf_step_segment
   sf_step_slice sf_step_resample sf_step_mesh sf_step_measure)

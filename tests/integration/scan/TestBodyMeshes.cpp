@@ -3,6 +3,7 @@
 #include "GroundTruth.h"
 #include "PipelineRunner.h"
 #include "align/Align.h"
+#include "measure/Measure.h"
 #include "mesh/MeshDistance.h"
 #include <gtest/gtest.h>
 #include <algorithm>
@@ -22,6 +23,10 @@ struct Body {
   double scanToMeshMean = 0, scanToMeshP95 = 0, meshToTruthMean = 0;
   std::map<std::string, double> sizeError;  // measured - truth, mm
   std::map<std::string, double> levelError;  // measured - true level, body frame, mm
+  // Every size: the pipeline's (report.json) and the same code on the clean
+  // truth mesh in the body frame with the true landmarks.
+  sf::Measurements processed, onTruthMesh;
+  std::map<std::string, double> truthJson;  // measurements_mm (some sizes only)
 };
 
 // The true level of a size in the body frame: canonical z differs from body z
@@ -46,6 +51,24 @@ double mean(const std::vector<float>& v) {
   return v.empty() ? 0 : s / double(v.size());
 }
 
+// The clean truth mesh measured by the same code as the pipeline's body mesh,
+// with the truth's armpits and crotch, in the body frame.
+sf::Measurements measureTruthMesh(const sf::test::GroundTruth& gt, const sf::BodyFrame& frame,
+                                  const sf::PointCloud& truthMesh) {
+  const std::vector<Vec3> vertices = sf::toBodyFrame(frame, truthMesh.points);
+  const std::vector<float>& partValues = truthMesh.extra.at("part");
+  const std::vector<uint8_t> parts(partValues.begin(), partValues.end());
+  sf::Landmarks lm;
+  auto landmark = [&](const char* name) {
+    return sf::toBodyFrame(frame, {sf::test::canonicalToScan(gt, gt.landmarksCanonical.at(name))}).front();
+  };
+  lm.crotch.position = landmark("crotch");
+  lm.leftArmpit.position = landmark("armpit_left");
+  lm.rightArmpit.position = landmark("armpit_right");
+  lm.valid = true;
+  return sf::measureMesh(vertices, truthMesh.faces, parts, &lm);
+}
+
 Body evaluate(const sf::test::PipelineRunner& runner, const std::string& id) {
   const sf::test::GroundTruth gt = sf::test::loadGroundTruth(id);
   const sf::BodyState s = runner.run(sf::test::populationDir() + "/" + id + ".scan.ply");
@@ -59,6 +82,9 @@ Body evaluate(const sf::test::PipelineRunner& runner, const std::string& id) {
   b.meshToTruthMean = mean(truth.distances(b.mesh.vertices));
   b.nearestTruthVertex.reserve(b.mesh.vertices.size());
   for (const Vec3& v : b.mesh.vertices) b.nearestTruthVertex.push_back(truth.nearestVertex(v));
+  b.processed = *s.measurements;
+  b.onTruthMesh = measureTruthMesh(gt, *s.frame, truthMesh);
+  b.truthJson = gt.measurements;
   for (const char* size : {"stature", "bust", "underbust", "waist", "hip", "crotch_height"})
     b.sizeError[size] = s.measurements->get(size).value_or(0) - gt.measurements.at(size);
   for (const auto& [size, landmark] : {std::pair<const char*, const char*>{"underbust", "bust_point"},
@@ -86,18 +112,32 @@ double correspondenceDrift(const std::vector<Body>& bodies, const std::vector<Ve
 
 }  // namespace
 
+namespace {
+
+// The 30 public scans through the pipeline, once for all tests of this binary.
+const std::vector<Body>& populationBodies() {
+  static const std::vector<Body> bodies = [] {
+    const auto ids = sf::test::populationIds();
+    const sf::test::PipelineRunner runner;
+    std::vector<Body> out(ids.size());
+    std::atomic<size_t> next{0};
+    auto work = [&] {
+      for (size_t i = next++; i < ids.size(); i = next++) out[i] = evaluate(runner, ids[i]);
+    };
+    std::thread helper(work);
+    work();
+    helper.join();
+    return out;
+  }();
+  return bodies;
+}
+
+}  // namespace
+
 TEST(ScanPipeline, PopulationFiguresTopologyCorrespondenceFidelitySizes) {
   const auto ids = sf::test::populationIds();
   ASSERT_EQ(ids.size(), 30u) << "ground truth missing at " << sf::test::populationDir();
-  const sf::test::PipelineRunner runner;
-  std::vector<Body> bodies(ids.size());
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t i = next++; i < ids.size(); i = next++) bodies[i] = evaluate(runner, ids[i]);
-  };
-  std::thread helper(work);
-  work();
-  helper.join();
+  const std::vector<Body>& bodies = populationBodies();
 
   int sameTopology = 0;
   std::vector<float> scanMean, scanP95, truthMean;
@@ -157,4 +197,65 @@ TEST(ScanPipeline, PopulationFiguresTopologyCorrespondenceFidelitySizes) {
   }
   EXPECT_LE(meanAbs(errors["stature"]), 3.0);
   EXPECT_LE(meanAbs(errors["crotch_height"]), 3.0);
+}
+
+namespace {
+
+struct Figure {
+  double sum = 0, max = 0;
+  int count = 0;
+  std::string worst;
+  void add(double diff, const std::string& id) {
+    sum += std::abs(diff);
+    ++count;
+    if (std::abs(diff) >= max) max = std::abs(diff), worst = id;
+  }
+  double mean() const { return count ? sum / count : 0; }
+};
+
+bool isGirth(const std::string& name) {
+  for (const char* g : {"neck_base", "bust", "underbust", "waist", "waist_navel", "hip", "hip_max",
+                        "thigh", "knee", "calf", "ankle", "upper_arm", "wrist"})
+    if (name == g) return true;
+  return false;
+}
+
+}  // namespace
+
+// docs/measurements.md "Figures": every size measured by the same code on the
+// processed body (report.json) and on the clean truth mesh; where truth.json
+// has the size, against it too; and the measured landmarks' distances.
+TEST(ScanPipeline, EverySizeOnTheProcessedBodyMatchesTheSameCodeOnTheTruthMesh) {
+  const std::vector<Body>& bodies = populationBodies();
+  ASSERT_EQ(bodies.size(), 30u) << "ground truth missing at " << sf::test::populationDir();
+  std::map<std::string, Figure> vsMesh, vsJson, landmark;
+  for (const Body& b : bodies) {
+    for (const auto& [name, value] : b.processed.values) {
+      const auto onMesh = b.onTruthMesh.get(name);
+      ASSERT_TRUE(onMesh) << name;
+      const double diff = name == "body_volume_l" ? 100.0 * (value / *onMesh - 1.0) : value - *onMesh;
+      vsMesh[name].add(diff, b.id);
+      if (const auto it = b.truthJson.find(name); it != b.truthJson.end()) vsJson[name].add(value - it->second, b.id);
+    }
+    for (const auto& [name, p] : b.processed.points)
+      landmark[name].add((p - b.onTruthMesh.points.at(name)).norm(), b.id);
+  }
+  std::printf("| size | processed vs truth mesh: mean / max abs diff | worst body | vs truth.json: mean / max |\n");
+  std::printf("|---|---|---|---|\n");
+  for (const auto& [name, f] : vsMesh) {
+    const char* unit = name == "body_volume_l" ? " %" : name == "body_mass_kg" ? " kg" : " mm";
+    std::printf("| %s | %.2f / %.2f%s | %s |", name.c_str(), f.mean(), f.max, unit, f.worst.c_str());
+    if (vsJson.count(name)) std::printf(" %.2f / %.2f (%s) |\n", vsJson[name].mean(), vsJson[name].max, vsJson[name].worst.c_str());
+    else std::printf(" - |\n");
+  }
+  for (const auto& [name, f] : landmark)
+    std::printf("| landmark %s | %.2f / %.2f mm (distance) | %s | - |\n", name.c_str(), f.mean(), f.max, f.worst.c_str());
+
+  for (const auto& [name, f] : vsMesh) {
+    if (name == "underbust") continue;  // ill-posed (docs/measurements.md), reported only
+    if (name == "body_volume_l") EXPECT_LE(f.mean(), 1.0) << name;
+    else if (name == "body_mass_kg") continue;  // volume x density
+    else if (isGirth(name)) EXPECT_LE(f.mean(), 4.0) << name;
+    else EXPECT_LE(f.mean(), 3.0) << name;
+  }
 }

@@ -105,6 +105,7 @@ GroundTruthBody loadGroundTruthBody(const std::string& id, bool withScan) {
   body.landmarks.leftArmpit = landmarkFrom(lm.at("armpit_left"));
   body.landmarks.rightArmpit = landmarkFrom(lm.at("armpit_right"));
   body.landmarks.valid = true;
+  for (const auto& [name, xyz] : lm.items()) body.truthPoints[name] = landmarkFrom(xyz).position;
   return body;
 }
 

@@ -19,6 +19,7 @@ struct GroundTruthBody {
   std::map<std::string, double> sizes;    // measurements_mm
   std::map<std::string, double> heights;  // measurement_heights_mm
   Landmarks landmarks;
+  std::map<std::string, Vec3> truthPoints;  // landmarks.canonical_mm (navel, bust_point, ...)
 };
 
 std::string populationDir();

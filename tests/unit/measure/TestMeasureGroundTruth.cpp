@@ -65,6 +65,26 @@ TEST_F(MeasureGroundTruth, MeshesReproduceTrueSizesAndLevels) {
   }
 }
 
+// The sizes the truth has besides the trunk girths: waist_navel at the navel
+// (a MakeHuman vertex in the truth; the deepest pit of the front profile here).
+TEST_F(MeasureGroundTruth, NavelAndWaistAtTheNavelMatchTheTruth) {
+  ErrorStats girth, level;
+  for (int i = 1; i <= 30; ++i) {
+    const GroundTruthBody b = sf::test::loadGroundTruthBody(bodyId(i));
+    const sf::Measurements m = sf::measureMesh(b.vertices, b.faces, b.vertexPart, &b.landmarks);
+    girth.add(m.values.at("waist_navel") - b.sizes.at("waist_navel"));
+    level.add(m.levels.at("waist_navel") - b.heights.at("waist_navel"));
+    std::printf("%s waist_navel %+6.2f @ %+5.1f |", b.id.c_str(),
+                m.values.at("waist_navel") - b.sizes.at("waist_navel"),
+                m.levels.at("waist_navel") - b.heights.at("waist_navel"));
+    for (const auto& [name, v] : m.values) std::printf(" %s %.1f", name.c_str(), v);
+    std::printf("\n");
+  }
+  std::printf("waist_navel |err| mean %.2f max %.2f; level mean %.2f max %.2f mm\n", girth.mean(),
+              girth.maxAbs, level.mean(), level.maxAbs);
+  EXPECT_LE(girth.mean(), 4.0);
+}
+
 // Which triangles are "arm" matters at the armpits (bust level): the majority
 // rule is the one the ground truth used; print both for the record.
 TEST_F(MeasureGroundTruth, ArmTriangleRuleMatchesTruth) {

@@ -1,0 +1,276 @@
+#include "measure/MeshMeasurer.h"
+#include "core/Error.h"
+#include "measure/BodyVolume.h"
+#include "measure/ConvexHull.h"
+#include "measure/MeshSections.h"
+#include "measure/PlateauSearch.h"
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sf {
+namespace {
+
+[[noreturn]] void notFound(const std::string& what) {
+  throw Error(ErrorKind::BadInput, "cannot find the " + what + " (is this a standing body "
+              "in the body frame with part labels?)", {}, "measure");
+}
+
+// The section's point furthest along dir (3D), from the plane's crossings.
+Vec3 extremeCrossing(const AxisSections& s, double t, const Vec3d& dir) {
+  Vec3 best = Vec3::Zero();
+  double bestDot = -std::numeric_limits<double>::infinity();
+  s.forEachSegment(t, [&](const AxisSections::Segment& seg) {
+    for (const Vec3& p : {seg.a, seg.b}) {
+      const double d = dir.dot(p.cast<double>());
+      if (d > bestDot) bestDot = d, best = p;
+    }
+  });
+  return best;
+}
+
+// Length of the chain of the convex hull of (z, y) samples on their +y side
+// (a tape laid down a profile bridges its hollows), from the first sample to
+// the last; samples sorted by z.
+double posteriorTapeLength(const std::vector<Vec2>& zy) {
+  std::vector<Vec2> chain;
+  for (const Vec2& p : zy) {
+    // Keep the chain turning clockwise seen with z right, y up (the +y side).
+    while (chain.size() >= 2) {
+      const Vec2& o = chain[chain.size() - 2];
+      const Vec2& a = chain.back();
+      const double cross = (double(a.x()) - o.x()) * (double(p.y()) - o.y()) -
+                           (double(a.y()) - o.y()) * (double(p.x()) - o.x());
+      if (cross < 0) break;
+      chain.pop_back();
+    }
+    chain.push_back(p);
+  }
+  double length = 0;
+  for (size_t k = 1; k < chain.size(); ++k) length += (chain[k] - chain[k - 1]).cast<double>().norm();
+  return length;
+}
+
+bool isLeft(Part p) { return p == Part::LeftArm || p == Part::LeftLeg; }
+
+}  // namespace
+
+MeshMeasurer::MeshMeasurer(const std::vector<Vec3>& vertices, const std::vector<Triangle>& faces,
+                           const std::vector<uint8_t>& vertexPart, const BodySections& trunk,
+                           const MeasureOptions& options)
+    : vertices_(vertices), faces_(faces), part_(vertexPart), trunk_(trunk), options_(options),
+      floor_(trunk.lowestZ()), stature_(trunk.highestZ() - trunk.lowestZ()) {}
+
+AxisSections MeshMeasurer::legSections(Part side) const {
+  return AxisSections(vertices_, trianglesOfParts(faces_, part_, partBit(side), 2), Vec3d::UnitZ());
+}
+
+LegSizes MeshMeasurer::leg(Part side, double crotchZ) const {
+  const AxisSections s = legSections(side);
+  if (s.empty()) notFound(std::string(partName(side)) + " (no triangles)");
+  const double S = stature_, step = options_.limbSearchStep, tol = options_.limbPlateau;
+  auto g = [&](double z) { return s.girth(z); };
+  const Vec3d lateral(isLeft(side) ? 1.0 : -1.0, 0, 0), front(0, -1, 0);
+  auto at = [&](const PlateauLevel& p, const Vec3d& markDir) {
+    return LimbGirth{p.t, p.value, extremeCrossing(s, p.t, markDir)};
+  };
+  LegSizes out;
+  // Ankle: the smallest girth above the foot; calf: the largest below the knee.
+  const PlateauLevel ankle = plateauExtreme(g, floor_ + 0.04 * S, floor_ + 0.2 * S, step, tol, true);
+  if (!(ankle.value > 0)) notFound("ankle");
+  out.ankle = at(ankle, lateral);
+  const PlateauLevel calf = plateauExtreme(g, ankle.t + 0.025 * S, floor_ + 0.26 * S, step, tol, false);
+  if (!(calf.value > 0)) notFound("calf");
+  out.calf = at(calf, lateral);
+  // Knee: the narrowest section between the calf and the middle of the thigh.
+  const PlateauLevel knee = plateauExtreme(g, calf.t + 0.02 * S, 0.5 * (calf.t + crotchZ), step, tol, true);
+  if (!(knee.value > 0)) notFound("knee");
+  out.knee = at(knee, front);
+  // Thigh: the largest girth just below the crotch.
+  const PlateauLevel thigh = plateauExtreme(g, crotchZ - options_.thighBelowCrotchMax,
+                                            crotchZ - options_.thighBelowCrotchMin, 0.5 * step, tol, false);
+  if (!(thigh.value > 0)) notFound("thigh");
+  out.thigh = at(thigh, lateral);
+  return out;
+}
+
+ArmSizes MeshMeasurer::arm(Part side, const Vec3& armpit) const {
+  std::vector<Triangle> tris = trianglesOfParts(faces_, part_, partBit(side), 2);
+  if (tris.empty()) notFound(std::string(partName(side)) + " (no triangles)");
+  const double S = stature_;
+  // The arm's axis through the centres of two horizontal sections: the upper
+  // arm below the armpit and the forearm (fractions of the arm's drop, which
+  // holds for any abduction).
+  const AxisSections horizontal(vertices_, tris, Vec3d::UnitZ());
+  const double drop = armpit.z() - horizontal.low();  // armpit to the hand's tip
+  const Vec3d upper = horizontal.centre(armpit.z() - 0.15 * drop);
+  const Vec3d fore = horizontal.centre(armpit.z() - 0.6 * drop);
+  if (upper.isZero() || fore.isZero()) notFound(std::string(partName(side)) + " axis");
+  const AxisSections s(vertices_, std::move(tris), fore - upper);
+  const double tArmpit = s.coordinate(armpit), tEnd = s.high();
+  const double step = options_.limbSearchStep, tol = options_.limbPlateau;
+  auto g = [&](double t) { return s.girth(t); };
+  auto level = [&](double t) { return s.centre(t).z(); };
+  const Vec3d lateral(isLeft(side) ? 1.0 : -1.0, 0, 0);
+  ArmSizes out;
+  const PlateauLevel upperArm =
+      plateauExtreme(g, tArmpit + 0.012 * S, tArmpit + 0.1 * S, step, tol, false);
+  if (!(upperArm.value > 0)) notFound("upper arm");
+  out.upperArm = {level(upperArm.t), upperArm.value, extremeCrossing(s, upperArm.t, lateral)};
+  // Wrist: the narrowest section between the forearm and the palm.
+  const PlateauLevel wrist = plateauExtreme(g, tEnd - 0.2 * S, tEnd - 0.08 * S, step, tol, true);
+  if (!(wrist.value > 0)) notFound("wrist");
+  out.wrist = {level(wrist.t), wrist.value, extremeCrossing(s, wrist.t, lateral)};
+  out.acromion = acromion(side, armpit);
+  return out;
+}
+
+Vec3 MeshMeasurer::acromion(Part side, const Vec3& armpit) const {
+  // The frontal outline's top z per x over the shoulder: vertical sections
+  // (planes x = const) of the upper body's triangles.
+  std::vector<Triangle> tris;
+  for (const Triangle& t : faces_) {
+    bool above = true;
+    for (int32_t i : t) above = above && vertices_[size_t(i)].z() > armpit.z();
+    if (above) tris.push_back(t);
+  }
+  const AxisSections vertical(vertices_, std::move(tris), Vec3d::UnitX());
+  const double sign = isLeft(side) ? 1.0 : -1.0;
+  auto top = [&](double x) { return extremeCrossing(vertical, x, Vec3d::UnitZ()); };
+  // Walk inwards from over the arm until the outline is flatter than the
+  // threshold (the deltoid rounds into the shoulder's top): inwards, because
+  // the neck's side is steep too.
+  const double half = 0.5 * options_.acromionSlopeBase, step = 0.5, steep = -options_.acromionSlope;
+  const double from = armpit.x() + sign * 0.04 * stature_, to = 0.5 * armpit.x();
+  auto slopeAt = [&](double x) {  // dz per mm outwards
+    return (top(x + sign * half).z() - top(x - sign * half).z()) / (2 * half);
+  };
+  double prevX = from, prevSlope = slopeAt(from);
+  bool onArm = prevSlope < steep;
+  for (double x = from - sign * step; sign * (x - to) >= 0; x -= sign * step) {
+    const double slope = slopeAt(x);
+    if (slope < steep) onArm = true;
+    else if (onArm) {
+      // Linear interpolation of the threshold's crossing between the samples.
+      const double w = (prevSlope - steep) / (prevSlope - slope);
+      return top(prevX + w * (x - prevX));
+    }
+    prevX = x;
+    prevSlope = slope;
+  }
+  notFound("acromion");
+}
+
+LimbGirth MeshMeasurer::neckBase(double armpitZ) const {
+  const double S = stature_;
+  auto g = [&](double z) { return trunk_.girth(z); };
+  const PlateauLevel neck = plateauExtreme(g, armpitZ, floor_ + 0.9 * S, options_.limbSearchStep,
+                                           options_.limbPlateau, true);
+  if (!(neck.value > 0)) notFound("neck");
+  const double target = (1.0 + options_.neckBaseFlare) * neck.extreme;
+  // Down from the neck to the first height where the girth reaches the
+  // target, then bisected to 0.05 mm.
+  double hi = neck.t, lo = neck.t;
+  while (g(lo) < target) {
+    hi = lo;
+    lo -= options_.limbSearchStep;
+    if (lo < armpitZ) notFound("neck base");
+  }
+  while (hi - lo > 0.05) {
+    const double mid = 0.5 * (lo + hi);
+    (g(mid) < target ? hi : lo) = mid;
+  }
+  const double z = 0.5 * (lo + hi);
+  return {z, g(z), Vec3::Zero()};
+}
+
+double MeshMeasurer::shoulderWidth(const Vec3& left, const Vec3& right, const Vec3& cervicale) const {
+  const Vec3d a = left.cast<double>(), b = right.cast<double>(), c = cervicale.cast<double>();
+  const Vec3d across = (b - a).normalized();
+  const Vec3d normal = across.cross(c - a).normalized();
+  const Vec3d up = normal.cross(across);  // in the plane, towards the cervicale
+  const double upC = up.dot(c - a);
+  const double sign = upC >= 0 ? 1.0 : -1.0;
+  std::vector<Vec2> points = {Vec2(0.f, 0.f), Vec2(float((b - a).norm()), 0.f)};
+  auto keep = [&](const Vec3& p) {
+    const Vec3d q = p.cast<double>() - a;
+    const double u = across.dot(q), w = sign * up.dot(q);
+    if (w > 0 && u > 0 && u < (b - a).norm()) points.emplace_back(float(u), float(w));
+  };
+  // One pass over the triangles crossing the plane (only the shoulders' do).
+  for (const Triangle& t : faces_) {
+    double d[3];
+    for (int k = 0; k < 3; ++k) d[k] = normal.dot(vertices_[size_t(t[k])].cast<double>() - a);
+    for (int e = 0; e < 3; ++e) {
+      const int f = (e + 1) % 3;
+      if ((d[e] >= 0) == (d[f] >= 0)) continue;
+      const Vec3& p = vertices_[size_t(t[e])];
+      const Vec3& q = vertices_[size_t(t[f])];
+      keep(p + float(d[e] / (d[e] - d[f])) * (q - p));
+    }
+  }
+  return convexHullPerimeter(points) - (b - a).norm();
+}
+
+double MeshMeasurer::backWaistLength(const Vec3& cervicale, double waistZ) const {
+  std::vector<Vec2> zy;
+  const double step = 1.0;
+  for (double z = waistZ; z < cervicale.z(); z += step)
+    if (const auto y = trunk_.backY(z, cervicale.x())) zy.emplace_back(float(z), float(*y));
+  zy.emplace_back(cervicale.z(), cervicale.y());
+  if (zy.size() < 2) notFound("back profile");
+  return posteriorTapeLength(zy);
+}
+
+double MeshMeasurer::volumeLitres() const { return enclosedVolume(vertices_, faces_) * 1e-6; }
+
+void MeshMeasurer::measure(const Vec3& crotch, const Vec3& leftArmpit, const Vec3& rightArmpit,
+                           Measurements& m) const {
+  auto mean = [](double a, double b) { return 0.5 * (a + b); };
+  auto setLimb = [&](const char* name, const LimbGirth& l, const LimbGirth& r) {
+    m.set(name, mean(l.girth, r.girth), mean(l.level, r.level));
+  };
+  const LegSizes legL = leg(Part::LeftLeg, crotch.z()), legR = leg(Part::RightLeg, crotch.z());
+  setLimb("thigh", legL.thigh, legR.thigh);
+  setLimb("knee", legL.knee, legR.knee);
+  setLimb("calf", legL.calf, legR.calf);
+  setLimb("ankle", legL.ankle, legR.ankle);
+  const double kneeZ = mean(legL.knee.level, legR.knee.level);
+  m.set("knee_height", kneeZ - floor_, kneeZ);
+  m.points["left_knee"] = legL.knee.landmark;
+  m.points["right_knee"] = legR.knee.landmark;
+  m.points["left_ankle"] = legL.ankle.landmark;
+  m.points["right_ankle"] = legR.ankle.landmark;
+
+  const ArmSizes armL = arm(Part::LeftArm, leftArmpit), armR = arm(Part::RightArm, rightArmpit);
+  setLimb("upper_arm", armL.upperArm, armR.upperArm);
+  setLimb("wrist", armL.wrist, armR.wrist);
+  m.points["left_acromion"] = armL.acromion;
+  m.points["right_acromion"] = armR.acromion;
+  m.points["left_wrist"] = armL.wrist.landmark;
+  m.points["right_wrist"] = armR.wrist.landmark;
+  const double armLength = mean((armL.acromion - armL.wrist.landmark).norm(),
+                                (armR.acromion - armR.wrist.landmark).norm());
+  m.set("arm_length", armLength, mean(armL.acromion.z(), armR.acromion.z()));
+
+  const LimbGirth neck = neckBase(mean(leftArmpit.z(), rightArmpit.z()));
+  m.set("neck_base", neck.girth, neck.level);
+  const double midX = mean(leftArmpit.x(), rightArmpit.x());
+  const auto backY = trunk_.backY(neck.level, midX);
+  if (!backY) notFound("cervicale");
+  const Vec3 cervicale(float(midX), float(*backY), float(neck.level));
+  m.points["cervicale"] = cervicale;
+  m.set("shoulder_width", shoulderWidth(armL.acromion, armR.acromion, cervicale), cervicale.z());
+  const double waistZ = m.levels.at("waist");
+  m.set("back_waist_length", backWaistLength(cervicale, waistZ), waistZ);
+  m.set("waist_height", waistZ - floor_, waistZ);
+  const double hipZ = m.levels.at("hip");
+  m.set("hip_height", hipZ - floor_, hipZ);
+
+  const double litres = volumeLitres();
+  m.set("body_volume_l", litres);
+  m.set("body_mass_kg", litres * options_.density);
+  m.density = options_.density;
+}
+
+}  // namespace sf
