@@ -23,6 +23,7 @@ public:
            "  --labels                also write <stem>.parts (uint8 part per input point)\n"
            "  --landmarks PLUGIN-ID   the landmark detector to use (see `shapefactor plugins`)\n"
            "  --landmarks-file JSON   manual left_armpit/right_armpit/crotch (scan frame, mm)\n"
+           "  --density KG_PER_L      body density for body_mass_kg (default 1.04)\n"
            "  --force                 redo scans whose outputs exist\n"
            "  --jobs N                scans processed at once (default 2)\n"
            "  --<step>.<param>=VALUE  any step parameter, e.g. --slice.step_mm=3\n"
@@ -35,6 +36,7 @@ public:
     const auto units = args.option("--units");
     const auto detector = args.option("--landmarks");
     const auto landmarkFile = args.option("--landmarks-file");
+    const auto density = args.option("--density");
     ScanBatchOptions opt;
     opt.labels = args.flag("--labels");
     opt.force = args.flag("--force");
@@ -55,6 +57,7 @@ public:
     pipeline.addParameters(parseStepArguments(stepArgs, pipeline));
     if (units) setParameter(pipeline, "load", "units", *units);
     if (landmarkFile) setParameter(pipeline, "landmarks", "landmarks_file", *landmarkFile);
+    if (density) setParameter(pipeline, "measure", "density", *density);
 
     int exitCode = 0, failed = 0;
     processScans(scans, pipeline, opt, [&](const ScanOutcome& o, int done, int total) {

@@ -60,7 +60,16 @@ struct MeasureOptions {
   double limbPlateau = 1.0;
   // The thigh girth is the largest leg girth between these distances below
   // the crotch, mm.
-  double thighBelowCrotchMin = 10.0, thighBelowCrotchMax = 60.0;
+  double thighBelowCrotchMin = 25.0, thighBelowCrotchMax = 80.0;
+  // The knee is the narrowest leg section between these fractions of the
+  // crotch height (the 30 public bodies: 0.52-0.55); its minimum is shallow:
+  // a wider plateau tolerance, mm.
+  double kneeBand[2] = {0.48, 0.6};
+  double kneePlateau = 3.0;
+  // The upper arm's largest girth is searched from this far below the armpit
+  // along the arm (fraction of stature): nearer, the arm's sections are
+  // partial (the arm/torso border runs over the shoulder).
+  double upperArmFrom = 0.06;
   // The neck base is where the girth, going down from the neck's smallest,
   // has grown by this fraction of it (the flare into the shoulders).
   double neckBaseFlare = 0.1;

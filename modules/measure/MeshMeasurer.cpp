@@ -82,8 +82,12 @@ LegSizes MeshMeasurer::leg(Part side, double crotchZ) const {
   const PlateauLevel calf = plateauExtreme(g, ankle.t + 0.025 * S, floor_ + 0.26 * S, step, tol, false);
   if (!(calf.value > 0)) notFound("calf");
   out.calf = at(calf, lateral);
-  // Knee: the narrowest section between the calf and the middle of the thigh.
-  const PlateauLevel knee = plateauExtreme(g, calf.t + 0.02 * S, 0.5 * (calf.t + crotchZ), step, tol, true);
+  // Knee: the narrowest section in the knee's band of the crotch height (the
+  // leg has a second, shallower dip above the knee on some bodies).
+  const double legLength = crotchZ - floor_;
+  const PlateauLevel knee =
+      plateauExtreme(g, floor_ + options_.kneeBand[0] * legLength,
+                     floor_ + options_.kneeBand[1] * legLength, step, options_.kneePlateau, true);
   if (!(knee.value > 0)) notFound("knee");
   out.knee = at(knee, front);
   // Thigh: the largest girth just below the crotch.
@@ -114,7 +118,7 @@ ArmSizes MeshMeasurer::arm(Part side, const Vec3& armpit) const {
   const Vec3d lateral(isLeft(side) ? 1.0 : -1.0, 0, 0);
   ArmSizes out;
   const PlateauLevel upperArm =
-      plateauExtreme(g, tArmpit + 0.012 * S, tArmpit + 0.1 * S, step, tol, false);
+      plateauExtreme(g, tArmpit + options_.upperArmFrom * S, tArmpit + 0.12 * S, step, tol, false);
   if (!(upperArm.value > 0)) notFound("upper arm");
   out.upperArm = {level(upperArm.t), upperArm.value, extremeCrossing(s, upperArm.t, lateral)};
   // Wrist: the narrowest section between the forearm and the palm.

@@ -19,13 +19,14 @@ QJsonArray matrixJson(const Mat4d& m) {
   return rows;
 }
 
+// Every landmark set on this body (the landmark step's and those the measure
+// step found), by its Landmarks::kNames name.
 QJsonObject landmarkJson(const BodyState& s) {
   const Landmarks& lm = *s.landmarks;
   const BodyFrame& f = *s.frame;
-  QJsonObject out{{"left_armpit", array3(f.toScan(lm.leftArmpit.position))},
-                  {"right_armpit", array3(f.toScan(lm.rightArmpit.position))},
-                  {"crotch", array3(f.toScan(lm.crotch.position))},
-                  {"neck", array3(f.toScan(lm.neck.position))}};
+  QJsonObject out;
+  for (size_t i = 0; i < Landmarks::kCount; ++i)
+    if (lm.has(i)) out[Landmarks::kNames[i]] = array3(f.toScan(lm.at(i).position));
   return out;
 }
 
@@ -103,6 +104,7 @@ std::string bodyReportJson(const BodyState& s) {
     QJsonObject m;
     for (const auto& [name, value] : s.measurements->values) m[QString::fromStdString(name)] = value;
     root["measurements"] = m;
+    if (s.measurements->density > 0) root["density_kg_per_l"] = s.measurements->density;
     if (s.frame) root["levels"] = levelsJson(s);
   }
   if (s.labels) {

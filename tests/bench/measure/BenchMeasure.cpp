@@ -3,6 +3,7 @@
 // breasts (a forward bulge) and buttocks so every definition finds its level.
 #include "core/Landmarks.h"
 #include "measure/Measure.h"
+#include "phantom/PhantomBody.h"
 #include <benchmark/benchmark.h>
 #include <cmath>
 
@@ -69,6 +70,20 @@ void BM_MeasureMesh(benchmark::State& state) {
   state.counters["triangles"] = double(body.faces.size());
 }
 BENCHMARK(BM_MeasureMesh)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+// Every size (trunk, neck, limb girths, lengths, volume, landmarks) of one
+// body-like mesh: the phantom (a real A-pose body shape). Target: <= 20 ms.
+void BM_MeasureAllSizesPhantom(benchmark::State& state) {
+  const sf::PhantomBody body(sf::PhantomSizes{});
+  const sf::PhantomMesh& mesh = body.mesh();
+  for (auto _ : state) {
+    const sf::Measurements m = sf::measureMesh(mesh.vertices, mesh.faces, mesh.part, &body.landmarks());
+    benchmark::DoNotOptimize(m.values.size());
+  }
+  state.counters["vertices"] = double(mesh.vertices.size());
+  state.counters["triangles"] = double(mesh.faces.size());
+}
+BENCHMARK(BM_MeasureAllSizesPhantom)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 

@@ -1,1 +1,1 @@
-sf_add_benchmark(bench_measure SOURCES BenchMeasure.cpp DEPS sf::measure)
+sf_add_benchmark(bench_measure SOURCES BenchMeasure.cpp DEPS sf::measure sf::phantom)

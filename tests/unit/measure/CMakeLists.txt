@@ -1,5 +1,6 @@
 sf_add_test(test_measure
   SOURCES TestConvexHull.cpp TestMeshSections.cpp TestFoldFinder.cpp TestMeasure.cpp TestBodyMeasurer.cpp
+          TestMeshMeasurer.cpp
           SyntheticBodies.cpp
   DEPS sf::measure LABELS unit)
 
