@@ -52,10 +52,11 @@ std::string encodeBodyMeta(const BodyFileMeta& meta) {
   QJsonObject landmarks;
   for (const auto& [name, p] : meta.landmarks)
     landmarks[QString::fromStdString(name)] = QJsonArray{double(p.x()), double(p.y()), double(p.z())};
-  const QJsonObject root{{"version", kVersion},       {"file_to_body", frame},
+  QJsonObject root{{"version", kVersion},             {"file_to_body", frame},
                          {"rays", meta.rays},         {"rings_per_part", rings},
                          {"landmarks", landmarks},    {"levels", numbersJson(meta.levels)},
                          {"from_scan", numbersJson(meta.fromScan)}};
+  if (meta.density > 0) root["density_kg_per_l"] = meta.density;
   return std::string(kBodyMetaMarker) + " " +
          QJsonDocument(root).toJson(QJsonDocument::Compact).toStdString();
 }
@@ -93,6 +94,11 @@ std::optional<BodyFileMeta> decodeBodyMeta(const std::string& line, const std::s
   }
   meta.levels = numbersFrom(root.value("levels").toObject(), "level", file);
   meta.fromScan = numbersFrom(root.value("from_scan").toObject(), "size", file);
+  if (root.contains("density_kg_per_l")) {
+    meta.density = finiteNumber(root.value("density_kg_per_l"), "density_kg_per_l", file);
+    if (meta.density < 0.5 || meta.density > 2.0)
+      throwBadInput(file, "body metadata: density_kg_per_l outside 0.5..2 kg/L");
+  }
   return meta;
 }
 

@@ -20,6 +20,7 @@ struct BodyFileMeta {
   std::map<std::string, Vec3> landmarks;   // body frame, mm
   std::map<std::string, double> levels;    // girth -> height of its section, body frame, mm
   std::map<std::string, double> fromScan;  // sizes taken on the scan points, mm
+  double density = 0;                      // kg/L of body_mass_kg; 0: the default
 };
 
 constexpr const char* kBodyMetaMarker = "shapefactor-body";

@@ -33,7 +33,8 @@ std::map<std::string, Vec3> landmarkMap(const Landmarks& landmarks) {
   return out;
 }
 
-Measurements measureBodyFile(const BodyFile& body, const std::string& file, const MeasureOptions& options) {
+Measurements measureBodyFile(const BodyFile& body, const std::string& file, MeasureOptions options) {
+  if (body.meta.density > 0) options.density = body.meta.density;
   const Landmarks landmarks = landmarksOf(body.meta, file);
   GirthLevels levels{};
   bool carried = true;

@@ -20,8 +20,8 @@ std::map<std::string, Vec3> landmarkMap(const Landmarks& landmarks);
 
 // Every size of the body: measureMesh with the carried levels and landmarks,
 // then the sizes the scan gave as they were taken.
-Measurements measureBodyFile(const BodyFile& body, const std::string& file,
-                             const MeasureOptions& options = {});
+// The body's density (process --density) replaces options.density.
+Measurements measureBodyFile(const BodyFile& body, const std::string& file, MeasureOptions options = {});
 
 // The morph in the model's body frame, with its levels and landmarks.
 void writeMorphFile(const std::string& path, const Model& model, const MorphedBody& body);
