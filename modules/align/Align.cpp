@@ -140,7 +140,8 @@ BodyFrame alignBody(const std::vector<Vec3>& pts, const AlignOptions& opt) {
   if (s[0] < 15.0)
     throwBadInput({}, "the cloud is flat (depth spread " + std::to_string(int(s[0])) +
                           " mm): a plane or a single view, not a body scan");
-  Eigen::Vector3d up = snapToScannerAxis(pca.axes.col(2), opt.snapToAxisDeg);
+  Eigen::Vector3d up = opt.floor ? opt.floor->normal.normalized()
+                                 : snapToScannerAxis(pca.axes.col(2), opt.snapToAxisDeg);
   Eigen::Vector3d depth = pca.axes.col(0);
   depth = (depth - up * up.dot(depth)).normalized();
   Eigen::Vector3d width = up.cross(depth);
@@ -153,7 +154,8 @@ BodyFrame alignBody(const std::vector<Vec3>& pts, const AlignOptions& opt) {
                   "check the units (--units mm|m)");
   // The head (top) is much narrower than the two feet apart (bottom).
   const double band = 0.08 * height;
-  if (bandWidth(pts, up, width, hi - band, hi) > bandWidth(pts, up, width, lo, lo + band)) {
+  if (!opt.floor &&
+      bandWidth(pts, up, width, hi - band, hi) > bandWidth(pts, up, width, lo, lo + band)) {
     up = -up;
     width = -width;
     std::swap(lo, hi);
@@ -179,7 +181,8 @@ BodyFrame alignBody(const std::vector<Vec3>& pts, const AlignOptions& opt) {
   std::vector<Vec3> body = toBodyFrame(frame, pts);
   std::vector<float> heights(body.size());
   for (size_t i = 0; i < body.size(); ++i) heights[i] = body[i].z();
-  const double floor = floorHeight(std::move(heights), opt.floorPoints);
+  const double floor = opt.floor ? opt.floor->offset / opt.floor->normal.norm() - up.dot(pca.centre)
+                                 : floorHeight(std::move(heights), opt.floorPoints);
   frame.scanToBody(2, 3) -= floor;
   for (Vec3& p : body) p.z() -= float(floor);
   frame.stature = headTop(body, opt.headCapMm);

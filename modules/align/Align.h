@@ -5,6 +5,8 @@
 // subject's own left because the frame is a proper rotation. The floor is
 // put at z = 0 and stature is estimated with the hidden head top restored.
 #include "core/BodyFrame.h"
+#include "core/ScanCleaning.h"
+#include <optional>
 #include <vector>
 
 namespace sf {
@@ -16,6 +18,9 @@ struct AlignOptions {
   double footSlabMm = 40.0;   // height of the slab whose centroid shows the toes
   double headCapMm = 30.0;    // top band used to fit the head-top paraboloid
   int floorPoints = 10;       // the floor is the mean height of this many lowest points
+  // The floor the feet stand on (clean step), scan frame: when known, up is
+  // its normal and z = 0 is the plane itself, not the lowest points.
+  std::optional<FloorPlane> floor;
 };
 
 // Throws sf::Error (BadInput) when the cloud does not look like a standing

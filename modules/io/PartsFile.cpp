@@ -1,15 +1,16 @@
 #include "io/PartsFile.h"
 #include "core/Error.h"
+#include "core/ScanCleaning.h"
 #include "core/Types.h"
 #include "io/AtomicFile.h"
 #include "io/FileBuffer.h"
 
 namespace sf::io {
 namespace {
-// Index of the first value that is not a part number, or -1.
+// Index of the first value that is neither a part number nor "not the body", or -1.
 long firstInvalid(const uint8_t* values, size_t count) {
   for (size_t i = 0; i < count; ++i)
-    if (values[i] >= kPartCount) return static_cast<long>(i);
+    if (values[i] >= kPartCount && values[i] != kNotBodyPart) return static_cast<long>(i);
   return -1;
 }
 }  // namespace
@@ -23,7 +24,7 @@ std::vector<uint8_t> readParts(const std::string& path, size_t expectedCount) {
   long bad = firstInvalid(bytes, file.size());
   if (bad >= 0)
     throwBadInput(path, "value " + std::to_string(bytes[bad]) + " at point " + std::to_string(bad) +
-                            " is not a body part (0..5)");
+                            " is not a body part (0..5, 255 = not the body)");
   return std::vector<uint8_t>(bytes, bytes + file.size());
 }
 
@@ -31,7 +32,7 @@ void writeParts(const std::string& path, const std::vector<uint8_t>& parts) {
   long bad = firstInvalid(parts.data(), parts.size());
   if (bad >= 0)
     throw Error(ErrorKind::BadUsage, "cannot write: value " + std::to_string(parts[bad]) + " at point " +
-                                         std::to_string(bad) + " is not a body part (0..5)", path);
+                                         std::to_string(bad) + " is not a body part (0..5, 255 = not the body)", path);
   AtomicFile file(path);
   file.write(parts.data(), parts.size());
   file.commit();

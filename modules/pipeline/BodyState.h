@@ -9,6 +9,7 @@
 #include "core/PartLabels.h"
 #include "core/PointCloud.h"
 #include "core/RingStack.h"
+#include "core/ScanCleaning.h"
 #include <map>
 #include <optional>
 #include <string>
@@ -18,7 +19,8 @@ namespace sf {
 
 struct BodyState {
   std::string name;                    // scan stem, for messages and outputs
-  PointCloud scan;                     // as loaded, in mm, scan frame
+  PointCloud scan;                     // as loaded, in mm, scan frame; after clean: the body only
+  std::optional<ScanCleaning> cleaning;  // what clean removed from the loaded scan
   std::vector<Vec3> bodyPoints;        // scan points in the body frame (after align)
   std::optional<BodyFrame> frame;
   std::optional<Landmarks> landmarks;

@@ -26,7 +26,7 @@ void Step::run(BodyState& state, const ParameterSet& params) const {
 }
 
 const std::vector<std::string>& pipelineKinds() {
-  static const std::vector<std::string> kinds = {"load",  "align",    "landmarks", "segment",
+  static const std::vector<std::string> kinds = {"load",  "clean", "align",    "landmarks", "segment",
                                                  "slice", "resample", "mesh",      "measure"};
   return kinds;
 }

@@ -77,6 +77,16 @@ QJsonObject qualityJson(const RingStack& rings) {
 
 }  // namespace
 
+std::vector<uint8_t> partsPerInputPoint(const BodyState& s) {
+  if (!s.labels) throw Error(ErrorKind::Internal, "no part labels to write", s.name);
+  if (!s.cleaning) return s.labels->labels;
+  std::vector<uint8_t> out(s.cleaning->cause.size(), kNotBodyPart);
+  size_t body = 0;
+  for (size_t i = 0; i < out.size(); ++i)
+    if (s.cleaning->cause[i] == uint8_t(PointCause::Body)) out[i] = s.labels->labels.at(body++);
+  return out;
+}
+
 PointCloud bodyMeshInScanFrame(const BodyState& s) {
   if (!s.mesh || !s.frame) throw Error(ErrorKind::Internal, "no body mesh to write", s.name);
   PointCloud cloud;
@@ -104,6 +114,12 @@ std::string bodyReportJson(const BodyState& s) {
     for (const auto& [name, value] : s.measurements->values) m[QString::fromStdString(name)] = value;
     root["measurements"] = m;
     if (s.frame) root["levels"] = levelsJson(s);
+  }
+  if (s.cleaning) {
+    root["removed"] = QJsonObject{{"floor", double(s.cleaning->count(PointCause::Floor))},
+                                  {"outliers", double(s.cleaning->count(PointCause::Outlier))},
+                                  {"objects", double(s.cleaning->count(PointCause::Object))}};
+    root["noise_mm"] = s.cleaning->noiseMm;
   }
   if (s.labels) {
     QJsonArray counts;
@@ -144,7 +160,7 @@ void writeBodyOutputs(const BodyState& s, const BodyOutputs& out) {
   for (const std::string* path : {&out.mesh, &out.report, &out.parts})
     if (!path->empty()) io::ensureNotSameFile(s.scan.sourcePath, *path);
   io::writePly(out.mesh, bodyMeshInScanFrame(s));
-  if (!out.parts.empty()) io::writeParts(out.parts, s.labels->labels);
+  if (!out.parts.empty()) io::writeParts(out.parts, partsPerInputPoint(s));
   // The report last: its presence marks a finished body (batch skipping).
   io::writeTextAtomically(out.report, bodyReportJson(s));
 }

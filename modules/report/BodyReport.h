@@ -7,6 +7,9 @@
 
 namespace sf {
 
+// One part per point of the loaded scan, kNotBodyPart for what clean removed.
+std::vector<uint8_t> partsPerInputPoint(const BodyState& state);
+
 // The body mesh mapped back into the input scan's frame (mm), with 'part'.
 PointCloud bodyMeshInScanFrame(const BodyState& state);
 

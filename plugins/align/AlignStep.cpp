@@ -23,7 +23,8 @@ class AlignStep : public Step {
 public:
   StepInfo info() const override {
     return {"align.pca", "align", "PCA body frame",
-            "Up = largest spread (head up), depth = smallest (toes forward), floor at z = 0."};
+            "Up = the floor's normal when clean found a floor, else the largest spread (head up); "
+            "depth = smallest spread (toes forward); floor at z = 0."};
   }
   ParameterSchema parameters() const override {
     return {{"snap_to_axis_deg", ParameterType::Double, 2.0, 0, 45, "deg",
@@ -44,6 +45,7 @@ protected:
     o.snapToAxisDeg = p.getDouble(schema, "snap_to_axis_deg");
     o.floorPoints = p.getInt(schema, "floor_points");
     o.headCapMm = p.getDouble(schema, "head_cap_mm");
+    if (s.cleaning) o.floor = s.cleaning->floor;
     BodyFrame frame = alignBody(s.scan.points, o);
     frame.unitScale = millimetresPer(s.scan.sourceUnits);
     s.bodyPoints = toBodyFrame(frame, s.scan.points);

@@ -15,5 +15,5 @@ sf_add_test(test_render_views SOURCES TestRenderViews.cpp RenderFixture.h Render
   DEPS sf::render sf::mesh sf::pipeline sf_test_support LABELS rendering TIMEOUT 600)
 vtk_module_autoinit(TARGETS test_render_views MODULES ${VTK_LIBRARIES})
 # The views are of a body made by the real step plugins of this build.
-add_dependencies(test_render_views sf_step_load sf_step_align sf_step_landmarks sf_step_segment
+add_dependencies(test_render_views sf_step_load sf_step_clean sf_step_align sf_step_landmarks sf_step_segment
   sf_step_slice sf_step_resample sf_step_mesh sf_step_measure)

@@ -9,7 +9,7 @@ add_executable(make_bad_corpus MakeBadCorpus.cpp)
 target_link_libraries(make_bad_corpus PRIVATE sf_bad_corpus)
 set_target_properties(make_bad_corpus PROPERTIES AUTOMOC OFF)
 
-set(SF_PROCESS_TARGETS shapefactor sf_step_load sf_step_align sf_step_landmarks sf_step_segment
+set(SF_PROCESS_TARGETS shapefactor sf_step_load sf_step_clean sf_step_align sf_step_landmarks sf_step_segment
     sf_step_slice sf_step_resample sf_step_mesh sf_step_measure)
 foreach(test IN ITEMS BadCorpus InterruptedBatch MemoryBound)
   string(TOLOWER "${test}" lower)

@@ -1,0 +1,3 @@
+sf_add_module(clean
+  SOURCES PointGrid.cpp FloorFinder.cpp NoiseEstimate.cpp ScanCleaner.cpp
+  PUBLIC_DEPS sf::core)

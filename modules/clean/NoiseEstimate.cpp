@@ -1,0 +1,87 @@
+#include "clean/NoiseEstimate.h"
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+namespace sf {
+namespace {
+
+// Every k-th point of the grid (and of the mask), k chosen for about `samples` of them.
+std::vector<uint32_t> spreadSample(const std::vector<Vec3>& points, const PointGrid& grid,
+                                   const std::vector<uint8_t>& mask, size_t samples) {
+  const size_t step = std::max<size_t>(1, points.size() / std::max<size_t>(samples, 1));
+  std::vector<uint32_t> out;
+  for (size_t i = 0; i < points.size(); i += step)
+    if (grid.cellOf(i) >= 0 && (mask.empty() || mask[i])) out.push_back(uint32_t(i));
+  return out;
+}
+
+struct LocalPlane {
+  Vec3d centre, normal;
+};
+
+LocalPlane fitLocalPlane(const std::vector<Vec3>& points, const std::vector<uint32_t>& near) {
+  Vec3d mean = Vec3d::Zero();
+  for (uint32_t j : near) mean += points[j].cast<double>();
+  mean /= double(near.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (uint32_t j : near) {
+    const Vec3d d = points[j].cast<double>() - mean;
+    cov.noalias() += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  return {mean, eig.eigenvectors().col(0)};
+}
+
+std::vector<uint32_t> neighboursOf(const std::vector<Vec3>& points, const PointGrid& grid,
+                                   const Vec3& q, uint32_t self, float radius,
+                                   const std::vector<uint8_t>& mask) {
+  std::vector<uint32_t> near = grid.within(q, radius, mask);
+  near.erase(std::remove(near.begin(), near.end(), self), near.end());
+  return near;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+double medianSpacing(const std::vector<Vec3>& points, const PointGrid& grid, size_t samples) {
+  std::vector<double> nearest;
+  for (uint32_t i : spreadSample(points, grid, {}, samples)) {
+    float best = 1e30f;
+    for (uint32_t j : grid.within(points[i], 1e9f))
+      if (j != i) best = std::min(best, (points[j] - points[i]).squaredNorm());
+    if (best < 1e30f) nearest.push_back(std::sqrt(double(best)));
+  }
+  return median(std::move(nearest));
+}
+
+double estimateNoise(const std::vector<Vec3>& points, const PointGrid& grid, float radiusMm,
+                     const std::vector<uint8_t>& mask, size_t samples) {
+  std::vector<double> dist;
+  double neighbours = 0;
+  for (uint32_t i : spreadSample(points, grid, mask, samples)) {
+    std::vector<uint32_t> near = neighboursOf(points, grid, points[i], i, radiusMm, mask);
+    if (near.size() < 6) continue;
+    // Neighbours round the noisy point lean towards its side of the surface;
+    // round its foot on the surface they do not.
+    const LocalPlane first = fitLocalPlane(points, near);
+    const Vec3d p = points[i].cast<double>();
+    const Vec3 foot = (p - first.normal * first.normal.dot(p - first.centre)).cast<float>();
+    near = neighboursOf(points, grid, foot, i, radiusMm, mask);
+    if (near.size() < 6) continue;
+    const LocalPlane plane = fitLocalPlane(points, near);
+    dist.push_back(std::abs(plane.normal.dot(p - plane.centre)));
+    neighbours += double(near.size());
+  }
+  if (dist.empty()) return 0.0;
+  const double n = neighbours / double(dist.size());
+  // median |N(0, s)| = 0.6745 s; the fitted plane adds its own error (~s^2 / n).
+  return median(std::move(dist)) / 0.6745 / std::sqrt(1.0 + 1.0 / n);
+}
+
+}  // namespace sf

@@ -1,0 +1,20 @@
+#pragma once
+// Sampling and noise of a scan from its own points (docs/cleaning.md).
+#include "clean/PointGrid.h"
+
+namespace sf {
+
+// Median distance from a point to its nearest neighbour, over an evenly
+// spread sample of the grid's points; 0 when no sampled point has a
+// neighbour within one cell.
+double medianSpacing(const std::vector<Vec3>& points, const PointGrid& grid, size_t samples = 3000);
+
+// Scanner noise (sigma, mm): for an evenly spread sample of the grid's
+// points, the distance of the point to the plane fitted to its neighbours
+// within radiusMm (<= the grid's cell; the point itself left out); sigma is
+// the robust spread of those distances, corrected for the plane's own error.
+// Only points with mask[i] != 0 count (all when empty).
+double estimateNoise(const std::vector<Vec3>& points, const PointGrid& grid, float radiusMm,
+                     const std::vector<uint8_t>& mask = {}, size_t samples = 4000);
+
+}  // namespace sf

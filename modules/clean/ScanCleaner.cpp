@@ -1,0 +1,152 @@
+#include "clean/ScanCleaner.h"
+#include "clean/NoiseEstimate.h"
+#include "clean/PointGrid.h"
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace sf {
+namespace {
+
+constexpr uint8_t kBody = uint8_t(PointCause::Body);
+
+std::vector<uint8_t> isBody(const std::vector<uint8_t>& cause) {
+  std::vector<uint8_t> use(cause.size());
+  for (size_t i = 0; i < cause.size(); ++i) use[i] = cause[i] == kBody;
+  return use;
+}
+
+// The grid whose cell is the neighbour radius: 4 x the point spacing unless
+// set. A first grid at a typical radius is kept when the spacing confirms it.
+PointGrid neighbourGrid(const std::vector<Vec3>& pts, const CleanOptions& opt, double& spacing) {
+  constexpr float kTypicalMm = 8.f;
+  PointGrid grid(pts, opt.neighbourRadiusMm > 0 ? float(opt.neighbourRadiusMm) : kTypicalMm);
+  spacing = medianSpacing(pts, grid);
+  if (opt.neighbourRadiusMm > 0) return grid;
+  const float radius = float(std::clamp(4.0 * (spacing > 0 ? spacing : 10.0), 4.0, 40.0));
+  if (std::abs(radius - kTypicalMm) < 0.3f * kTypicalMm) return grid;
+  PointGrid fitted(pts, radius);
+  spacing = medianSpacing(pts, fitted);
+  return fitted;
+}
+
+// Points with fewer than minNeighbours others within the cell size.
+void markStrayPoints(const std::vector<Vec3>& pts, const PointGrid& grid, float radius,
+                     int minNeighbours, std::vector<uint8_t>& cause) {
+  const float r2 = radius * radius;
+  for (size_t c = 0; c < grid.cellCount(); ++c) {
+    const std::vector<uint32_t> cells = grid.neighbourCells(c);
+    for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p) {
+      int count = -1;  // the point finds itself
+      for (uint32_t n : cells) {
+        for (const uint32_t* q = grid.cellBegin(n); q != grid.cellEnd(n) && count < minNeighbours; ++q)
+          count += (pts[*q] - pts[*p]).squaredNorm() <= r2;
+        if (count >= minNeighbours) break;
+      }
+      if (count < minNeighbours) cause[*p] = uint8_t(PointCause::Outlier);
+    }
+  }
+}
+
+struct UnionFind {
+  std::vector<uint32_t> parent;
+  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  uint32_t find(uint32_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  }
+  void unite(uint32_t a, uint32_t b) { parent[find(a)] = find(b); }
+};
+
+struct Component {
+  std::vector<uint32_t> points;
+  Vec3 lo = Vec3::Constant(1e30f), hi = Vec3::Constant(-1e30f);
+  double size() const { return double((hi - lo).norm()); }
+};
+
+// Connected components of the body points: grid cells that touch (26-neighbours).
+std::vector<Component> components(const std::vector<Vec3>& pts, const std::vector<uint8_t>& cause,
+                                  const PointGrid& grid) {
+  std::vector<uint8_t> active(grid.cellCount(), 0);  // cells holding a body point
+  for (size_t c = 0; c < grid.cellCount(); ++c)
+    for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c) && !active[c]; ++p)
+      active[c] = cause[*p] == kBody;
+  UnionFind uf(grid.cellCount());
+  for (size_t c = 0; c < grid.cellCount(); ++c)
+    if (active[c])
+      for (uint32_t n : grid.neighbourCells(c))
+        if (active[n]) uf.unite(uint32_t(c), n);
+  std::vector<int> slot(grid.cellCount(), -1);
+  std::vector<Component> out;
+  for (size_t c = 0; c < grid.cellCount(); ++c) {
+    if (!active[c]) continue;
+    const uint32_t root = uf.find(uint32_t(c));
+    if (slot[root] < 0) {
+      slot[root] = int(out.size());
+      out.emplace_back();
+    }
+    Component& comp = out[size_t(slot[root])];
+    for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p) {
+      if (cause[*p] != kBody) continue;
+      comp.points.push_back(*p);
+      comp.lo = comp.lo.cwiseMin(pts[*p]);
+      comp.hi = comp.hi.cwiseMax(pts[*p]);
+    }
+  }
+  return out;
+}
+
+bool nearFloor(const std::vector<Vec3>& pts, const Component& comp,
+               const std::optional<FloorPlane>& floor, double heightMm) {
+  if (!floor) return false;
+  for (uint32_t i : comp.points)
+    if (floor->height(pts[i]) > heightMm) return false;
+  return true;
+}
+
+void markObjects(const std::vector<Vec3>& pts, const PointGrid& grid,
+                 const std::optional<FloorPlane>& floor, const CleanOptions& opt,
+                 std::vector<uint8_t>& cause) {
+  const std::vector<Component> comps = components(pts, cause, grid);
+  const Component* body = nullptr;
+  for (const Component& c : comps)
+    if (c.size() >= opt.minBodySizeMm && c.size() <= opt.maxBodySizeMm &&
+        (!body || c.points.size() > body->points.size()))
+      body = &c;
+  if (!body) return;
+  for (const Component& c : comps) {
+    if (&c == body) continue;
+    const PointCause why = nearFloor(pts, c, floor, opt.platformHeightMm) ? PointCause::Floor
+                           : c.points.size() < size_t(opt.minObjectPoints) ? PointCause::Outlier
+                                                                            : PointCause::Object;
+    for (uint32_t i : c.points) cause[i] = uint8_t(why);
+  }
+}
+
+void removeFloor(const std::vector<Vec3>& pts, const CleanOptions& opt, ScanCleaning& out) {
+  const FloorResult floor = findFloor(pts, isBody(out.cause), opt.floor);
+  if (floor.planes.empty()) return;
+  const size_t onFloor = size_t(std::count(floor.onFloor.begin(), floor.onFloor.end(), 1));
+  if (double(onFloor) > 0.6 * double(pts.size())) return;  // a plane, not a floor under a body
+  for (size_t i = 0; i < pts.size(); ++i)
+    if (floor.onFloor[i]) out.cause[i] = uint8_t(PointCause::Floor);
+  out.floor = floor.planes.back();
+}
+
+}  // namespace
+
+ScanCleaning cleanScan(const std::vector<Vec3>& pts, const CleanOptions& opt) {
+  ScanCleaning out;
+  out.cause.assign(pts.size(), kBody);
+  if (pts.empty()) return out;
+  const PointGrid grid = neighbourGrid(pts, opt, out.spacingMm);
+  markStrayPoints(pts, grid, grid.cellSize(), opt.minNeighbours, out.cause);
+  if (opt.removeFloor) removeFloor(pts, opt, out);
+  markObjects(pts, grid, out.floor, opt, out.cause);
+  out.noiseMm = estimateNoise(pts, grid, grid.cellSize(), isBody(out.cause));
+  for (size_t i = 0; i < pts.size(); ++i)
+    if (out.cause[i] != kBody) out.removedPoints.push_back(pts[i]);
+  return out;
+}
+
+}  // namespace sf

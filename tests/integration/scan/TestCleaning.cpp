@@ -1,0 +1,174 @@
+// The clean step on public scans with what real scanners also capture added
+// (floor, turntable, flying pixels, a column, more noise): landmarks, parts
+// and sizes must stay within the clean-scan figures, and the added points
+// must be the ones removed (docs/cleaning.md, issue figures).
+#include "GroundTruth.h"
+#include "PipelineRunner.h"
+#include "phantom/ScanDegrader.h"
+#include "report/BodyReport.h"
+#include <gtest/gtest.h>
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+namespace {
+
+using sf::PointCause;
+
+struct Variant {
+  const char* name;
+  sf::DegradeOptions options;
+};
+
+std::vector<Variant> variants() {
+  sf::DegradeOptions floor;
+  floor.floor = true;
+  sf::DegradeOptions turntable;
+  turntable.floor = turntable.turntable = true;
+  sf::DegradeOptions outliers;
+  outliers.outlierShare = 0.02;
+  sf::DegradeOptions objects;
+  objects.column = objects.secondCluster = true;
+  sf::DegradeOptions all = turntable;
+  all.outlierShare = 0.02;
+  all.column = all.secondCluster = true;
+  sf::DegradeOptions noisy = floor;
+  noisy.extraNoiseMm = 1.0;  // 0.7 on the scan: 1.22 in all
+  noisy.addedNoiseMm = 1.22;
+  sf::DegradeOptions noisiest = all;
+  noisiest.extraNoiseMm = 1.87;  // 2.0 in all
+  noisiest.addedNoiseMm = 2.0;
+  return {{"floor", floor},         {"turntable", turntable}, {"outliers 2%", outliers},
+          {"column+cluster", objects}, {"all", all},          {"floor, noise 1.2", noisy},
+          {"all, noise 2.0", noisiest}};
+}
+
+struct Result {
+  double crotch = 0, left = 0, right = 0, parts = 0;
+  std::map<std::string, double> sizeError;
+  size_t added = 0, addedRemoved = 0, body = 0, bodyRemoved = 0;
+  double noise = 0;
+};
+
+Result evaluate(sf::test::PipelineRunner& runner, const std::string& id, const Variant& v) {
+  const sf::test::GroundTruth gt = sf::test::loadGroundTruth(id);
+  const sf::Vec3d floorPoint = sf::test::canonicalToScan(gt, sf::Vec3::Zero()).cast<double>();
+  const sf::DegradedScan degraded =
+      sf::degradeScan(gt.scan, gt.upInScan.cast<double>(), floorPoint, v.options);
+  sf::BodyState s;
+  s.name = id;
+  s.scan = degraded.cloud;
+  s.scan.sourcePath = id + " (" + v.name + ")";
+  runner.pipeline().run(s, "clean");
+  Result r;
+  const std::vector<uint8_t> parts = sf::partsPerInputPoint(s);
+  size_t same = 0;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const bool removed = parts[i] == sf::kNotBodyPart;
+    if (degraded.truth[i] == uint8_t(PointCause::Body)) {
+      ++r.body;
+      r.bodyRemoved += removed;
+      same += parts[i] == gt.parts[i];
+    } else {
+      ++r.added;
+      r.addedRemoved += removed;
+    }
+  }
+  r.parts = double(same) / double(r.body);
+  auto err = [&](const sf::Landmark& l, const char* name) {
+    return double((s.frame->toScan(l.position) - gt.landmarksScanMm.at(name)).norm());
+  };
+  r.crotch = err(s.landmarks->crotch, "crotch");
+  r.left = err(s.landmarks->leftArmpit, "armpit_left");
+  r.right = err(s.landmarks->rightArmpit, "armpit_right");
+  for (const char* size : {"stature", "bust", "waist", "hip", "crotch_height"})
+    r.sizeError[size] = s.measurements->get(size).value_or(0) - gt.measurements.at(size);
+  r.noise = s.cleaning->noiseMm;
+  return r;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+double meanAbs(const std::vector<double>& v) {
+  double s = 0;
+  for (double e : v) s += std::abs(e);
+  return v.empty() ? 0 : s / double(v.size());
+}
+double maxAbs(const std::vector<double>& v) {
+  double m = 0;
+  for (double e : v) m = std::max(m, std::abs(e));
+  return m;
+}
+
+// Six of the thirty public scans keep the test's time down.
+const std::vector<std::string> kIds = {"f001", "f006", "f011", "f016", "f021", "f026"};
+
+}  // namespace
+
+class CleaningOnPublicScans : public ::testing::TestWithParam<size_t> {};
+
+TEST_P(CleaningOnPublicScans, FiguresHoldAndAddedPointsAreRemoved) {
+  const Variant v = variants()[GetParam()];
+  sf::test::PipelineRunner runner;
+  std::vector<Result> results(kIds.size());
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i = next++; i < kIds.size(); i = next++) results[i] = evaluate(runner, kIds[i], v);
+  };
+  std::thread helper(work);
+  work();
+  helper.join();
+
+  std::vector<double> crotch, left, right;
+  std::map<std::string, std::vector<double>> sizes;
+  size_t added = 0, addedRemoved = 0, body = 0, bodyRemoved = 0;
+  double worstParts = 1;
+  for (size_t i = 0; i < kIds.size(); ++i) {
+    const Result& r = results[i];
+    std::printf("[%s] %s crotch %5.1f L %5.1f R %5.1f | parts %.2f%% | bust %+.1f waist %+.1f hip "
+                "%+.1f stature %+.1f crotch_h %+.1f | removed %zu/%zu added, %zu/%zu body | noise %.2f\n",
+                v.name, kIds[i].c_str(), r.crotch, r.left, r.right, 100 * r.parts,
+                r.sizeError.at("bust"), r.sizeError.at("waist"), r.sizeError.at("hip"),
+                r.sizeError.at("stature"), r.sizeError.at("crotch_height"), r.addedRemoved, r.added,
+                r.bodyRemoved, r.body, r.noise);
+    crotch.push_back(r.crotch);
+    left.push_back(r.left);
+    right.push_back(r.right);
+    for (const auto& [k, e] : r.sizeError) sizes[k].push_back(e);
+    added += r.added;
+    addedRemoved += r.addedRemoved;
+    body += r.body;
+    bodyRemoved += r.bodyRemoved;
+    worstParts = std::min(worstParts, r.parts);
+  }
+  const double addedShare = added ? double(addedRemoved) / double(added) : 1.0;
+  const double bodyShare = double(bodyRemoved) / double(body);
+  std::printf("[%s] median crotch %.1f L %.1f R %.1f | worst parts %.2f%% | removed %.2f%% of added, "
+              "%.3f%% of body\n",
+              v.name, median(crotch), median(left), median(right), 100 * worstParts,
+              100 * addedShare, 100 * bodyShare);
+  for (const auto& [k, e] : sizes)
+    std::printf("[%s] %-13s mean |err| %.2f max %.2f mm\n", v.name, k.c_str(), meanAbs(e), maxAbs(e));
+  for (const auto* l : {&crotch, &left, &right}) EXPECT_LE(median(*l), 8.0);
+  EXPECT_GE(worstParts, 0.95);
+  for (const char* g : {"bust", "waist", "hip"}) {
+    EXPECT_LE(meanAbs(sizes[g]), 4.0) << g;
+    EXPECT_LE(maxAbs(sizes[g]), 9.0) << g;
+  }
+  EXPECT_LE(meanAbs(sizes["stature"]), 3.0);
+  EXPECT_LE(meanAbs(sizes["crotch_height"]), 3.0);
+  EXPECT_GE(addedShare, 0.90);
+  EXPECT_LE(bodyShare, 0.005);
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, CleaningOnPublicScans, ::testing::Range<size_t>(0, variants().size()),
+                         [](const auto& info) {
+                           std::string n = variants()[info.param].name;
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });

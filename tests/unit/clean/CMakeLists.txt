@@ -1,0 +1,1 @@
+sf_add_test(test_clean SOURCES TestScanCleaner.cpp DEPS sf::clean sf::phantom LABELS unit)
