@@ -51,26 +51,26 @@ FloorPlane fitPlane(const std::vector<Vec3>& pts, const std::vector<uint32_t>& i
 std::vector<Vec3d> candidateUps(const std::vector<Vec3>& pts, const std::vector<uint32_t>& idx) {
   const Principal p = principal(pts, idx);
   std::vector<Vec3d> ups;
-  for (int a = 0; a < 3; ++a)
-    for (double s : {1.0, -1.0}) {
-      ups.push_back(s * Vec3d::Unit(a));
-      ups.push_back(s * p.axes.col(a));
-    }
+  // The body stands along its longest axis (standsOn), so only that
+  // principal axis joins the scanner's.
+  for (double s : {1.0, -1.0}) {
+    for (int a = 0; a < 3; ++a) ups.push_back(s * Vec3d::Unit(a));
+    ups.push_back(s * p.axes.col(2));
+  }
   return ups;
 }
 
 // Points of idx whose height along up lies within [lo, lo + slab], lo a robust minimum.
 std::vector<uint32_t> lowestSlab(const std::vector<Vec3>& pts, const std::vector<uint32_t>& idx,
                                  const Vec3d& up, double slabMm) {
-  std::vector<double> h(idx.size());
-  for (size_t k = 0; k < idx.size(); ++k) h[k] = up.dot(pts[idx[k]].cast<double>());
-  std::vector<double> sorted = h;
-  const size_t q = sorted.size() / 2000;
-  std::nth_element(sorted.begin(), sorted.begin() + long(q), sorted.end());
-  const double lo = sorted[q];
+  std::vector<double> sample;  // every 8th point is plenty for a robust minimum
+  for (size_t k = 0; k < idx.size(); k += 8) sample.push_back(up.dot(pts[idx[k]].cast<double>()));
+  const size_t q = sample.size() / 2000;
+  std::nth_element(sample.begin(), sample.begin() + long(q), sample.end());
+  const double top = sample[q] + slabMm;
   std::vector<uint32_t> out;
-  for (size_t k = 0; k < idx.size(); ++k)
-    if (h[k] <= lo + slabMm) out.push_back(idx[k]);
+  for (uint32_t i : idx)
+    if (up.dot(pts[i].cast<double>()) <= top) out.push_back(i);
   return out;
 }
 
@@ -200,6 +200,7 @@ FloorResult findFloor(const std::vector<Vec3>& pts, const std::vector<uint8_t>& 
   result.planes.push_back(best->plane);
   const double sigma = bandSigma(pts, idx, best->plane, 2 * opt.toleranceMm);
   result.thicknessMm = std::clamp(3.5 * sigma, 1.5, 2 * opt.toleranceMm);
+  size_t lastInliers = best->inliers;
   // Platforms: parallel planes above the floor, found on what is left.
   for (int k = 1; k < opt.maxPlanes; ++k) {
     const FloorPlane& top = result.planes.back();
@@ -214,6 +215,10 @@ FloorResult findFloor(const std::vector<Vec3>& pts, const std::vector<uint8_t>& 
     if (!next || next->plane.normal.dot(top.normal) < std::cos(5.0 * M_PI / 180.0)) break;
     const double rise = top.height(Vec3((next->plane.normal * next->plane.offset).cast<float>()));
     if (rise <= 0 || rise > opt.maxPlatformMm) break;
+    // A platform is a surface like the floor, not a ring cut through a rim
+    // and the feet: it holds a good share of the floor's points.
+    if (double(next->inliers) < 0.2 * double(lastInliers)) break;
+    lastInliers = next->inliers;
     result.planes.push_back(next->plane);
     idx.swap(rest);
   }
