@@ -9,6 +9,7 @@ namespace {
 
 constexpr double kWindowX = 25, kWindowZ = 45;   // neighbourhood of the 2D apex, mm
 constexpr double kColumnHalfWidth = 2.0;         // column profile, mm (narrower columns see through sparse hole rims)
+constexpr double kWedgeTrustMm = 10.0;           // see refineApex
 constexpr double kPlateauMm = 2.0;               // columns this close to the top are "the top"
 constexpr double kStripHalfWidth = 3.0;          // sagittal strip, mm
 constexpr double kBinMm = 3.0;                   // y bins of the vault's lower boundary
@@ -139,8 +140,10 @@ ApexEstimate refineApex(const std::vector<Vec3>& pts, double x2d, double z2d,
       if (p.z() < topZ + 3) { minY = std::min(minY, double(p.y())); maxY = std::max(maxY, double(p.y())); }
     if (maxY >= minY) y = 0.5 * (minY + maxY);
   }
+  // A wedge line bent by a bulging vault (a gap wider at its top than below)
+  // meets the other far out: the wedge is trusted only near the columns' x.
   if (blend.wedgeWeight > 0) {
-    if (auto wx = wedgeApexX(near, x, topZ); wx && std::abs(*wx - x) < 15) {
+    if (auto wx = wedgeApexX(near, x, topZ); wx && std::abs(*wx - x) < kWedgeTrustMm) {
       est.wedgeFitted = true;
       x = blend.wedgeWeight * *wx + (1 - blend.wedgeWeight) * x;
     }

@@ -47,6 +47,43 @@ std::vector<Gap> findGaps(const FrontalSilhouette& sil, double minDepthMm) {
   return gaps;
 }
 
+// The holes of the silhouette (background enclosed by the body), as outlines.
+std::vector<std::vector<cv::Point>> holes(const cv::Mat& mask) {
+  std::vector<std::vector<cv::Point>> contours, out;
+  std::vector<cv::Vec4i> hierarchy;
+  cv::findContours(mask.clone(), contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+  for (size_t i = 0; i < contours.size(); ++i)
+    if (hierarchy[i][3] >= 0) out.push_back(std::move(contours[i]));
+  return out;
+}
+
+// Where the torso bulges towards the arm below the armpit (a large bust or
+// belly), the gap narrows to less than the closing fills and the silhouette
+// shows it as a pinch with a hole above: the gap goes on through the hole, and
+// its apex is the hole's top. Climbs through every such pinch.
+Gap climbThroughPinches(const FrontalSilhouette& sil, Gap gap, double maxPinchMm) {
+  const std::vector<std::vector<cv::Point>> all = holes(sil.mask());
+  const int reach = std::max(1, int(std::lround(maxPinchMm / sil.pixelMm())));
+  for (bool climbed = true; climbed;) {
+    climbed = false;
+    const cv::Point apex = sil.toPixel(gap.x, gap.z);
+    for (const auto& hole : all) {
+      const cv::Rect box = cv::boundingRect(hole);
+      const int bottom = box.y + box.height - 1;
+      const bool above = bottom < apex.y && bottom >= apex.y - reach;
+      const bool over = apex.x >= box.x - reach && apex.x < box.x + box.width + reach;
+      if (!above || !over || box.width * sil.pixelMm() > 4 * maxPinchMm) continue;
+      const cv::Point top = *std::min_element(hole.begin(), hole.end(),
+                                              [](const cv::Point& a, const cv::Point& b) { return a.y < b.y; });
+      gap.x = sil.columnX(top.x);
+      gap.z = sil.rowZ(top.y);
+      climbed = true;
+      break;
+    }
+  }
+  return gap;
+}
+
 double medianX(const std::vector<Vec3>& pts) {
   std::vector<float> xs(pts.size());
   for (size_t i = 0; i < pts.size(); ++i) xs[i] = pts[i].x();
@@ -133,8 +170,8 @@ Landmarks detectLandmarks(const std::vector<Vec3>& pts, double stature,
 
   Landmarks lm;
   lm.crotch = toLandmark(pts, *crotch, opt.crotchBlend);
-  lm.leftArmpit = toLandmark(pts, *left, opt.armpitBlend);
-  lm.rightArmpit = toLandmark(pts, *right, opt.armpitBlend);
+  lm.leftArmpit = toLandmark(pts, climbThroughPinches(sil, *left, opt.maxPinchMm), opt.armpitBlend);
+  lm.rightArmpit = toLandmark(pts, climbThroughPinches(sil, *right, opt.maxPinchMm), opt.armpitBlend);
   // Armpits of a standing body are at nearly one height.
   if (std::abs(lm.leftArmpit.position.z() - lm.rightArmpit.position.z()) > 40) {
     lm.leftArmpit.confidence *= 0.5;

@@ -15,6 +15,9 @@ struct LandmarkOptions {
   int closeKernelPx = 5;         // morphological closing (fills sampling holes)
   double minGapDepthMm = 40.0;   // a convexity defect shallower than this is no gap
   double crotchMin = 0.35, crotchMax = 0.60;    // crotch height / stature
+  // A hole in the silhouette at most this far above an armpit gap's apex
+  // continues the gap through a pinch (the torso bulging towards the arm).
+  double maxPinchMm = 20.0;
   double armpitMin = 0.62, armpitMax = 0.85;    // armpit height / stature
   double neckShare = 0.40;       // neck = armpit + share * (stature - armpit)
   double warnBelow = 0.5;        // confidence under which a warning is attached

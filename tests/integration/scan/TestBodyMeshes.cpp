@@ -72,7 +72,9 @@ sf::Measurements measureTruthMesh(const sf::test::GroundTruth& gt, const sf::Bod
 Body evaluate(const sf::test::PipelineRunner& runner, const std::string& id) {
   const sf::test::GroundTruth gt = sf::test::loadGroundTruth(id);
   const sf::BodyState s = runner.run(sf::test::populationDir() + "/" + id + ".scan.ply");
-  Body b{id, *s.mesh};
+  Body b;
+  b.id = id;
+  b.mesh = *s.mesh;
   const sf::PointCloud truthMesh = sf::test::loadGroundTruthMesh(id);
   const sf::MeshDistance truth(sf::toBodyFrame(*s.frame, truthMesh.points), truthMesh.faces);
   const sf::MeshDistance ours(b.mesh.vertices, b.mesh.faces);

@@ -8,3 +8,7 @@ sf_add_test(test_process_command SOURCES TestProcessCommand.cpp
   DEPS sf_test_support sf::phantom sf::io Qt6::Core LABELS unit TIMEOUT 600)
 add_dependencies(test_process_command shapefactor sf_step_load sf_step_clean sf_step_align sf_step_landmarks
   sf_step_segment sf_step_slice sf_step_resample sf_step_mesh sf_step_measure)
+sf_add_test(test_demo_command SOURCES TestDemoCommand.cpp
+  DEPS sf_test_support Qt6::Core LABELS integration TIMEOUT 900)
+add_dependencies(test_demo_command shapefactor sf_step_load sf_step_clean sf_step_align sf_step_landmarks
+  sf_step_segment sf_step_slice sf_step_resample sf_step_mesh sf_step_measure)
