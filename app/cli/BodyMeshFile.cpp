@@ -40,9 +40,8 @@ bool isBodyMeshFile(const std::string& path) {
          path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-std::vector<shapefactor::PopulationBody> loadBodies(CommandContext& ctx,
-                                                    const std::vector<std::string>& inputs,
-                                                    const std::string& workDir) {
+std::vector<std::string> bodyFilesOf(CommandContext& ctx, const std::vector<std::string>& inputs,
+                                     const std::string& workDir) {
   std::vector<std::string> bodyFiles, scans;
   for (const std::string& input : inputs) {
     if (!fs::exists(input)) throwBadInput(input, "no such file");
@@ -59,8 +58,15 @@ std::vector<shapefactor::PopulationBody> loadBodies(CommandContext& ctx,
     for (const std::string& body : processToBodies(ctx, scans, dir)) bodyFiles.push_back(body);
     if (temporary) ctx.err() << "bodies of the scans are in " << dir << " (--work DIR to choose)\n";
   }
+  return bodyFiles;
+}
+
+std::vector<shapefactor::PopulationBody> loadBodies(CommandContext& ctx,
+                                                    const std::vector<std::string>& inputs,
+                                                    const std::string& workDir) {
   std::vector<shapefactor::PopulationBody> bodies;
-  for (const std::string& file : bodyFiles) bodies.push_back(shapefactor::loadPopulationBody(file));
+  for (const std::string& file : bodyFilesOf(ctx, inputs, workDir))
+    bodies.push_back(shapefactor::loadPopulationBody(file));
   return bodies;
 }
 

@@ -11,8 +11,14 @@ namespace sf::cli {
 
 bool isBodyMeshFile(const std::string& path);
 
-// Scans go to `workDir` (created; a temporary folder if empty). Throws BadInput
-// naming the first scan that fails or body file that cannot be read.
+// The body mesh files of the inputs in order: body meshes as they are, scans
+// processed into `workDir` (created; a temporary folder if empty). Throws
+// BadInput naming the first input missing or scan that fails.
+std::vector<std::string> bodyFilesOf(CommandContext& context, const std::vector<std::string>& inputs,
+                                     const std::string& workDir);
+
+// The bodies of bodyFilesOf(), loaded. Throws BadInput naming the first scan
+// that fails or body file that cannot be read.
 std::vector<shapefactor::PopulationBody> loadBodies(CommandContext& context,
                                                     const std::vector<std::string>& inputs,
                                                     const std::string& workDir);

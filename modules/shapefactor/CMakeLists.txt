@@ -1,5 +1,5 @@
 sf_add_module(shapefactor
-  SOURCES FitAccumulator.cpp Model.cpp ModelFile.cpp Morpher.cpp PopulationBody.cpp LeaveOneOut.cpp
+  SOURCES FitAccumulator.cpp FitShard.cpp Model.cpp ModelFile.cpp Morpher.cpp PopulationBody.cpp LeaveOneOut.cpp
           SizeCalibration.cpp
           SurfaceDistance.cpp
   PUBLIC_DEPS sf::core sf::measure

@@ -7,6 +7,7 @@
 #include <exception>
 #include <limits>
 #include <thread>
+#include <unordered_set>
 
 namespace sf::shapefactor {
 namespace {
@@ -176,6 +177,73 @@ void FitAccumulator::accumulate(const std::vector<Vec3>& points, const std::vect
       for (size_t k = 0; k < m_; ++k) vg[size_t(axis) * m_ + k] += s * dg[k];
     }
     sumVV_[p] += sign * (dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]);
+  }
+}
+
+void FitAccumulator::merge(const FitAccumulator& other, const std::string& otherName) {
+  if (other.sizes_ != sizes_)
+    throwBadInput(otherName, "its bodies were fitted for other sizes",
+                  "every part of a split fit needs the same --sizes in the same order");
+  if (!other.layout_.sameTopology(layout_))
+    throwBadInput(otherName, "its bodies have another mesh topology",
+                  "all bodies of a fit must come from the same mesh layout");
+  if (other.referenceName_ != referenceName_)
+    throwBadInput(otherName, "its reference is '" + other.referenceName_ + "', not '" + referenceName_ + "'",
+                  "every part of a split fit needs the same --reference");
+  const std::unordered_set<std::string> known(members_.begin(), members_.end());
+  for (const std::string& name : other.members_)
+    if (known.count(name))
+      throwBadInput(otherName, "body " + name + " is already in the fit",
+                    "each body must be in exactly one part of a split fit");
+  if (other.n_ == 0) return;
+  if (!shifted_) {
+    shiftG_ = other.shiftG_;
+    shiftV_ = other.shiftV_;
+    shifted_ = true;
+  }
+  rebaseAndAdd(other);
+  n_ += other.n_;
+  members_.insert(members_.end(), other.members_.begin(), other.members_.end());
+  for (size_t k = 0; k < m_; ++k) {
+    minG_[k] = std::min(minG_[k], other.minG_[k]);
+    maxG_[k] = std::max(maxG_[k], other.maxG_[k]);
+  }
+  if (other.hasReferenceBody()) {
+    referencePoints_ = other.referencePoints_;
+    referenceG_ = other.referenceG_;
+  }
+}
+
+// A body x enters `other` as x - s_o and this accumulator as x - s, which is
+// (x - s_o) + delta with delta = s_o - s; the sums of products expand into
+// other's sums plus delta terms, so no body is needed again.
+void FitAccumulator::rebaseAndAdd(const FitAccumulator& other) {
+  const double n = other.n_;
+  double dg[16];
+  for (size_t k = 0; k < m_; ++k) dg[k] = other.shiftG_[k] - shiftG_[k];
+  for (size_t a = 0; a < m_; ++a) {
+    const double ga = other.sumG_[a];
+    sumG_[a] += ga + n * dg[a];
+    for (size_t b = 0; b < m_; ++b)
+      sumGG_[a * m_ + b] += other.sumGG_[a * m_ + b] + dg[a] * other.sumG_[b] + ga * dg[b] + n * dg[a] * dg[b];
+  }
+  for (size_t p = 0; p < points_; ++p) {
+    const double* v = &other.sumV_[3 * p];
+    const double* vgOther = &other.sumVG_[p * 3 * m_];
+    double* vg = &sumVG_[p * 3 * m_];
+    double dv[3], cross = 0, square = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+      dv[axis] = double(other.shiftV_[p][axis]) - double(shiftV_[p][axis]);
+      cross += dv[axis] * v[axis];
+      square += dv[axis] * dv[axis];
+    }
+    for (size_t axis = 0; axis < 3; ++axis) {
+      for (size_t k = 0; k < m_; ++k)
+        vg[axis * m_ + k] += vgOther[axis * m_ + k] + dv[axis] * other.sumG_[k] + v[axis] * dg[k] +
+                             n * dv[axis] * dg[k];
+      sumV_[3 * p + axis] += v[axis] + n * dv[axis];
+    }
+    sumVV_[p] += other.sumVV_[p] + 2.0 * cross + n * square;
   }
 }
 

@@ -4,7 +4,8 @@
 // so memory depends on the mesh size and the number of sizes, never on the
 // number of bodies. Values are shifted by the first body before summing, which
 // keeps the sums well conditioned in double precision. A body can be removed
-// again (leave-one-out evaluation without refitting from scratch).
+// again (leave-one-out evaluation without refitting from scratch), and the
+// sums of separate accumulators merged (a fit split over machines, FitShard).
 #include "measure/Measure.h"
 #include "shapefactor/Model.h"
 #include <string>
@@ -41,7 +42,18 @@ public:
   void add(const std::string& name, const std::vector<Vec3>& points, const std::vector<double>& g);
   void remove(const std::string& name, const std::vector<Vec3>& points, const std::vector<double>& g);
 
+  // Adds the bodies of `other` (another part of the same population: same
+  // sizes, topology and reference name, no body in common), its sums re-based
+  // on this accumulator's shift body, so the result is the accumulator of all
+  // the bodies. `otherName` is what errors name (e.g. a shard file).
+  // Throws BadInput when the two do not fit together.
+  void merge(const FitAccumulator& other, const std::string& otherName = "");
+
   int count() const { return n_; }
+  const std::vector<std::string>& members() const { return members_; }
+  const BodyMesh& layout() const { return layout_; }
+  const std::string& referenceName() const { return referenceName_; }
+  bool hasReferenceBody() const { return !referencePoints_.empty(); }
   const std::vector<std::string>& sizes() const { return sizes_; }
   size_t pointCount() const { return points_; }
 
@@ -50,7 +62,9 @@ public:
   Model solve(const FitOptions& options) const;
 
 private:
+  friend class FitShard;  // reads and writes the sums (docs/scale.md)
   void accumulate(const std::vector<Vec3>& points, const std::vector<double>& g, double sign);
+  void rebaseAndAdd(const FitAccumulator& other);
   void check(const std::string& name, const std::vector<Vec3>& points, const std::vector<double>& g) const;
 
   std::vector<std::string> sizes_;

@@ -3,6 +3,7 @@
 // errors (joint vs paper vs baseline), distance to the clean ground-truth
 // surfaces, and requested vs achieved sizes with and without the closed loop.
 #include "shapefactor/FitAccumulator.h"
+#include "shapefactor/FitShard.h"
 #include "shapefactor/LeaveOneOut.h"
 #include "shapefactor/SurfaceDistance.h"
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <random>
 #include <unistd.h>
 
@@ -192,6 +194,53 @@ TEST_F(ModelPopulation, RequestedSizesAreAchieved) {
     EXPECT_LE(gaps.openWorst, 2.0);
     EXPECT_EQ(gaps.closedMet, 20);
     EXPECT_LE(gaps.closedWorst, 0.5);
+  }
+}
+
+// The split fit of `shapefactor fit --partial` + `--merge`: the shards go
+// through their bytes, each shifted by its own first body.
+Model fitInShards(const std::vector<PopulationBody>& bodies, const std::vector<size_t>& cuts) {
+  const FitOptions options;  // what `shapefactor fit` uses
+  std::optional<FitShard> all;
+  for (size_t s = 0; s + 1 < cuts.size(); ++s) {
+    FitAccumulator sums(kSizes, bodies.front().mesh, options.reference);
+    for (size_t b = cuts[s]; b < cuts[s + 1]; ++b)
+      sums.add(bodies[b].name, fitPoints(bodies[b]), sizesOf(bodies[b], kSizes));
+    const FitShard shard = FitShard::parse(FitShard(std::move(sums), options).encode(), "shard");
+    if (all) all->merge(shard, "shard");
+    else all = shard;
+  }
+  return all->solve();
+}
+
+// Largest distance (mm) between the two models' morphs for the same request.
+double morphDistance(const Model& a, const Model& b, const std::map<std::string, double>& request) {
+  const MorphedBody ma = a.morph(request), mb = b.morph(request);
+  double worst = 0;
+  for (size_t v = 0; v < ma.vertices.size(); ++v)
+    worst = std::max(worst, double((ma.vertices[v] - mb.vertices[v]).norm()));
+  return worst;
+}
+
+TEST_F(ModelPopulation, SplitFitMergesIntoTheSingleFit) {
+  const Model single = fitAll(FitMode::Joint);
+  const std::map<std::string, double> far = requestsInside(single).front();
+  for (const std::vector<size_t>& cuts : {std::vector<size_t>{0, 15, 30}, std::vector<size_t>{0, 10, 20, 30}}) {
+    const Model merged = fitInShards(bodies_, cuts);
+    const ModelData &a = single.data(), &b = merged.data();
+    double points = 0, factors = 0;
+    for (size_t p = 0; p < a.referencePoints.size(); ++p)
+      points = std::max(points, double((a.referencePoints[p] - b.referencePoints[p]).norm()));
+    for (size_t i = 0; i < a.factors.size(); ++i)
+      factors = std::max(factors, double(std::fabs(a.factors[i] - b.factors[i])));
+    const double morphs = std::max(morphDistance(single, merged, {}), morphDistance(single, merged, far));
+    std::printf("%zu shards vs one fit: reference points %.2g mm, factors %.2g mm/mm, morphs %.2g mm\n",
+                cuts.size() - 1, points, factors, morphs);
+    EXPECT_LT(points, 0.01);
+    EXPECT_LT(morphs, 0.01);
+    EXPECT_LT(factors, 1e-4);
+    EXPECT_EQ(b.members, a.members);
+    EXPECT_EQ(b.population.count, 30);
   }
 }
 

@@ -1,3 +1,3 @@
 sf_add_test(test_shapefactor
-  SOURCES TestFitAccumulator.cpp TestModelFile.cpp TestSizeCalibration.cpp SyntheticPopulation.cpp
+  SOURCES TestFitAccumulator.cpp TestFitShard.cpp TestModelFile.cpp TestSizeCalibration.cpp SyntheticPopulation.cpp
   DEPS sf::shapefactor sf::mesh sf::io LABELS unit)
