@@ -2,9 +2,10 @@
 """Writes the small seed inputs of the libFuzzer harnesses to tests/fuzz/corpus/<harness>/.
 
 One valid file per encoding a reader supports (a tetrahedron and a few points),
-a tiny but complete model (docs/model-file.md) and studio projects, so the
-fuzzer starts from inputs that reach the deep parsing code. The unit tests
-parse the model and project seeds, so a format change that breaks them fails.
+a tiny but complete model (docs/model-file.md), studio projects and fit
+shards (docs/scale.md, written here from the format's description alone), so
+the fuzzer starts from inputs that reach the deep parsing code. The unit tests
+parse the model, project and shard seeds, so a format change that breaks them fails.
 """
 import json
 import os
@@ -169,7 +170,96 @@ def project_seeds():
                                                    "scans": []}))
 
 
+# fuzz_shard: fit shards (docs/scale.md) of a 6 parts x 1 ring x 3 rays layout.
+SHARD_RAYS, SHARD_RINGS = 3, [1] * 6
+FNV_OFFSET, FNV_PRIME = 14695981039346656037, 1099511628211
+
+
+def fnv1a(data, h=FNV_OFFSET):
+    for byte in data:
+        h = ((h ^ byte) * FNV_PRIME) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
+def shard_layout():
+    vertices = sum(r * SHARD_RAYS + 2 for r in SHARD_RINGS)
+    faces, parts, offset = [], [], 0
+    for part, rings in enumerate(SHARD_RINGS):
+        count = rings * SHARD_RAYS
+        for k in range(SHARD_RAYS):  # the two caps of each part's single ring
+            faces.append((offset + count, offset + (k + 1) % SHARD_RAYS, offset + k))
+            faces.append((offset + count + 1, offset + k, offset + (k + 1) % SHARD_RAYS))
+        parts += [part] * (count + 2)
+        offset += count + 2
+    return vertices, faces, parts
+
+
+def topology_hash(vertices, faces, parts):
+    values = [SHARD_RAYS] + SHARD_RINGS + [vertices] + [i for f in faces for i in f] + parts
+    return fnv1a(b"".join(struct.pack("<q", v) for v in values))
+
+
+def text(s):
+    return struct.pack("<I", len(s)) + s.encode()
+
+
+def shard_bytes(sizes, bodies, reference="mean", mode=0, flags=3, ridge=0.0):
+    """bodies: (name, points[P][3], g[m]); sums shifted by the first body."""
+    vertices, faces, parts = shard_layout()
+    m, n, points = len(sizes), len(bodies), vertices + 8
+    sg = bodies[0][2] if bodies else [0.0] * m
+    sv = bodies[0][1] if bodies else [[0.0] * 3] * points
+    sum_g, sum_gg = [0.0] * m, [0.0] * (m * m)
+    sum_v, sum_vg, sum_vv = [0.0] * (3 * points), [0.0] * (3 * m * points), [0.0] * points
+    for _, pts, g in bodies:
+        dg = [g[k] - sg[k] for k in range(m)]
+        for a in range(m):
+            sum_g[a] += dg[a]
+            for b in range(m):
+                sum_gg[a * m + b] += dg[a] * dg[b]
+        for p in range(points):
+            dv = [pts[p][axis] - sv[p][axis] for axis in range(3)]
+            for axis in range(3):
+                sum_v[3 * p + axis] += dv[axis]
+                for k in range(m):
+                    sum_vg[p * 3 * m + axis * m + k] += dv[axis] * dg[k]
+            sum_vv[p] += sum(d * d for d in dv)
+    lo = [min(b[2][k] for b in bodies) for k in range(m)] if bodies else [0.0] * m
+    hi = [max(b[2][k] for b in bodies) for k in range(m)] if bodies else [0.0] * m
+    ref = [b for b in bodies if b[0] == reference]
+    flags |= 4 if ref else 0
+    f64 = lambda values: struct.pack("<%dd" % len(values), *values)
+    out = b"SFSHARD\n" + struct.pack("<II", 1, m) + struct.pack("<7I", SHARD_RAYS, *SHARD_RINGS)
+    out += struct.pack("<QQQQ", vertices, len(faces), topology_hash(vertices, faces, parts), n)
+    out += struct.pack("<IId", mode, flags, ridge) + text(reference) + b"".join(text(s) for s in sizes)
+    out += b"".join(struct.pack("<3I", *f) for f in faces) + bytes(parts)
+    out += f64(sg) + f64([c for p in sv for c in p])
+    out += f64(sum_g) + f64(sum_gg) + f64(sum_v) + f64(sum_vg) + f64(sum_vv) + f64(lo) + f64(hi)
+    if ref:
+        out += f64([c for p in ref[0][1] for c in p]) + f64(ref[0][2])
+    out += b"".join(text(b[0]) for b in bodies)
+    return out + struct.pack("<Q", fnv1a(out))
+
+
+def shard_bodies(count):
+    """Bodies whose points move with their sizes (quarter-mm values: exact floats)."""
+    points = shard_layout()[0] + 8
+    bodies = []
+    for b in range(count):
+        g = [850.0 + 10 * b + 5 * (b % 3), 700.0 + 7 * ((b * 5) % 11)]
+        pts = [[p * 10.0 + 0.25 * b, p * 5.0 - 0.5 * (b % 3), 1000.0 + p + 0.75 * b] for p in range(points)]
+        bodies.append(("body%d" % b, pts, g))
+    return bodies
+
+
+def shard_seeds():
+    write("shard", "joint-mean.acc", shard_bytes(["bust", "waist"], shard_bodies(6)))
+    write("shard", "paper-member.acc",
+          shard_bytes(["bust", "waist"], shard_bodies(5), reference="body2", mode=1, flags=0, ridge=2.5))
+    write("shard", "empty.acc", shard_bytes(["stature"], []))
+
+
 if __name__ == "__main__":
-    for make in (ply_seeds, obj_seeds, stl_seeds, xyz_seeds, pcd_seeds, model_seeds, project_seeds):
+    for make in (ply_seeds, obj_seeds, stl_seeds, xyz_seeds, pcd_seeds, model_seeds, project_seeds, shard_seeds):
         make()
     sys.exit(0)

@@ -51,6 +51,7 @@ public:
     u32(uint32_t(s.size()));
     out_ += s;
   }
+  void zeros(size_t count) { out_.append(8 * count, '\0'); }
   void doubles(const std::vector<double>& values) {
     for (double v : values) f64(v);
   }
@@ -108,7 +109,9 @@ public:
     for (Vec3& p : out)
       for (int axis = 0; axis < 3; ++axis) {
         const double v = f64(what);
-        if (std::fabs(v) > FLT_MAX) fail(std::string(what) + " holds a coordinate beyond float range");
+        // Points are floats written as doubles: anything else is damage.
+        if (std::fabs(v) > FLT_MAX || double(float(v)) != v)
+          fail(std::string(what) + " holds a coordinate that is not a float value");
         p[axis] = float(v);
       }
     return out;
@@ -142,12 +145,6 @@ private:
   const std::string& name_;
   size_t pos_ = 0;
 };
-
-uint64_t checksum(std::string_view bytes) {
-  uint64_t h = kFnvOffset;
-  hashBytes(h, bytes.data(), bytes.size());
-  return h;
-}
 
 // Rays, rings and vertex count of the layout; part offsets derived as the mesh
 // step lays the parts out (rings x rays, then two cap centres).
@@ -222,6 +219,12 @@ void checkSameOptions(const FitOptions& a, const FitOptions& b, const std::strin
 
 }  // namespace
 
+uint64_t shardChecksum(std::string_view bytes) {
+  uint64_t h = kFnvOffset;
+  hashBytes(h, bytes.data(), bytes.size());
+  return h;
+}
+
 uint64_t topologyHash(const BodyMesh& layout) {
   uint64_t h = kFnvOffset;
   hashInt(h, layout.rays);
@@ -265,18 +268,23 @@ std::string FitShard::encode() const {
   for (const Triangle& f : layout.faces)
     for (int32_t i : f) out.u32(uint32_t(i));
   for (uint8_t p : layout.part) out.u8(p);
-  const bool shifted = a.shifted_;
-  out.doubles(shifted ? a.shiftG_ : std::vector<double>(a.m_, 0.0));
-  out.points(shifted ? a.shiftV_ : std::vector<Vec3>(a.points_, Vec3::Zero()));
-  for (const auto* sums : {&a.sumG_, &a.sumGG_, &a.sumV_, &a.sumVG_, &a.sumVV_}) out.doubles(*sums);
-  out.doubles(a.n_ > 0 ? a.minG_ : std::vector<double>(a.m_, 0.0));
-  out.doubles(a.n_ > 0 ? a.maxG_ : std::vector<double>(a.m_, 0.0));
+  // An empty accumulator is all zeros (also one whose bodies were all removed).
+  const bool empty = a.n_ == 0;
+  const auto doubles = [&](const std::vector<double>& values, size_t count) {
+    if (empty) out.zeros(count);
+    else out.doubles(values);
+  };
+  doubles(a.shiftG_, a.m_);
+  if (empty) out.zeros(3 * a.points_);
+  else out.points(a.shiftV_);
+  for (const auto* sums : {&a.sumG_, &a.sumGG_, &a.sumV_, &a.sumVG_, &a.sumVV_, &a.minG_, &a.maxG_})
+    doubles(*sums, sums->size());
   if (a.hasReferenceBody()) {
     out.points(a.referencePoints_);
     out.doubles(a.referenceG_);
   }
   for (const std::string& member : a.members_) out.text(member);
-  out.u64(checksum(out.bytes()));
+  out.u64(shardChecksum(out.bytes()));
   return std::move(out.bytes());
 }
 
@@ -292,7 +300,7 @@ FitShard FitShard::parse(std::string_view bytes, const std::string& name) {
                   "shards are written by shapefactor fit --partial");
   if (bytes.size() < sizeof kMagic + 8) throwBadInput(name, "truncated fit shard: no checksum");
   const std::string_view body = bytes.substr(0, bytes.size() - 8);
-  if (checksum(body) != ByteReader(bytes.substr(body.size()), name).u64("the checksum"))
+  if (shardChecksum(body) != ByteReader(bytes.substr(body.size()), name).u64("the checksum"))
     throwBadInput(name, "the fit shard is truncated or damaged (checksum mismatch)",
                   "copy or write the shard again (shapefactor fit --partial)");
   ByteReader in(body, name);
@@ -347,6 +355,13 @@ FitShard FitShard::parse(std::string_view bytes, const std::string& name) {
   if (referenceIsMember != referenceBody)
     in.fail(referenceBody ? "the reference body is not one of the shard's bodies"
                           : "the reference body is one of the shard's bodies but is not stored");
+  if (bodies == 0) {  // only zeros, as encode() writes an empty shard
+    for (const auto* values : {&a.shiftG_, &a.sumG_, &a.sumGG_, &a.sumV_, &a.sumVG_, &a.sumVV_, &a.minG_, &a.maxG_})
+      for (double v : *values)
+        if (v != 0.0) in.fail("a shard without bodies holds non-zero sums");
+    for (const Vec3& p : a.shiftV_)
+      if (p != Vec3::Zero()) in.fail("a shard without bodies holds a shift body");
+  }
   a.n_ = int(bodies);
   a.shifted_ = bodies > 0;
   for (size_t k = 0; k < m; ++k) {

@@ -49,5 +49,7 @@ private:
 // 64-bit FNV-1a of the faces, parts and ring layout: equal for meshes of one
 // topology (the shard's layout check).
 uint64_t topologyHash(const BodyMesh& layout);
+// The 64-bit FNV-1a of the bytes that ends a shard file (of all bytes before it).
+uint64_t shardChecksum(std::string_view bytes);
 
 }  // namespace sf::shapefactor

@@ -117,6 +117,19 @@ TEST(FitShard, WrittenFileReadsBackToTheSameModel) {
   EXPECT_EQ(read.data().members.size(), 20u);
 }
 
+TEST(FitShard, EmptyShardMergesAsNothing) {
+  const auto pop = makePopulation(20, 0.5, false);
+  FitAccumulator none(pop.sizes, pop.layout);
+  none.add("body0", pop.points[0], pop.g[0]);
+  none.remove("body0", pop.points[0], pop.g[0]);  // shifted, but no body left
+  FitShard merged = roundTrip(FitShard(std::move(none), fitOptions()));
+  EXPECT_EQ(merged.sums().count(), 0);
+  merged.merge(roundTrip(shardOf(pop, 0, 20, fitOptions())), "b.acc");
+  const auto [points, factors] = difference(shardOf(pop, 0, 20, fitOptions()).solve(), merged.solve());
+  EXPECT_LT(points, 1e-4);
+  EXPECT_LT(factors, 1e-6);
+}
+
 TEST(FitShard, RefusesShardsThatDoNotBelongTogether) {
   const auto pop = makePopulation(20, 0.5, false);
   const FitOptions options = fitOptions();
@@ -161,6 +174,34 @@ TEST(FitShard, DamagedFilesAreBadInput) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("not a ShapeFactor fit shard"), std::string::npos) << e.what();
   }
+}
+
+// The fuzz seeds are written by scripts/make-fuzz-seeds.py from docs/scale.md
+// alone: they must parse, and solve to what their made-up bodies say.
+TEST(FitShard, SeedsWrittenFromTheDocumentedFormatParse) {
+  const std::filesystem::path folder = std::filesystem::path(SF_TEST_SOURCE_DIR) / "fuzz" / "corpus" / "shard";
+  int parsed = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const FitShard shard = FitShard::parse(bytes, entry.path().string());
+    EXPECT_EQ(shard.encode(), bytes) << entry.path();
+    ++parsed;
+    if (shard.sums().count() == 0) continue;
+    FitOptions options = shard.options();
+    options.measureReference = options.calibrateSizes = false;
+    const Model model = FitShard(shard.sums(), options).solve();
+    EXPECT_EQ(model.data().population.count, shard.sums().count());
+    // Point p of body b is (10 p + b/4, 5 p - (b mod 3)/2, 1000 + p + 3b/4): its mean over the bodies.
+    const double n = shard.sums().count();
+    double meanB = 0;
+    for (int b = 0; b < int(n); ++b) meanB += b / n;
+    if (options.reference == "mean")
+      EXPECT_NEAR(model.referenceMesh().vertices[4].x(), 40 + 0.25 * meanB, 1e-4) << entry.path();
+    else
+      EXPECT_EQ(model.data().gRef[0], 850.0 + 10 * 2 + 5 * 2);  // body2's bust
+  }
+  EXPECT_EQ(parsed, 3);
 }
 
 }  // namespace
