@@ -4,6 +4,7 @@
 #include "ScanEntry.h"
 #include "VtkView.h"
 #include "render/CloudView.h"
+#include "render/EyeDomeLighting.h"
 #include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -26,12 +27,18 @@ CloudTab::CloudTab(QWidget* parent) : ViewTab(render::ViewKind::Cloud, parent) {
   controls()->addWidget(new QLabel(tr("Colour by")));
   controls()->addWidget(coloring_);
   controls()->addWidget(editLandmarks_);
+  depthShading_ = new QCheckBox(tr("Depth shading"));
+  depthShading_->setObjectName("cloudDepthShading");
+  depthShading_->setToolTip(tr("Eye-dome lighting: darkens points behind their neighbours so the "
+                               "surface of a raw cloud shows (costs the same for any number of points)."));
   controls()->addWidget(names_);
+  controls()->addWidget(depthShading_);
   controls()->addStretch(1);
 
   dragger_ = new LandmarkDragger(view(), [this] { return shownLandmarks(); }, this);
   connect(coloring_, &QComboBox::currentIndexChanged, this, &CloudTab::refresh);
   connect(names_, &QCheckBox::toggled, this, &CloudTab::refresh);
+  connect(depthShading_, &QCheckBox::toggled, this, &CloudTab::refresh);
   connect(editLandmarks_, &QCheckBox::toggled, dragger_, &LandmarkDragger::setEnabled);
   connect(dragger_, &LandmarkDragger::dragged, this, [this](std::string name, Vec3 position) {
     dragPreview_ = std::make_pair(name, position);
@@ -78,6 +85,7 @@ void CloudTab::buildScene(vtkRenderer* renderer) const {
   // Two levels: while the camera moves the on-screen view draws every k-th
   // point only (VtkView hides the detail); figures and the still view draw all.
   const render::CloudLevels levels = render::addCloudLevels(renderer, input, options);
+  render::setEyeDomeLighting(renderer, depthShading_->isChecked());  // the figures too
   if (renderer == view()->renderer()) view()->hideWhileCameraMoves(levels.detail);
 }
 

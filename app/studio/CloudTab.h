@@ -33,6 +33,7 @@ private:
 
   QComboBox* coloring_;
   QCheckBox* editLandmarks_;
+  QCheckBox* depthShading_ = nullptr;
   QCheckBox* names_;
   LandmarkDragger* dragger_;
   std::optional<std::pair<std::string, Vec3>> dragPreview_;

@@ -1,6 +1,7 @@
 #include "resample/Resample.h"
 
 #include "core/Error.h"
+#include "core/ParallelFor.h"
 #include "resample/RingFilling.h"
 
 #include <algorithm>
@@ -53,28 +54,43 @@ std::vector<Vec2> smoothCentres(const std::vector<PlanarSlab>& slabs, float sigm
 }
 
 // Per sector (the points nearest to one ray): keep the outer surface layer and
-// report whether the sector holds more than one layer (not star-shaped).
+// report whether the sector holds more than one layer (not star-shaped). The
+// sectors share one array (sector k is points[first[k], first[k] + size[k])),
+// filled in the points' order: one allocation per slab instead of one per ray.
 struct SectorSurface {
-  std::vector<std::vector<PolarPoint>> outer;  // per ray
+  std::vector<PolarPoint> points;
+  std::vector<size_t> first, size;
   int emptyRays = 0, multiHitRays = 0;
+  const PolarPoint* begin(int k) const { return points.data() + first[size_t(k)]; }
+  const PolarPoint* end(int k) const { return begin(k) + size[size_t(k)]; }
 };
 
 SectorSurface outerLayers(const std::vector<PolarPoint>& polar, int rays, float gapMm) {
   SectorSurface s;
-  s.outer.resize(rays);
   const float sector = 2.f * kPi / float(rays);
-  for (const PolarPoint& p : polar) s.outer[int(std::lround(p.angle / sector)) % rays].push_back(p);
-  for (auto& pts : s.outer) {
-    if (pts.empty()) { ++s.emptyRays; continue; }
-    std::sort(pts.begin(), pts.end(),
-              [](const PolarPoint& a, const PolarPoint& b) { return a.radius < b.radius; });
+  std::vector<int> sectorOf(polar.size());
+  s.first.assign(size_t(rays) + 1, 0);
+  for (size_t i = 0; i < polar.size(); ++i) {
+    sectorOf[i] = int(std::lround(polar[i].angle / sector)) % rays;
+    ++s.first[size_t(sectorOf[i]) + 1];
+  }
+  for (int k = 0; k < rays; ++k) s.first[size_t(k) + 1] += s.first[size_t(k)];
+  s.points.resize(polar.size());
+  std::vector<size_t> next(s.first.begin(), s.first.end() - 1);
+  for (size_t i = 0; i < polar.size(); ++i) s.points[next[size_t(sectorOf[i])]++] = polar[i];
+  s.first.pop_back();
+  s.size.assign(size_t(rays), 0);
+  for (int k = 0; k < rays; ++k) {
+    PolarPoint* pts = s.points.data() + s.first[size_t(k)];
+    const size_t n = next[size_t(k)] - s.first[size_t(k)];
+    if (n == 0) { ++s.emptyRays; continue; }
+    std::sort(pts, pts + n, [](const PolarPoint& a, const PolarPoint& b) { return a.radius < b.radius; });
     size_t start = 0;
-    for (size_t j = 1; j < pts.size(); ++j)
+    for (size_t j = 1; j < n; ++j)
       if (pts[j].radius - pts[j - 1].radius > gapMm) start = j;
-    if (start > 0) {
-      ++s.multiHitRays;
-      pts.erase(pts.begin(), pts.begin() + long(start));
-    }
+    if (start > 0) ++s.multiHitRays;
+    s.first[size_t(k)] += start;  // the inner layers stay in the array, unused
+    s.size[size_t(k)] = n - start;
   }
   return s;
 }
@@ -95,7 +111,9 @@ WindowSums gatherWindow(const SectorSurface& surface, int ray, int rays, const R
   const float theta = float(ray) * sector;
   WindowSums ws;
   for (int d = -reach; d <= reach; ++d) {
-    for (const PolarPoint& p : surface.outer[((ray + d) % rays + rays) % rays]) {
+    const int k = ((ray + d) % rays + rays) % rays;
+    for (const PolarPoint* it = surface.begin(k); it != surface.end(k); ++it) {
+      const PolarPoint& p = *it;
       float dphi = p.angle - theta;
       dphi -= 2.f * kPi * std::round(dphi / (2.f * kPi));
       if (std::fabs(dphi) > window) continue;
@@ -165,27 +183,62 @@ void checkOptions(const ResampleOptions& o) {
   if (o.minWindowPoints < 1) throwBadUsage("resample: minWindowPoints must be >= 1");
 }
 
+// One slab in its plane, or an empty slab when it has no finite point.
+PlanarSlab slabInPlane(const Slab& slab, const PartContours& pc, const RayFrame& f,
+                       const std::vector<Vec3>& pts) {
+  PlanarSlab ps;
+  ps.level = slab.level;
+  ps.uv.reserve(slab.points.size());
+  const std::vector<int32_t>& ids = slab.points;
+  for (size_t j = 0; j < ids.size(); ++j) {
+    // A slab's points lie all over the scan: fetch ahead instead of waiting for each.
+    constexpr size_t kAhead = 16;
+    if (j + kAhead < ids.size() && size_t(ids[j + kAhead]) < pts.size()) __builtin_prefetch(&pts[size_t(ids[j + kAhead])]);
+    const int32_t i = ids[j];
+    if (i < 0 || size_t(i) >= pts.size())
+      throwBadInput("", "resample: slab point index " + std::to_string(i) + " outside the " +
+                            std::to_string(pts.size()) + " scan points");
+    if (!pts[i].allFinite()) continue;  // no angle for a NaN point
+    const Vec3 d = pts[i] - pc.origin;
+    ps.uv.emplace_back(d.dot(f.u), d.dot(f.v));
+  }
+  if (!ps.uv.empty()) ps.centre = boxCentre(ps.uv);
+  return ps;
+}
+
+// The slabs that have points, in order (slabs are independent: in parallel).
 std::vector<PlanarSlab> toPlane(const PartContours& pc, const RayFrame& f,
                                 const std::vector<Vec3>& pts) {
+  std::vector<PlanarSlab> all(pc.slabs.size());
+  parallelFor(all.size(), [&](size_t i) { all[i] = slabInPlane(pc.slabs[i], pc, f, pts); });
   std::vector<PlanarSlab> out;
-  out.reserve(pc.slabs.size());
-  for (const Slab& slab : pc.slabs) {
-    if (slab.points.empty()) continue;
-    PlanarSlab ps;
-    ps.level = slab.level;
-    ps.uv.reserve(slab.points.size());
-    for (int32_t i : slab.points) {
-      if (i < 0 || size_t(i) >= pts.size())
-        throwBadInput("", "resample: slab point index " + std::to_string(i) + " outside the " +
-                              std::to_string(pts.size()) + " scan points");
-      if (!pts[i].allFinite()) continue;  // no angle for a NaN point
-      const Vec3 d = pts[i] - pc.origin;
-      ps.uv.emplace_back(d.dot(f.u), d.dot(f.v));
-    }
-    if (ps.uv.empty()) continue;
-    ps.centre = boxCentre(ps.uv);
-    out.push_back(std::move(ps));
+  out.reserve(all.size());
+  for (PlanarSlab& ps : all)
+    if (!ps.uv.empty()) out.push_back(std::move(ps));
+  return out;
+}
+
+// The rays of one slab around its (smoothed) centre.
+struct SlabRays {
+  std::vector<float> radii;
+  int valid = 0, emptyRays = 0, multiHitRays = 0;
+};
+
+SlabRays raysOfSlab(const PlanarSlab& slab, const Vec2& centre, const ResampleOptions& o) {
+  std::vector<PolarPoint> polar;
+  polar.reserve(slab.uv.size());
+  for (const Vec2& p : slab.uv) {
+    const Vec2 d = p - centre;
+    float a = std::atan2(d.y(), d.x());
+    if (a < 0.f) a += 2.f * kPi;
+    polar.push_back({a, d.norm()});
   }
+  const SectorSurface surface = outerLayers(polar, o.rays, o.starGapMm);
+  SlabRays out;
+  out.radii.resize(size_t(o.rays));
+  for (int k = 0; k < o.rays; ++k) out.valid += !std::isnan(out.radii[k] = rayRadius(surface, k, o.rays, o));
+  out.emptyRays = surface.emptyRays;
+  out.multiHitRays = surface.multiHitRays;
   return out;
 }
 
@@ -200,34 +253,23 @@ PartRings resamplePart(const PartContours& pc, const std::vector<Vec3>& pts,
   out.extentLo = slabs.front().level - 0.5f * pc.step;
   out.extentHi = slabs.back().level + 0.5f * pc.step;
   const std::vector<Vec2> centres = smoothCentres(slabs, o.centreSigmaSlabs);
+  std::vector<SlabRays> rays(slabs.size());
+  parallelFor(slabs.size(), [&](size_t i) { rays[i] = raysOfSlab(slabs[i], centres[i], o); });
 
   RadiusGrid grid;
   grid.rays = o.rays;
   std::vector<RingQuality> quality;
   std::vector<Vec2> keptCentres;
-  std::vector<float> rawJump;
   const int minValid = std::max(1, int(std::ceil(o.minValidFraction * float(o.rays))));
   for (size_t i = 0; i < slabs.size(); ++i) {
-    std::vector<PolarPoint> polar;
-    polar.reserve(slabs[i].uv.size());
-    for (const Vec2& p : slabs[i].uv) {
-      const Vec2 d = p - centres[i];
-      float a = std::atan2(d.y(), d.x());
-      if (a < 0.f) a += 2.f * kPi;
-      polar.push_back({a, d.norm()});
-    }
-    const SectorSurface surface = outerLayers(polar, o.rays, o.starGapMm);
-    std::vector<float> radii(o.rays);
-    int valid = 0;
-    for (int k = 0; k < o.rays; ++k) valid += !std::isnan(radii[k] = rayRadius(surface, k, o.rays, o));
-    if (valid < minValid) continue;  // a few stray points at a part's end: no ring
+    if (rays[i].valid < minValid) continue;  // a few stray points at a part's end: no ring
     RingQuality q;
-    q.emptyRays = surface.emptyRays;
-    q.multiHitRays = surface.multiHitRays;
+    q.emptyRays = rays[i].emptyRays;
+    q.multiHitRays = rays[i].multiHitRays;
     q.centreJump = i > 0 ? (slabs[i].centre - slabs[i - 1].centre).norm() : 0.f;
     quality.push_back(q);
     grid.levels.push_back(slabs[i].level);
-    grid.r.push_back(std::move(radii));
+    grid.r.push_back(std::move(rays[i].radii));
     keptCentres.push_back(centres[i]);
   }
 

@@ -1,6 +1,7 @@
 #include "slice/Slice.h"
 
 #include "core/Error.h"
+#include "core/ParallelFor.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -64,13 +65,19 @@ void fillSlabs(const std::vector<Vec3>& pts, const std::vector<int32_t>& ids,
   const int count = std::max(0, kHi - kLo + 1);
   pc.slabs.assign(count, Slab{});
   for (int k = 0; k < count; ++k) pc.slabs[k].level = float(kLo + k) * pc.step;
+  // Slab k holds level_k - half <= t < level_k + half: with half = step / 2
+  // every point lands in exactly one slab. Counted first, so each slab's list
+  // is allocated once.
+  std::vector<std::pair<int, int>> range(ids.size());
+  std::vector<size_t> sizes(size_t(count), 0);
   for (size_t j = 0; j < ids.size(); ++j) {
-    // Slab k holds level_k - half <= t < level_k + half: with half = step / 2
-    // every point lands in exactly one slab.
-    const int first = std::max(kLo, int(std::floor((t[j] - half) / pc.step)) + 1);
-    const int last = std::min(kHi, int(std::floor((t[j] + half) / pc.step)));
-    for (int k = first; k <= last; ++k) pc.slabs[k - kLo].points.push_back(ids[j]);
+    range[j] = {std::max(kLo, int(std::floor((t[j] - half) / pc.step)) + 1),
+                std::min(kHi, int(std::floor((t[j] + half) / pc.step)))};
+    for (int k = range[j].first; k <= range[j].second; ++k) ++sizes[size_t(k - kLo)];
   }
+  for (int k = 0; k < count; ++k) pc.slabs[k].points.reserve(sizes[size_t(k)]);
+  for (size_t j = 0; j < ids.size(); ++j)
+    for (int k = range[j].first; k <= range[j].second; ++k) pc.slabs[k - kLo].points.push_back(ids[j]);
   // Drop empty slabs at the ends only: inner gaps stay visible to resample.
   auto isEmpty = [](const Slab& s) { return s.points.empty(); };
   while (!pc.slabs.empty() && isEmpty(pc.slabs.back())) pc.slabs.pop_back();
@@ -111,7 +118,7 @@ void reassign(const std::vector<Vec3>& pts, const Junctions& j,
   std::array<std::vector<int32_t>, kPartCount> out;
   for (int p = 0; p < kPartCount; ++p)
     for (int32_t i : ids[p]) out[int(j.slicedWith(pts[i], Part(p)))].push_back(i);
-  for (auto& v : out) std::sort(v.begin(), v.end());
+  parallelFor(out.size(), [&](size_t p) { std::sort(out[p].begin(), out[p].end()); });
   ids = std::move(out);
 }
 
@@ -158,7 +165,8 @@ ContourStack slice(const std::vector<Vec3>& pts, const PartLabels& labels,
     j.armAxis = {stack.parts[int(Part::LeftArm)].axis, stack.parts[int(Part::RightArm)].axis};
     reassign(pts, j, ids);
   }
-  for (int p = 0; p < kPartCount; ++p) fillSlabs(pts, ids[p], half, stack.parts[p]);
+  // Parts are independent: sliced in parallel.
+  parallelFor(kPartCount, [&](size_t p) { fillSlabs(pts, ids[p], half, stack.parts[p]); });
   return stack;
 }
 

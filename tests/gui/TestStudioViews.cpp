@@ -8,10 +8,12 @@
 #include "StudioSession.h"
 #include "ViewTab.h"
 #include "VtkView.h"
+#include "render/EyeDomeLighting.h"
 #include "shapefactor/Model.h"
 #include "shapefactor/PopulationBody.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFileInfo>
 #include <QMouseEvent>
@@ -118,6 +120,25 @@ TEST_F(StudioViews, ClickedVertexIsPlottedWithOnePointPerProcessedBody) {
   EXPECT_EQ(alone.vertexPlotPointCount(), 0);
   EXPECT_TRUE(alone.vertexPlotNote().contains("Process the population"));
   EXPECT_TRUE(alone.vertexPlotTitle().contains("R²"));
+}
+
+TEST_F(StudioViews, DepthShadingToggleShadesTheCloud) {
+  ViewTab* tab = window_->tab(render::ViewKind::Cloud);
+  window_->showView(render::ViewKind::Cloud);
+  auto* toggle = tab->findChild<QCheckBox*>("cloudDepthShading");
+  ASSERT_NE(toggle, nullptr);
+  toggle->setChecked(false);
+  QTest::qWait(300);
+  const QImage plain = tab->view()->screenshot();
+  toggle->setChecked(true);
+  QTest::qWait(300);
+  EXPECT_TRUE(render::eyeDomeLightingOn(tab->view()->renderer()));
+  const QImage shaded = tab->view()->screenshot();
+  shaded.save(test::outputPath("cloud_depth_shading.png"));
+  EXPECT_GT(differingShare(plain, shaded), 0.02) << "the points are shaded";
+  toggle->setChecked(false);
+  QTest::qWait(300);
+  EXPECT_FALSE(render::eyeDomeLightingOn(tab->view()->renderer()));
 }
 
 TEST_F(StudioViews, ColourMapChoiceChangesTheRenderedColours) {

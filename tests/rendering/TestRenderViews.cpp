@@ -6,11 +6,14 @@
 #include "mesh/MeshDistance.h"
 #include "render/CloudView.h"
 #include "render/ContoursView.h"
+#include "render/EyeDomeLighting.h"
 #include "render/HeatmapView.h"
 #include "render/ImageCompare.h"
 #include "render/MorphView.h"
 #include <gtest/gtest.h>
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 namespace {
@@ -54,6 +57,42 @@ TEST(RenderViews, CloudByPartMatchesBaselineAndShowsAllSixParts) {
   for (int p = 0; p < kPartCount; ++p)
     EXPECT_GT(countPixelsNear(image, toBytes(partColors()[p]), 6), 100u)
         << "part colour of " << kPartNames[p] << " missing";
+}
+
+// Mean brightness (0..255) of the pixels that are not background.
+double foregroundBrightness(const RgbaImage& image) {
+  double sum = 0;
+  size_t count = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const uint8_t* p = image.at(x, y);
+      if (p[0] > 247 && p[1] > 247 && p[2] > 247) continue;
+      sum += (p[0] + p[1] + p[2]) / 3.0;
+      ++count;
+    }
+  return count ? sum / double(count) : 0.0;
+}
+
+TEST(RenderViews, EyeDomeLightingShadesTheCloudWithoutHidingIt) {
+  FigureOptions options;
+  options.width = test::kBaselineWidth;
+  options.height = test::kBaselineHeight;
+  const RgbaImage plain = renderFigure(partCloud(), options);
+  const RgbaImage shaded = renderFigure([](vtkRenderer* r) {
+    partCloud()(r);
+    setEyeDomeLighting(r, true);
+    EXPECT_TRUE(eyeDomeLightingOn(r));
+  }, options);
+  if (const char* dir = std::getenv("SF_RENDER_OUT")) writePng(shaded, std::string(dir) + "/cloud_edl.png");
+  // The same body on the same background: the silhouette stays where it was...
+  EXPECT_NEAR(foregroundShare(shaded, kWhite), foregroundShare(plain, kWhite), 0.05);
+  EXPECT_GT(foregroundShare(shaded, kWhite), 0.05);
+  // ...and the points are shaded: darker on the whole, far from black.
+  const double plainLight = foregroundBrightness(plain), shadedLight = foregroundBrightness(shaded);
+  std::printf("foreground brightness: plain %.1f, eye-dome lighting %.1f\n", plainLight, shadedLight);
+  EXPECT_LT(shadedLight, plainLight - 5);
+  EXPECT_GT(shadedLight, 40);
+  EXPECT_GT(compareImages(shaded, plain).differingShare, 0.02);
 }
 
 TEST(RenderViews, CloudByDistanceMatchesBaseline) {

@@ -22,6 +22,7 @@
 #include "io/ScanReader.h"
 #include "render/Camera.h"
 #include "render/CloudView.h"
+#include "render/EyeDomeLighting.h"
 #include "render/FigureExport.h"
 #include "render/MorphView.h"
 #include "render/WindowSettings.h"
@@ -71,6 +72,7 @@ void BM_RotateDenseCloud(benchmark::State& state) {
   const render::CloudLevels levels =
       render::addCloudLevels(view.renderer(), {&scan.points, &parts, nullptr, nullptr}, options);
   if (state.range(0) == kMoving && levels.detail) levels.detail->VisibilityOff();
+  render::setEyeDomeLighting(view.renderer(), state.range(1) != 0);  // the Studio's depth shading
   render::applyCamera(view.renderer(), render::CameraPreset::Front);
   view.render();  // uploads the points once
   timeFrames(state, [&] {
@@ -84,7 +86,8 @@ void BM_RotateDenseCloud(benchmark::State& state) {
                   ? levels.detail->GetMapper()->GetInput()->GetNumberOfPoints()
                   : 0));
 }
-BENCHMARK(BM_RotateDenseCloud)->ArgName("moving")->Arg(kStill)->Arg(kMoving)
+BENCHMARK(BM_RotateDenseCloud)->ArgNames({"moving", "edl"})->Args({kStill, 0})->Args({kMoving, 0})
+    ->Args({kStill, 1})->Args({kMoving, 1})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
 std::string modelPath() {

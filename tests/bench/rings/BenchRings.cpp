@@ -35,6 +35,14 @@ void BM_Resample(benchmark::State& s) {
   for (auto _ : s) benchmark::DoNotOptimize(resample(c, b.points));
 }
 
+// Resample alone on the dense scan; CPU time is the whole process's (resample
+// runs its slabs on every core), so CPU / real time shows the parallel use.
+void BM_ResampleDense320k(benchmark::State& s) {
+  const auto& b = denseBody();
+  const ContourStack c = slice(b.points, b.labels, b.landmarks);
+  for (auto _ : s) benchmark::DoNotOptimize(resample(c, b.points));
+}
+
 void BM_Mesh(benchmark::State& s) {
   const auto& b = body();
   const RingStack r = resample(slice(b.points, b.labels, b.landmarks), b.points);
@@ -54,6 +62,7 @@ void BM_SliceResampleMeshDense320k(benchmark::State& s) { runAll(s, denseBody())
 
 BENCHMARK(BM_Slice)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Resample)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ResampleDense320k)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Mesh)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SliceResampleMesh)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SliceResampleMeshDense320k)->Unit(benchmark::kMillisecond);
