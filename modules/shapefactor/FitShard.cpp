@@ -358,9 +358,10 @@ FitShard FitShard::parse(std::string_view bytes, const std::string& name) {
   if (bodies == 0) {  // only zeros, as encode() writes an empty shard
     for (const auto* values : {&a.shiftG_, &a.sumG_, &a.sumGG_, &a.sumV_, &a.sumVG_, &a.sumVV_, &a.minG_, &a.maxG_})
       for (double v : *values)
-        if (v != 0.0) in.fail("a shard without bodies holds non-zero sums");
+        if (v != 0.0 || std::signbit(v)) in.fail("a shard without bodies holds non-zero sums");
     for (const Vec3& p : a.shiftV_)
-      if (p != Vec3::Zero()) in.fail("a shard without bodies holds a shift body");
+      for (int axis = 0; axis < 3; ++axis)
+        if (p[axis] != 0.f || std::signbit(p[axis])) in.fail("a shard without bodies holds a shift body");
   }
   a.n_ = int(bodies);
   a.shifted_ = bodies > 0;

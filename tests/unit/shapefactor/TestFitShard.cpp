@@ -130,6 +130,18 @@ TEST(FitShard, EmptyShardMergesAsNothing) {
   EXPECT_LT(factors, 1e-6);
 }
 
+// Found by fuzz_shard: -0.0 in an empty shard passed the all-zero check, and
+// the shard did not encode back to its bytes.
+TEST(FitShard, EmptyShardWithNegativeZeroIsRefused) {
+  const auto pop = makePopulation(3, 0.5, false);
+  std::string bytes = FitShard(FitAccumulator(pop.sizes, pop.layout), fitOptions()).encode();
+  // The sign bit of the last squared-point sum (before the 2 x 3 min/max sizes).
+  bytes[bytes.size() - 8 - 6 * 8 - 1] = char(0x80);
+  const uint64_t sum = shardChecksum(std::string_view(bytes).substr(0, bytes.size() - 8));
+  for (int i = 0; i < 8; ++i) bytes[bytes.size() - 8 + size_t(i)] = char((sum >> (8 * i)) & 0xff);
+  EXPECT_EQ(kindOf([&] { FitShard::parse(bytes, "negative-zero.acc"); }), ErrorKind::BadInput);
+}
+
 TEST(FitShard, RefusesShardsThatDoNotBelongTogether) {
   const auto pop = makePopulation(20, 0.5, false);
   const FitOptions options = fitOptions();
