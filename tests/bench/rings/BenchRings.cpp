@@ -2,8 +2,10 @@
 // Budget: the whole pipeline has 1.5 s for a 320k-point scan; these three steps
 // aim at <= 300 ms together.
 #include "PopulationData.h"
+#include "measure/Measure.h"
 #include "mesh/BuildMesh.h"
 #include "resample/Resample.h"
+#include "segment/Segmenter.h"
 #include "slice/Slice.h"
 
 #include <benchmark/benchmark.h>
@@ -49,6 +51,20 @@ void BM_Mesh(benchmark::State& s) {
   for (auto _ : s) benchmark::DoNotOptimize(buildMesh(r, b.landmarks));
 }
 
+// What the Studio reruns when a landmark is dropped (issue target: <= 100 ms
+// with the redraw): segment -> slice -> resample -> mesh -> measure on the
+// dense scan, from the aligned points and the edited landmarks.
+void BM_LandmarkDragRerunDense320k(benchmark::State& s) {
+  const auto& b = denseBody();
+  Landmarks edited = b.landmarks;
+  edited.crotch.position.z() += 5.f;  // the crotch dragged 5 mm up
+  for (auto _ : s) {
+    const PartLabels labels = segmentBody(b.points, edited);
+    const BodyMesh mesh = buildMesh(resample(slice(b.points, labels, edited), b.points), edited);
+    benchmark::DoNotOptimize(measureMesh(mesh.vertices, mesh.faces, mesh.part, &edited));
+  }
+}
+
 void runAll(benchmark::State& s, const testdata::Body& b) {
   for (auto _ : s) {
     const RingStack r = resample(slice(b.points, b.labels, b.landmarks), b.points);
@@ -65,5 +81,6 @@ BENCHMARK(BM_Resample)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ResampleDense320k)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Mesh)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SliceResampleMesh)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LandmarkDragRerunDense320k)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SliceResampleMeshDense320k)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

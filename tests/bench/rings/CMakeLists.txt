@@ -3,7 +3,7 @@
 find_package(nlohmann_json 3.11 REQUIRED)
 if(EXISTS "${SF_SHARED_DATA_DIR}/population")
   sf_add_benchmark(bench_rings SOURCES BenchRings.cpp
-    DEPS sf::slice sf::resample sf::mesh nlohmann_json::nlohmann_json)
+    DEPS sf::segment sf::slice sf::resample sf::mesh sf::measure nlohmann_json::nlohmann_json)
   if(TARGET bench_rings)
     target_include_directories(bench_rings PRIVATE "${PROJECT_SOURCE_DIR}/tests/unit/mesh")
   endif()
