@@ -111,6 +111,7 @@ private:
       if (!sums) sums.emplace(sizes, body.mesh, reference);
       sums->add(body.name, fitPoints(body), sizesOf(body, sizes));
     }
+    if (!sums) throwBadUsage("fit needs body meshes or scans");
     return std::move(*sums);
   }
 

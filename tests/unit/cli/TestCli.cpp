@@ -2,6 +2,9 @@
 #include "CliRunner.h"
 #include <gtest/gtest.h>
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
 
 namespace {
 
@@ -59,6 +62,28 @@ TEST(Cli, UnknownCommandOrFlagIsOneLineAndExit2) {
     EXPECT_TRUE(has(r.err, "frobnicate")) << r.err;
     EXPECT_TRUE(r.out.empty()) << r.out;
   }
+}
+
+// The split fit (docs/scale.md): options are checked before any work, and a
+// file that is not a shard is bad input naming it.
+TEST(Cli, SplitFitUsageAndShardErrors) {
+  const std::string dir = std::filesystem::temp_directory_path() / ("sf-cli-split-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string notShard = dir + "/notes.acc";
+  std::ofstream(notShard) << "not a shard\n";
+  const QString model = QString::fromStdString(dir + "/model.ply");
+  const QString shard = QString::fromStdString(notShard);
+  for (const QStringList& args : {QStringList{"fit", "--merge", shard, "--sizes", "bust", "--out", model},
+                                  QStringList{"fit", "--merge", shard},
+                                  QStringList{"fit", shard, "--sizes", "bust", "--out", model, "--partial", shard}}) {
+    const Result r = runCli(args);
+    EXPECT_EQ(r.exitCode, 2) << args.join(' ').toStdString() << "\n" << r.err;
+  }
+  const Result r = runCli({"fit", "--merge", shard, "--out", model});
+  EXPECT_EQ(r.exitCode, 3) << r.err;
+  EXPECT_TRUE(has(r.err, "notes.acc") && has(r.err, "not a ShapeFactor fit shard")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/model.ply"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, NoArgumentsIsAUsageError) {
