@@ -30,7 +30,7 @@ CloudTab::CloudTab(QWidget* parent) : ViewTab(render::ViewKind::Cloud, parent) {
   depthShading_ = new QCheckBox(tr("Depth shading"));
   depthShading_->setObjectName("cloudDepthShading");
   depthShading_->setToolTip(tr("Eye-dome lighting: darkens points behind their neighbours so the "
-                               "surface of a raw cloud shows (costs the same for any number of points)."));
+                               "surface of a raw cloud shows. Off while the camera moves."));
   controls()->addWidget(names_);
   controls()->addWidget(depthShading_);
   controls()->addStretch(1);
@@ -85,7 +85,9 @@ void CloudTab::buildScene(vtkRenderer* renderer) const {
   // Two levels: while the camera moves the on-screen view draws every k-th
   // point only (VtkView hides the detail); figures and the still view draw all.
   const render::CloudLevels levels = render::addCloudLevels(renderer, input, options);
-  render::setEyeDomeLighting(renderer, depthShading_->isChecked());  // the figures too
+  // Depth shading in the view (still frames only) and in its figures.
+  if (renderer == view()->renderer()) view()->setDepthShading(depthShading_->isChecked());
+  else render::setEyeDomeLighting(renderer, depthShading_->isChecked());
   if (renderer == view()->renderer()) view()->hideWhileCameraMoves(levels.detail);
 }
 

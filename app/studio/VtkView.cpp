@@ -1,6 +1,7 @@
 #include "VtkView.h"
 
 #include "render/Camera.h"
+#include "render/EyeDomeLighting.h"
 #include "render/ViewKind.h"
 #include "render/WindowSettings.h"
 
@@ -118,11 +119,17 @@ void VtkView::hideWhileCameraMoves(vtkProp* prop) {
   prop->SetVisibility(!cameraMoving_);
 }
 
+void VtkView::setDepthShading(bool on) {
+  depthShading_ = on;
+  render::setEyeDomeLighting(renderer_, on && !cameraMoving_);
+}
+
 void VtkView::setCameraMoving(bool moving) {
   cameraMoving_ = moving;
   // No render request here: the style renders right after EndInteractionEvent.
   for (const auto& prop : hiddenWhileMoving_)
     if (prop) prop->SetVisibility(!moving);
+  render::setEyeDomeLighting(renderer_, depthShading_ && !moving);
   if (!moving) emit cameraChanged();
 }
 

@@ -36,6 +36,9 @@ public:
   // again when it stops: the level of detail of large clouds. Forgotten by clearScene.
   void hideWhileCameraMoves(vtkProp* prop);
   bool cameraMoving() const { return cameraMoving_; }
+  // Eye-dome lighting for the still view (render/EyeDomeLighting.h); dropped
+  // while the camera moves like the hidden props, so rotation keeps its pace.
+  void setDepthShading(bool on);
   // Schedules a redraw after the scene or camera changed.
   void requestRender();
   // The widget's current image (renders first if needed).
@@ -88,6 +91,7 @@ private:
   QPoint pressPosition_;
   bool dragged_ = false;
   bool cameraMoving_ = false;
+  bool depthShading_ = false;
   std::vector<vtkWeakPointer<vtkProp>> hiddenWhileMoving_;
 };
 

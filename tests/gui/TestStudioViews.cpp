@@ -136,6 +136,24 @@ TEST_F(StudioViews, DepthShadingToggleShadesTheCloud) {
   const QImage shaded = tab->view()->screenshot();
   shaded.save(test::outputPath("cloud_depth_shading.png"));
   EXPECT_GT(differingShare(plain, shaded), 0.02) << "the points are shaded";
+  // While the camera moves the shading is dropped (like the detail points), then
+  // back. The drag starts beside the body, away from the landmark spheres.
+  VtkView* view = tab->view();
+  const QPointF start(view->width() / 8.0, view->height() / 2.0), end = start + QPointF(60, 0);
+  QMouseEvent press(QEvent::MouseButtonPress, start, view->mapToGlobal(start), Qt::LeftButton,
+                    Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(view, &press);
+  QMouseEvent move(QEvent::MouseMove, end, view->mapToGlobal(end), Qt::NoButton, Qt::LeftButton,
+                   Qt::NoModifier);
+  QApplication::sendEvent(view, &move);
+  EXPECT_TRUE(view->cameraMoving());
+  EXPECT_FALSE(render::eyeDomeLightingOn(view->renderer()));
+  QMouseEvent release(QEvent::MouseButtonRelease, end, view->mapToGlobal(end), Qt::LeftButton,
+                      Qt::NoButton, Qt::NoModifier);
+  QApplication::sendEvent(view, &release);
+  QTest::qWait(200);
+  EXPECT_FALSE(view->cameraMoving());
+  EXPECT_TRUE(render::eyeDomeLightingOn(view->renderer()));
   toggle->setChecked(false);
   QTest::qWait(300);
   EXPECT_FALSE(render::eyeDomeLightingOn(tab->view()->renderer()));
