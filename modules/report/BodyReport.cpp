@@ -2,7 +2,7 @@
 #include "core/Error.h"
 #include "io/AtomicFile.h"
 #include "io/PartsFile.h"
-#include "io/PlyWriter.h"
+#include "bodyfile/BodyFile.h"
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -19,13 +19,14 @@ QJsonArray matrixJson(const Mat4d& m) {
   return rows;
 }
 
+// Every landmark set on this body (the landmark step's and those the measure
+// step found), by its Landmarks::kNames name.
 QJsonObject landmarkJson(const BodyState& s) {
   const Landmarks& lm = *s.landmarks;
   const BodyFrame& f = *s.frame;
-  QJsonObject out{{"left_armpit", array3(f.toScan(lm.leftArmpit.position))},
-                  {"right_armpit", array3(f.toScan(lm.rightArmpit.position))},
-                  {"crotch", array3(f.toScan(lm.crotch.position))},
-                  {"neck", array3(f.toScan(lm.neck.position))}};
+  QJsonObject out;
+  for (size_t i = 0; i < Landmarks::kCount; ++i)
+    if (lm.has(i)) out[Landmarks::kNames[i]] = array3(f.toScan(lm.at(i).position));
   return out;
 }
 
@@ -77,15 +78,28 @@ QJsonObject qualityJson(const RingStack& rings) {
 
 }  // namespace
 
-PointCloud bodyMeshInScanFrame(const BodyState& s) {
-  if (!s.mesh || !s.frame) throw Error(ErrorKind::Internal, "no body mesh to write", s.name);
-  PointCloud cloud;
-  cloud.points.reserve(s.mesh->vertices.size());
-  for (const Vec3& v : s.mesh->vertices) cloud.points.push_back(s.frame->toScan(v));
-  cloud.faces = s.mesh->faces;
-  cloud.extra["part"] = std::vector<float>(s.mesh->part.begin(), s.mesh->part.end());
-  cloud.extraTypes["part"] = "uchar";
-  return cloud;
+BodyFileMeta bodyFileMeta(const BodyState& s) {
+  if (!s.mesh || !s.frame || !s.landmarks || !s.measurements)
+    throw Error(ErrorKind::Internal, "no measured body mesh to write", s.name);
+  BodyFileMeta meta;
+  meta.fileToBody = s.frame->scanToBody;
+  const Landmarks& lm = *s.landmarks;
+  meta.landmarks = {{"left_armpit", lm.leftArmpit.position}, {"right_armpit", lm.rightArmpit.position},
+                    {"crotch", lm.crotch.position}, {"neck", lm.neck.position}};
+  meta.levels = s.measurements->levels;
+  for (const std::string& name : s.measurements->fromScan) meta.fromScan[name] = s.measurements->values.at(name);
+  meta.density = s.measurements->density;
+  return meta;
+}
+
+std::vector<uint8_t> partsPerInputPoint(const BodyState& s) {
+  if (!s.labels) throw Error(ErrorKind::Internal, "no part labels to write", s.name);
+  if (!s.cleaning) return s.labels->labels;
+  std::vector<uint8_t> out(s.cleaning->cause.size(), kNotBodyPart);
+  size_t body = 0;
+  for (size_t i = 0; i < out.size(); ++i)
+    if (s.cleaning->cause[i] == uint8_t(PointCause::Body)) out[i] = s.labels->labels.at(body++);
+  return out;
 }
 
 std::string bodyReportJson(const BodyState& s) {
@@ -103,7 +117,14 @@ std::string bodyReportJson(const BodyState& s) {
     QJsonObject m;
     for (const auto& [name, value] : s.measurements->values) m[QString::fromStdString(name)] = value;
     root["measurements"] = m;
+    if (s.measurements->density > 0) root["density_kg_per_l"] = s.measurements->density;
     if (s.frame) root["levels"] = levelsJson(s);
+  }
+  if (s.cleaning) {
+    root["removed"] = QJsonObject{{"floor", double(s.cleaning->count(PointCause::Floor))},
+                                  {"outliers", double(s.cleaning->count(PointCause::Outlier))},
+                                  {"objects", double(s.cleaning->count(PointCause::Object))}};
+    root["noise_mm"] = s.cleaning->noiseMm;
   }
   if (s.labels) {
     QJsonArray counts;
@@ -143,8 +164,8 @@ BodyOutputs bodyOutputPaths(const std::string& dir, const std::string& stem, boo
 void writeBodyOutputs(const BodyState& s, const BodyOutputs& out) {
   for (const std::string* path : {&out.mesh, &out.report, &out.parts})
     if (!path->empty()) io::ensureNotSameFile(s.scan.sourcePath, *path);
-  io::writePly(out.mesh, bodyMeshInScanFrame(s));
-  if (!out.parts.empty()) io::writeParts(out.parts, s.labels->labels);
+  writeBodyFile(out.mesh, *s.mesh, bodyFileMeta(s));
+  if (!out.parts.empty()) io::writeParts(out.parts, partsPerInputPoint(s));
   // The report last: its presence marks a finished body (batch skipping).
   io::writeTextAtomically(out.report, bodyReportJson(s));
 }

@@ -6,6 +6,17 @@
 namespace sf::plugins {
 namespace {
 
+// The hull of noisy points lies outside the surface by more the noisier the
+// scan. Calibrated on six public scans with noise added (tests/integration/
+// scan/TestCleaning.cpp): the growth over the public set's 0.7 mm is
+// 5.6 (sigma - 0.7)^2 mm (+1.7 mm at sigma 1.27, +9.4 mm at 2.0).
+double noiseGrowth(const BodyState& s) {
+  constexpr double kReferenceSigma = 0.7, kGrowthPerMm2 = 5.6;
+  if (!s.cleaning || s.cleaning->noiseMm <= kReferenceSigma) return 0.0;
+  const double excess = s.cleaning->noiseMm - kReferenceSigma;
+  return kGrowthPerMm2 * excess * excess;
+}
+
 // The bust girth is set by the two breast apexes, which the 72-ray rings
 // round off (about -6 mm on the public scans); the scan points keep them. The
 // level stays the mesh's (a noisy point profile finds worse levels).
@@ -15,15 +26,29 @@ void retakeBustOnPoints(const BodyState& s, Measurements& m) {
   const MeasureOptions defaults;
   const CloudSections points(s.bodyPoints, s.labels->labels, defaults.slabHalfWidth,
                              defaults.profileHalfWidth);
-  m.set("bust", points.girth(level->second), level->second);
+  m.set("bust", points.girth(level->second) - noiseGrowth(s), level->second);
+  m.fromScan.insert("bust");
+}
+
+// The landmarks the sizes were found at join the landmark step's (a
+// landmark the user placed by hand stays where it is).
+void keepMeasuredLandmarks(const Measurements& m, Landmarks& landmarks) {
+  for (const auto& [name, point] : m.points) {
+    const size_t i = Landmarks::indexOf(name);
+    if (i == Landmarks::kCount || landmarks.at(i).manual) continue;
+    landmarks.at(i).position = point;
+    landmarks.at(i).confidence = 1.0;
+    landmarks.at(i).located = true;
+  }
 }
 
 class MeasureStep : public Step {
 public:
   StepInfo info() const override {
     return {"measure.tape", "measure", "Tape measures",
-            "Stature, bust, underbust, waist, hip girths (convex-hull perimeters, arms "
-            "excluded), crotch and armpit heights."};
+            "Stature, trunk, neck and limb girths (convex-hull perimeters), heights, "
+            "lengths, body volume and mass, and the landmarks they rest on "
+            "(docs/measurements.md)."};
   }
   ParameterSchema parameters() const override {
     return {{"source", ParameterType::Choice, std::string("mesh"), 0, 0, "",
@@ -35,7 +60,9 @@ public:
             {"buttock_plateau", ParameterType::Double, 0.2, 0, 5, "mm",
              "Body mesh: hip level at the centre of the back's plateau within this of the most "
              "posterior point (smoothing shifts the single maximum down); 0 = that point itself "
-             "(docs/measurements.md)"}};
+             "(docs/measurements.md)"},
+            {"density", ParameterType::Double, 1.04, 0.5, 2.0, "kg/L",
+             "Body density for body_mass_kg = body_volume_l x density"}};
   }
 
 protected:
@@ -47,12 +74,17 @@ protected:
     const Landmarks* lm = s.landmarks ? &*s.landmarks : nullptr;
     MeasureOptions meshOptions;
     meshOptions.buttockPlateau = p.getDouble(parameters(), "buttock_plateau");
+    meshOptions.density = p.getDouble(parameters(), "density");
     Measurements m = useMesh
                          ? measureMesh(s.mesh->vertices, s.mesh->faces, s.mesh->part, lm, meshOptions)
                          : measureCloud(s.bodyPoints, s.labels->labels, lm);
     if (useMesh && s.labels && p.getBool(parameters(), "bust_from_points")) retakeBustOnPoints(s, m);
     // The mesh's top cap sits below the crown the scanner missed; align restored it.
-    if (s.frame && s.frame->stature > 0) m.set("stature", s.frame->stature, s.frame->stature);
+    if (s.frame && s.frame->stature > 0) {
+      m.set("stature", s.frame->stature, s.frame->stature);
+      m.fromScan.insert("stature");
+    }
+    if (s.landmarks) keepMeasuredLandmarks(m, *s.landmarks);
     s.measurements = m;
   }
 };
