@@ -1,5 +1,5 @@
 sf_add_module(shapefactor
-  SOURCES BodyFile.cpp FitAccumulator.cpp Model.cpp ModelFile.cpp Morpher.cpp PopulationBody.cpp LeaveOneOut.cpp
+  SOURCES BodyFile.cpp FitAccumulator.cpp FitShard.cpp Model.cpp ModelFile.cpp Morpher.cpp PopulationBody.cpp LeaveOneOut.cpp
           SizeCalibration.cpp
           SurfaceDistance.cpp
   PUBLIC_DEPS sf::core sf::measure sf::bodyfile

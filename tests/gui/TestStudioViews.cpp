@@ -8,10 +8,12 @@
 #include "StudioSession.h"
 #include "ViewTab.h"
 #include "VtkView.h"
+#include "render/EyeDomeLighting.h"
 #include "shapefactor/Model.h"
 #include "shapefactor/PopulationBody.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFileInfo>
 #include <QMouseEvent>
@@ -118,6 +120,43 @@ TEST_F(StudioViews, ClickedVertexIsPlottedWithOnePointPerProcessedBody) {
   EXPECT_EQ(alone.vertexPlotPointCount(), 0);
   EXPECT_TRUE(alone.vertexPlotNote().contains("Process the population"));
   EXPECT_TRUE(alone.vertexPlotTitle().contains("R²"));
+}
+
+TEST_F(StudioViews, DepthShadingToggleShadesTheCloud) {
+  ViewTab* tab = window_->tab(render::ViewKind::Cloud);
+  window_->showView(render::ViewKind::Cloud);
+  auto* toggle = tab->findChild<QCheckBox*>("cloudDepthShading");
+  ASSERT_NE(toggle, nullptr);
+  toggle->setChecked(false);
+  QTest::qWait(300);
+  const QImage plain = tab->view()->screenshot();
+  toggle->setChecked(true);
+  QTest::qWait(300);
+  EXPECT_TRUE(render::eyeDomeLightingOn(tab->view()->renderer()));
+  const QImage shaded = tab->view()->screenshot();
+  shaded.save(test::outputPath("cloud_depth_shading.png"));
+  EXPECT_GT(differingShare(plain, shaded), 0.02) << "the points are shaded";
+  // While the camera moves the shading is dropped (like the detail points), then
+  // back. The drag starts beside the body, away from the landmark spheres.
+  VtkView* view = tab->view();
+  const QPointF start(view->width() / 8.0, view->height() / 2.0), end = start + QPointF(60, 0);
+  QMouseEvent press(QEvent::MouseButtonPress, start, view->mapToGlobal(start), Qt::LeftButton,
+                    Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(view, &press);
+  QMouseEvent move(QEvent::MouseMove, end, view->mapToGlobal(end), Qt::NoButton, Qt::LeftButton,
+                   Qt::NoModifier);
+  QApplication::sendEvent(view, &move);
+  EXPECT_TRUE(view->cameraMoving());
+  EXPECT_FALSE(render::eyeDomeLightingOn(view->renderer()));
+  QMouseEvent release(QEvent::MouseButtonRelease, end, view->mapToGlobal(end), Qt::LeftButton,
+                      Qt::NoButton, Qt::NoModifier);
+  QApplication::sendEvent(view, &release);
+  QTest::qWait(200);
+  EXPECT_FALSE(view->cameraMoving());
+  EXPECT_TRUE(render::eyeDomeLightingOn(view->renderer()));
+  toggle->setChecked(false);
+  QTest::qWait(300);
+  EXPECT_FALSE(render::eyeDomeLightingOn(tab->view()->renderer()));
 }
 
 TEST_F(StudioViews, ColourMapChoiceChangesTheRenderedColours) {

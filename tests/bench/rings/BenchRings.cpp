@@ -2,8 +2,10 @@
 // Budget: the whole pipeline has 1.5 s for a 320k-point scan; these three steps
 // aim at <= 300 ms together.
 #include "PopulationData.h"
+#include "measure/Measure.h"
 #include "mesh/BuildMesh.h"
 #include "resample/Resample.h"
+#include "segment/Segmenter.h"
 #include "slice/Slice.h"
 
 #include <benchmark/benchmark.h>
@@ -35,10 +37,32 @@ void BM_Resample(benchmark::State& s) {
   for (auto _ : s) benchmark::DoNotOptimize(resample(c, b.points));
 }
 
+// Resample alone on the dense scan; CPU time is the whole process's (resample
+// runs its slabs on every core), so CPU / real time shows the parallel use.
+void BM_ResampleDense320k(benchmark::State& s) {
+  const auto& b = denseBody();
+  const ContourStack c = slice(b.points, b.labels, b.landmarks);
+  for (auto _ : s) benchmark::DoNotOptimize(resample(c, b.points));
+}
+
 void BM_Mesh(benchmark::State& s) {
   const auto& b = body();
   const RingStack r = resample(slice(b.points, b.labels, b.landmarks), b.points);
   for (auto _ : s) benchmark::DoNotOptimize(buildMesh(r, b.landmarks));
+}
+
+// What the Studio reruns when a landmark is dropped (issue target: <= 100 ms
+// with the redraw): segment -> slice -> resample -> mesh -> measure on the
+// dense scan, from the aligned points and the edited landmarks.
+void BM_LandmarkDragRerunDense320k(benchmark::State& s) {
+  const auto& b = denseBody();
+  Landmarks edited = b.landmarks;
+  edited.crotch.position.z() += 5.f;  // the crotch dragged 5 mm up
+  for (auto _ : s) {
+    const PartLabels labels = segmentBody(b.points, edited);
+    const BodyMesh mesh = buildMesh(resample(slice(b.points, labels, edited), b.points), edited);
+    benchmark::DoNotOptimize(measureMesh(mesh.vertices, mesh.faces, mesh.part, &edited));
+  }
 }
 
 void runAll(benchmark::State& s, const testdata::Body& b) {
@@ -54,7 +78,9 @@ void BM_SliceResampleMeshDense320k(benchmark::State& s) { runAll(s, denseBody())
 
 BENCHMARK(BM_Slice)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Resample)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ResampleDense320k)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Mesh)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SliceResampleMesh)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LandmarkDragRerunDense320k)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SliceResampleMeshDense320k)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
