@@ -9,8 +9,9 @@ add_executable(shapefactor
   CommandPlugins.cpp
   CommandProcess.cpp ScanBatch.h ScanBatch.cpp
   CommandDemo.cpp CommandMeasure.cpp
-  CommandFit.cpp CommandMorph.cpp CommandEvaluate.cpp BodyMeshFile.h BodyMeshFile.cpp)
-target_link_libraries(shapefactor PRIVATE sf::shapefactor)
+  CommandFit.cpp CommandMorph.cpp CommandEvaluate.cpp BodyMeshFile.h BodyMeshFile.cpp
+  CommandGrade.cpp)
+target_link_libraries(shapefactor PRIVATE sf::shapefactor sf::grading)
 set_target_properties(shapefactor PROPERTIES OUTPUT_NAME shapefactor AUTOMOC OFF)
 target_link_libraries(shapefactor PRIVATE sf::pipeline sf::report sf::phantom sf::io sf::measure Qt6::Core)
 target_compile_definitions(shapefactor PRIVATE SF_VERSION="${PROJECT_VERSION}")

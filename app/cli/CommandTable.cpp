@@ -11,6 +11,7 @@ std::unique_ptr<Command> makeRenderCommand();
 std::unique_ptr<Command> makeDemoCommand();
 std::unique_ptr<Command> makeMeasureCommand();
 std::unique_ptr<Command> makeFitCommand(), makeMorphCommand(), makeEvaluateCommand();
+std::unique_ptr<Command> makeGradeCommand();
 
 const std::vector<std::unique_ptr<Command>>& commandTable() {
   static const std::vector<std::unique_ptr<Command>> table = [] {
@@ -19,6 +20,7 @@ const std::vector<std::unique_ptr<Command>>& commandTable() {
     commands.push_back(makeRenderCommand());
     commands.push_back(makeMeasureCommand());
     for (auto make : {makeFitCommand, makeMorphCommand, makeEvaluateCommand}) commands.push_back(make());
+    commands.push_back(makeGradeCommand());
     commands.push_back(makeDemoCommand());
     commands.push_back(makePluginsCommand());
     commands.push_back(makeHelpCommand());
