@@ -26,7 +26,7 @@ public:
 
 private:
   std::vector<Triangle> faces_;
-  std::vector<Vec3d> referenceNormals_;  // unit face normals (zero for a degenerate face)
+  std::vector<Vec3> referenceNormals_;   // unit face normals (zero for a degenerate face)
 };
 
 // Litres enclosed by the triangles (sum of v0 . (v1 x v2) / 6), positive when
