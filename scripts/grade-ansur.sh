@@ -16,7 +16,8 @@ data="$root/../shared/data"
 table="$data/ansur/ANSUR_II_FEMALE.csv"
 [[ -x "$cli" ]] || { echo "no $cli: build the apps target first" >&2; exit 2; }
 [[ -f "$table" ]] || { echo "no ANSUR table at $table" >&2; exit 2; }
-if ! python3 -c "import matplotlib" 2>/dev/null; then  # only for the figures, not in setup.sh
+python=/usr/bin/python3  # Debian's, where python3-matplotlib goes (not a pyenv/venv one on PATH)
+if ! "$python" -c "import matplotlib" 2>/dev/null; then  # only for the figures, not in setup.sh
   echo "installing python3-matplotlib for the figures"
   apt-get install -y python3-matplotlib >/dev/null || { apt-get update >/dev/null && apt-get install -y python3-matplotlib >/dev/null; }
 fi
@@ -41,7 +42,9 @@ timed() {  # label, then the grade arguments
     > "$out/grade.log" 2> "$out/time.log"
   local wall; wall="$(grep 'Elapsed (wall clock)' "$out/time.log" | awk '{print $NF}')"
   local rss; rss="$(grep 'Maximum resident' "$out/time.log" | awk '{print $NF}')"
-  echo "$label: wall $wall, max RSS ${rss} KB, load before $load" | tee -a "$log"
+  local user; user="$(grep 'User time' "$out/time.log" | awk '{print $NF}')"
+  local sys; sys="$(grep 'System time' "$out/time.log" | awk '{print $NF}')"
+  echo "$label: wall $wall, user ${user} s, sys ${sys} s, max RSS ${rss} KB, load before $load" | tee -a "$log"
 }
 for run in 1 2 3; do timed "open loop, no bodies, run $run" --out "$out/open"; done
 timed "closed loop, no bodies" --closed-loop --out "$out/closed"
@@ -49,6 +52,6 @@ timed "open loop, --bodies ply" --bodies ply --out "$out/ply"
 du -sh "$out/ply" | tee -a "$log"
 [[ "${KEEP_BODIES:-0}" == 1 ]] || find "$out/ply" -name '*.body.ply' -delete
 
-python3 "$root/scripts/grade-figures.py" "$out/open/grade.csv" "$out/closed/grade.csv" "$root/docs/images" \
+"$python" "$root/scripts/grade-figures.py" "$out/open/grade.csv" "$out/closed/grade.csv" "$root/docs/images" \
   | tee "$out/figures.md"
 echo "wrote $root/docs/images/grading-*.png, $out/figures.md and $log"

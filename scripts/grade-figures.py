@@ -86,23 +86,27 @@ def gap_histogram(open_rows, closed_rows, path):
 
 
 def requested_achieved(rows, sizes, path):
-    fig, axes = plt.subplots(1, len(sizes), figsize=(4 * len(sizes), 4))
-    if len(sizes) == 1:
-        axes = [axes]
+    """Top row: achieved against requested; bottom row: the same points as
+    achieved - requested, where millimetres can be seen."""
+    fig, axes = plt.subplots(2, len(sizes), figsize=(4 * len(sizes), 7.5), squeeze=False)
     inside, outside = split(rows)
-    for ax, s in zip(axes, sizes):
+    for column, s in enumerate(sizes):
+        top, bottom = axes[0][column], axes[1][column]
         for group, label in ((inside, "in range"), (outside, "out of range")):
             pts = [(float(r[s + "_requested"]), float(r[s + "_achieved"])) for r in group
                    if r[s + "_requested"] and r[s + "_achieved"]]
-            ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=3, alpha=0.5, label=label)
+            top.scatter([p[0] for p in pts], [p[1] for p in pts], s=3, alpha=0.5, label=label)
+            bottom.scatter([p[0] for p in pts], [p[1] - p[0] for p in pts], s=3, alpha=0.5, label=label)
         lo = min(float(r[s + "_requested"]) for r in graded(rows))
         hi = max(float(r[s + "_requested"]) for r in graded(rows))
-        ax.plot([lo, hi], [lo, hi], "k-", lw=0.8)
-        ax.set_xlabel(f"{s} requested, mm")
-        ax.set_ylabel(f"{s} achieved, mm")
-        ax.set_title(s)
-        ax.legend(markerscale=4)
-    fig.suptitle("ANSUR II women: requested vs achieved (open loop)")
+        top.plot([lo, hi], [lo, hi], "k-", lw=0.8)
+        bottom.axhline(0, color="k", lw=0.8)
+        top.set_ylabel(f"{s} achieved, mm")
+        top.set_title(s)
+        top.legend(markerscale=4)
+        bottom.set_xlabel(f"{s} requested, mm")
+        bottom.set_ylabel("achieved - requested, mm")
+    fig.suptitle("ANSUR II women: requested vs achieved per size (open loop)")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
 
