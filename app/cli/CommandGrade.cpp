@@ -1,9 +1,10 @@
 // `shapefactor grade MODEL --table CHART.csv --out DIR`: one morphed,
 // re-measured body per row of a size chart or customer table (modules/grading).
+#include "BodyMeshFile.h"
 #include "Command.h"
 #include "core/Error.h"
 #include "grading/GradeRun.h"
-#include <cstdlib>
+#include <cmath>
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
@@ -52,7 +53,7 @@ public:
     request.bodies = args.option("--bodies").value_or("none");
     request.closedLoop = args.flag("--closed-loop");
     request.force = args.flag("--force");
-    if (const auto threads = args.option("--threads")) request.threads = int(parseThreads(*threads));
+    if (const auto threads = args.option("--threads")) request.threads = parseThreads(*threads);
     const std::vector<std::string> positionals = args.positionals();
     args.finish();
     if (positionals.size() != 1) throwBadUsage("grade needs exactly one MODEL.ply");
@@ -73,11 +74,10 @@ public:
   }
 
 private:
-  static long parseThreads(const std::string& text) {
-    char* end = nullptr;
-    const long n = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || n < 1 || n > 256) throwBadUsage("--threads needs a number 1..256");
-    return n;
+  static int parseThreads(const std::string& text) {
+    const double n = parseNumber(text, "--threads");
+    if (n < 1 || n > 256 || n != std::floor(n)) throwBadUsage("--threads needs a whole number 1..256");
+    return int(n);
   }
 };
 
