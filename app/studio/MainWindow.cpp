@@ -9,6 +9,7 @@
 #include "PipelineDock.h"
 #include "PipelineRunner.h"
 #include "PluginsDialog.h"
+#include "PopulationFit.h"
 #include "ProjectFile.h"
 #include "StudioSession.h"
 #include "VtkView.h"
@@ -21,6 +22,7 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -205,6 +207,12 @@ void MainWindow::buildMenus() {
   pipeline->addAction(tr("&Cancel"), QKeySequence(Qt::Key_Escape), runner_,
                       &PipelineRunner::cancel);
 
+  QMenu* model = menuBar()->addMenu(tr("&Model"));
+  model->addAction(tr("&Fit model from population…"), this, &MainWindow::fitModelDialog);
+  model->addAction(tr("&Open model…"), this, &MainWindow::openModelDialog);
+  saveModelAction_ = model->addAction(tr("&Save model as…"), this, &MainWindow::saveModelDialog);
+  saveModelAction_->setEnabled(false);
+
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&Plugins…"), this, [this] { showPluginsDialog(); });
 }
@@ -351,13 +359,71 @@ bool MainWindow::openModel(const QString& path) {
     showError(tr("Model"), QString::fromStdString(e.message()));
     return false;
   }
+  useModel(model, tr("opened model %1").arg(path));
+  return true;
+}
+
+void MainWindow::useModel(std::shared_ptr<const shapefactor::Model> model, const QString& origin) {
+  model_ = model;
   heatmap_->setModel(model);
   morph_->setModel(model);
-  log(tr("opened model %1 (%2 sizes, %3 vertices)")
-          .arg(path)
-          .arg(model->sizes().size())
-          .arg(model->vertexCount()));
+  saveModelAction_->setEnabled(true);
+  log(tr("%1 (%2 sizes, %3 vertices)").arg(origin).arg(model->sizes().size()).arg(model->vertexCount()));
+}
+
+bool MainWindow::fitModel(const std::vector<std::string>& sizes) {
+  if (runner_->busy()) {
+    log(tr("a run is in progress; fit the model when it has finished"));
+    return false;
+  }
+  std::shared_ptr<const shapefactor::Model> model;
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  try {
+    model = std::make_shared<const shapefactor::Model>(fitProcessedScans(*session_, sizes));
+  } catch (const Error& e) {
+    QApplication::restoreOverrideCursor();
+    showError(tr("Fit model"), QString::fromStdString(e.message()));
+    return false;
+  }
+  QApplication::restoreOverrideCursor();
+  QStringList names;
+  for (const std::string& s : sizes) names << QString::fromStdString(s);
+  useModel(model, tr("fitted a model on %1 processed scans, sizes %2")
+                      .arg(model->data().members.size())
+                      .arg(names.join(",")));
   return true;
+}
+
+void MainWindow::fitModelDialog() {
+  const size_t processed = processedScans(*session_).size();
+  QStringList suggested;
+  for (const std::string& s : suggestedFitSizes(*session_)) suggested << QString::fromStdString(s);
+  bool ok = false;
+  const QString text = QInputDialog::getText(
+      this, tr("Fit model from population"),
+      tr("Sizes the model is driven by (comma-separated); fitted on the %1 processed scan(s):").arg(processed),
+      QLineEdit::Normal, suggested.join(","), &ok);
+  if (ok) fitModel(parseSizeList(text.toStdString()));
+}
+
+bool MainWindow::saveModel(const QString& path) {
+  if (!model_) {
+    showError(tr("Save model"), tr("No model: fit or open one first."));
+    return false;
+  }
+  try {
+    shapefactor::writeModel(path.toStdString(), *model_);
+  } catch (const Error& e) {
+    showError(tr("Save model"), QString::fromStdString(e.message()));
+    return false;
+  }
+  log(tr("saved model %1").arg(path));
+  return true;
+}
+
+void MainWindow::saveModelDialog() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save shape-factor model"), {}, tr("Models (*.ply)"));
+  if (!path.isEmpty()) saveModel(path.endsWith(".ply", Qt::CaseInsensitive) ? path : path + ".ply");
 }
 
 void MainWindow::openModelDialog() {

@@ -7,6 +7,7 @@
 #include "core/Landmarks.h"
 #include "render/ViewKind.h"
 #include <QMainWindow>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,8 @@ class QMenu;
 class QPlainTextEdit;
 class QTabWidget;
 class QUndoStack;
+
+namespace sf::shapefactor { class Model; }
 
 namespace sf::studio {
 
@@ -62,6 +65,12 @@ public:
   bool saveProjectAs(const QString& path);
   // Loads a shape-factor model (shapefactor fit) into the heatmap and morph views.
   bool openModel(const QString& path);
+  // Model > Fit model from population: fits the processed scans on `sizes`
+  // (PopulationFit.h) and shows the model like an opened one.
+  bool fitModel(const std::vector<std::string>& sizes);
+  // Model > Save model as: MODEL.ply and its MODEL.json (docs/model-file.md).
+  bool saveModel(const QString& path);
+  std::shared_ptr<const shapefactor::Model> model() const { return model_; }
   void runPipeline(const std::string& from, const std::string& to, bool allScans);
   // Exports the current view (or every view with content); returns the files written.
   QStringList exportFigures(const FigureSettings& settings, const QString& pngPath);
@@ -100,6 +109,9 @@ private:
   void saveProjectDialog();
   void exportFigureDialog();
   void openModelDialog();
+  void fitModelDialog();
+  void saveModelDialog();
+  void useModel(std::shared_ptr<const shapefactor::Model> model, const QString& origin);
 
   StudioSession* session_;
   PipelineRunner* runner_;
@@ -110,6 +122,8 @@ private:
   QGridLayout* grid_;
   QAction* splitAction_ = nullptr;
   QAction* linkAction_ = nullptr;
+  QAction* saveModelAction_ = nullptr;
+  std::shared_ptr<const shapefactor::Model> model_;
   bool split_ = false;
   bool linked_ = false;
   int currentView_ = 0;

@@ -1,0 +1,99 @@
+// Model > Fit model from population and Save model as, through the main
+// window's dialog-free entry points, on four processed population scans.
+#include "GuiTestSupport.h"
+#include "MainWindow.h"
+#include "MorphTab.h"
+#include "PipelineRunner.h"
+#include "PopulationFit.h"
+#include "StudioSession.h"
+#include "shapefactor/ModelFile.h"
+#include "shapefactor/Morpher.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QMenuBar>
+#include <QSettings>
+#include <gtest/gtest.h>
+
+using namespace sf;
+using namespace sf::studio;
+
+namespace {
+
+class ModelMenu : public ::testing::Test {
+protected:
+  static void SetUpTestSuite() {
+    test::ensureApplication();
+    QSettings().clear();
+    for (int i = 1; i <= 4; ++i) {
+      const QString path = QString(SF_SHARED_DATA_DIR "/population/f%1.scan.ply").arg(i, 3, 10, QChar('0'));
+      if (QFileInfo::exists(path)) scans_ << path;
+    }
+    if (scans_.size() < 4) return;
+    window_ = new MainWindow;
+    window_->setInteractive(false);
+    window_->openScans(scans_);
+    window_->runPipeline({}, {}, true);
+    ranOk_ = window_->runner().waitForFinished(500000) && window_->failedRuns() == 0;
+  }
+  static void TearDownTestSuite() {
+    delete window_;
+    window_ = nullptr;
+  }
+  void SetUp() override {
+    if (scans_.size() < 4) GTEST_SKIP() << "needs four population scans";
+    ASSERT_TRUE(ranOk_) << window_->logText().toStdString();
+  }
+  static MainWindow* window_;
+  static QStringList scans_;
+  static bool ranOk_;
+};
+MainWindow* ModelMenu::window_ = nullptr;
+QStringList ModelMenu::scans_;
+bool ModelMenu::ranOk_ = false;
+
+TEST_F(ModelMenu, TheMenuOffersFitOpenAndSave) {
+  QStringList actions;
+  for (QAction* menu : window_->menuBar()->actions())
+    if (menu->text() == "&Model")
+      for (QAction* a : menu->menu()->actions()) actions << a->text();
+  EXPECT_EQ(actions, (QStringList{"&Fit model from population…", "&Open model…", "&Save model as…"}));
+}
+
+TEST_F(ModelMenu, FitsTheProcessedScansAndShowsTheModel) {
+  EXPECT_EQ(suggestedFitSizes(window_->session()), (std::vector<std::string>{"bust", "waist", "hip", "stature"}));
+  ASSERT_TRUE(window_->fitModel({"bust", "stature"})) << window_->logText().toStdString();
+  ASSERT_TRUE(window_->model());
+  EXPECT_EQ(window_->model()->sizes(), (std::vector<std::string>{"bust", "stature"}));
+  EXPECT_EQ(window_->model()->data().members.size(), 4u);
+  EXPECT_TRUE(window_->morphTab()->hasModel());
+  EXPECT_TRUE(window_->logText().contains("fitted a model on 4 processed scans, sizes bust,stature"));
+  // A morph of the fitted model grows with the bust asked for.
+  const auto small = window_->model()->morph({{"bust", 850}}), large = window_->model()->morph({{"bust", 950}});
+  EXPECT_GT(shapefactor::measureMorph(*window_->model(), large).get("bust").value_or(0),
+            shapefactor::measureMorph(*window_->model(), small).get("bust").value_or(0) + 50);
+}
+
+TEST_F(ModelMenu, AFitThatCannotBeMadeSaysWhy) {
+  EXPECT_FALSE(window_->fitModel({"bust", "waist", "hip", "stature"}));  // 4 sizes need 6 scans
+  EXPECT_TRUE(window_->logText().contains("needs at least 6 processed scans; 4 are processed"))
+      << window_->logText().toStdString();
+  EXPECT_FALSE(window_->fitModel({"bust", "no_such_size"}));
+  EXPECT_TRUE(window_->logText().contains("has no measured size 'no_such_size'"));
+  EXPECT_EQ(parseSizeList(" bust, waist ,,hip"), (std::vector<std::string>{"bust", "waist", "hip"}));
+}
+
+TEST_F(ModelMenu, SavedModelReadsBackWithItsSizes) {
+  ASSERT_TRUE(window_->fitModel({"bust", "hip"}));
+  const QString path = QDir::tempPath() + "/sf-gui-model-" + QString::number(QCoreApplication::applicationPid()) + ".ply";
+  ASSERT_TRUE(window_->saveModel(path)) << window_->logText().toStdString();
+  const shapefactor::Model back = shapefactor::readModel(path.toStdString());
+  EXPECT_EQ(back.sizes(), (std::vector<std::string>{"bust", "hip"}));
+  EXPECT_EQ(back.vertexCount(), window_->model()->vertexCount());
+  QFile::remove(path);
+  QFile::remove(QString(path).replace(".ply", ".json"));
+}
+
+}  // namespace
