@@ -65,9 +65,13 @@ public:
 
     keepFreedMemoryInTheHeap();
     const grading::GradeSummary s = grading::runGrade(request, ctx.err());
+    ctx.out().setf(std::ios::fixed);
+    ctx.out().precision(2);
     ctx.out() << s.rows << " rows: " << s.graded << " graded (" << s.inRange << " in the population's range, "
               << s.flagged << " flagged), " << s.failed << " failed; worst gap in range "
-              << s.gapInRange.max << " mm, median " << s.gapInRange.median << " mm; " << s.seconds << " s\n"
+              << s.gapInRange.max << " mm, median " << s.gapInRange.median << " mm; " << s.seconds << " s";
+    if (s.resumed > 0) ctx.out() << " (" << s.resumed << " rows from an earlier run)";
+    ctx.out() << "\n"
               << "wrote " << request.outDir << "/grade.csv and grade.json\n";
     if (s.graded == 0) throwBadInput(request.tablePath, "no row could be graded", "see status in grade.csv");
     return 0;
