@@ -40,8 +40,7 @@ QJsonObject readJson(const std::string& path) {
   return QJsonDocument::fromJson(QByteArray::fromStdString(text.str())).object();
 }
 
-class GradeAnsur : public ::testing::Test {
-protected:
+struct GradeAnsur : ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = (fs::temp_directory_path() / ("sf-grade-ansur-" + std::to_string(::getpid()))).string();
     fs::create_directories(dir_ + "/bodies");
@@ -92,12 +91,14 @@ protected:
 };
 std::string GradeAnsur::dir_;
 
-TEST_F(GradeAnsur, OpenLoopWithBodyFiles) {
-  const std::string out = dir_ + "/open";
-  const auto r = grade(out, {"--bodies", "ply"});
+// ctest runs every TEST in a process of its own, each processing the 30 scans
+// again (minutes under ASan): the three checks share one test.
+void openLoopWithBodyFiles(const std::string& dir) {
+  const std::string out = dir + "/open";
+  const auto r = GradeAnsur::grade(out, {"--bodies", "ply"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   int inRange = 0;
-  const double worst = worstInRangeGap(out + "/grade.csv", inRange);
+  const double worst = GradeAnsur::worstInRangeGap(out + "/grade.csv", inRange);
   std::printf("open loop: %d of %d ANSUR rows in range, worst gap %.2f mm\n", inRange, kRows, worst);
   EXPECT_GE(inRange, kRows / 2);
   EXPECT_LE(worst, 2.0);  // the issue figure; docs/grading.md has the figures of the whole table
@@ -110,30 +111,45 @@ TEST_F(GradeAnsur, OpenLoopWithBodyFiles) {
   EXPECT_EQ(body.extra.count("part"), 1u);
 }
 
-TEST_F(GradeAnsur, ClosedLoopMeetsInRangeRequestsToHalfAMillimetre) {
-  const std::string out = dir_ + "/closed";
-  const auto r = grade(out, {"--closed-loop", "--threads", "2"});
+void closedLoopMeetsInRangeRequestsToHalfAMillimetre(const std::string& dir) {
+  const std::string out = dir + "/closed";
+  const auto r = GradeAnsur::grade(out, {"--closed-loop", "--threads", "2"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   int inRange = 0;
-  const double worst = worstInRangeGap(out + "/grade.csv", inRange);
+  const double worst = GradeAnsur::worstInRangeGap(out + "/grade.csv", inRange);
   std::printf("closed loop: %d rows in range, worst gap %.3f mm\n", inRange, worst);
   EXPECT_LE(worst, 0.5);
   EXPECT_FALSE(fs::exists(out + "/10037.body.ply"));  // --bodies none is the default
-  const auto again = grade(out, {"--closed-loop"});
+  const auto again = GradeAnsur::grade(out, {"--closed-loop"});
   EXPECT_EQ(again.exitCode, 0);
   EXPECT_EQ(readJson(out + "/grade.json")["resumed"].toInt(), kRows);
 }
 
-TEST_F(GradeAnsur, NoGradableRowIsExit3AndBadOptionsExit2) {
-  const std::string bad = dir_ + "/bad.csv";
+void noGradableRowIsExit3AndBadOptionsExit2(const std::string& dir) {
+  const std::string bad = dir + "/bad.csv";
   std::ofstream(bad) << "id,bust,hip\na,50,1000\nb,,1000\nc,abc,1000\n";
-  const auto r = runCli({"grade", QString::fromStdString(model()), "--table", QString::fromStdString(bad), "--out",
-                         QString::fromStdString(dir_ + "/bad")}, {}, 60000);
+  const auto r = runCli({"grade", QString::fromStdString(GradeAnsur::model()), "--table", QString::fromStdString(bad), "--out",
+                         QString::fromStdString(dir + "/bad")}, {}, 60000);
   EXPECT_EQ(r.exitCode, 3) << r.err;
-  EXPECT_TRUE(fs::exists(dir_ + "/bad/grade.csv"));  // the reasons are written all the same
-  EXPECT_EQ(grade(dir_ + "/x", {"--bodies", "fbx"}).exitCode, 2);
-  EXPECT_EQ(grade(dir_ + "/x", {"--threads", "0"}).exitCode, 2);
-  EXPECT_EQ(runCli({"grade", QString::fromStdString(model())}, {}, 60000).exitCode, 2);
+  EXPECT_TRUE(fs::exists(dir + "/bad/grade.csv"));  // the reasons are written all the same
+  EXPECT_EQ(GradeAnsur::grade(dir + "/x", {"--bodies", "fbx"}).exitCode, 2);
+  EXPECT_EQ(GradeAnsur::grade(dir + "/x", {"--threads", "0"}).exitCode, 2);
+  EXPECT_EQ(runCli({"grade", QString::fromStdString(GradeAnsur::model())}, {}, 60000).exitCode, 2);
+}
+
+TEST_F(GradeAnsur, FortyWomenOpenLoopClosedLoopAndExitCodes) {
+  {
+    SCOPED_TRACE("open loop with PLY bodies");
+    openLoopWithBodyFiles(dir_);
+  }
+  {
+    SCOPED_TRACE("closed loop");
+    closedLoopMeetsInRangeRequestsToHalfAMillimetre(dir_);
+  }
+  {
+    SCOPED_TRACE("exit codes");
+    noGradableRowIsExit3AndBadOptionsExit2(dir_);
+  }
 }
 
 }  // namespace
