@@ -19,9 +19,11 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDateTime>
+#include <QElapsedTimer>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFutureWatcher>
 #include <QInputDialog>
 #include <QListWidget>
 #include <QMenuBar>
@@ -34,6 +36,7 @@
 #include <QGridLayout>
 #include <QStackedWidget>
 #include <QUndoStack>
+#include <QtConcurrent/QtConcurrent>
 
 namespace sf::studio {
 namespace {
@@ -209,6 +212,7 @@ void MainWindow::buildMenus() {
 
   QMenu* model = menuBar()->addMenu(tr("&Model"));
   model->addAction(tr("&Fit model from population…"), this, &MainWindow::fitModelDialog);
+  model->addAction(tr("&Evaluate (leave-one-out)…"), this, &MainWindow::evaluateModelDialog);
   model->addAction(tr("&Open model…"), this, &MainWindow::openModelDialog);
   saveModelAction_ = model->addAction(tr("&Save model as…"), this, &MainWindow::saveModelDialog);
   saveModelAction_->setEnabled(false);
@@ -394,16 +398,55 @@ bool MainWindow::fitModel(const std::vector<std::string>& sizes) {
   return true;
 }
 
-void MainWindow::fitModelDialog() {
+QString MainWindow::askSizes(const QString& title, bool& ok) {
   const size_t processed = processedScans(*session_).size();
   QStringList suggested;
   for (const std::string& s : suggestedFitSizes(*session_)) suggested << QString::fromStdString(s);
-  bool ok = false;
-  const QString text = QInputDialog::getText(
-      this, tr("Fit model from population"),
-      tr("Sizes the model is driven by (comma-separated); fitted on the %1 processed scan(s):").arg(processed),
+  return QInputDialog::getText(
+      this, title, tr("Sizes the model is driven by (comma-separated); %1 processed scan(s):").arg(processed),
       QLineEdit::Normal, suggested.join(","), &ok);
+}
+
+void MainWindow::fitModelDialog() {
+  bool ok = false;
+  const QString text = askSizes(tr("Fit model from population"), ok);
   if (ok) fitModel(parseSizeList(text.toStdString()));
+}
+
+bool MainWindow::evaluateModel(const std::vector<std::string>& sizes) {
+  if (evaluation_ && evaluation_->isRunning()) {
+    log(tr("an evaluation is running; wait for its result in the log"));
+    return false;
+  }
+  if (!evaluation_) {
+    evaluation_ = new QFutureWatcher<EvaluationOutcome>(this);
+    connect(evaluation_, &QFutureWatcher<EvaluationOutcome>::finished, this, [this] {
+      const EvaluationOutcome outcome = evaluation_->result();
+      evaluationReported_ = true;
+      if (outcome.error.empty()) log(QString::fromStdString(outcome.summary));
+      else showError(tr("Evaluate"), QString::fromStdString(outcome.error));
+    });
+  }
+  evaluationReported_ = false;
+  log(tr("evaluating (leave-one-out) on %1 processed scans…").arg(processedScans(*session_).size()));
+  evaluation_->setFuture(QtConcurrent::run([bodies = processedBodies(*session_), sizes] {
+    return evaluateForLog(bodies, sizes);
+  }));
+  return true;
+}
+
+bool MainWindow::waitForEvaluation(int timeoutMs) {
+  QElapsedTimer clock;
+  clock.start();
+  while (evaluation_ && !evaluationReported_ && clock.elapsed() < timeoutMs)
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+  return !evaluation_ || evaluationReported_;
+}
+
+void MainWindow::evaluateModelDialog() {
+  bool ok = false;
+  const QString text = askSizes(tr("Evaluate (leave-one-out)"), ok);
+  if (ok) evaluateModel(parseSizeList(text.toStdString()));
 }
 
 bool MainWindow::saveModel(const QString& path) {

@@ -20,9 +20,12 @@ class QPlainTextEdit;
 class QTabWidget;
 class QUndoStack;
 
+template <typename T> class QFutureWatcher;
 namespace sf::shapefactor { class Model; }
 
 namespace sf::studio {
+
+struct EvaluationOutcome;  // PopulationFit.h
 
 class CloudTab;
 class ContoursTab;
@@ -71,6 +74,11 @@ public:
   // Model > Save model as: MODEL.ply and its MODEL.json (docs/model-file.md).
   bool saveModel(const QString& path);
   std::shared_ptr<const shapefactor::Model> model() const { return model_; }
+  // Model > Evaluate: leave-one-out on the processed scans, off the GUI thread;
+  // the result goes to the log. False if one is already running.
+  bool evaluateModel(const std::vector<std::string>& sizes);
+  // Tests: waits (processing events) until the evaluation has finished.
+  bool waitForEvaluation(int timeoutMs);
   void runPipeline(const std::string& from, const std::string& to, bool allScans);
   // Exports the current view (or every view with content); returns the files written.
   QStringList exportFigures(const FigureSettings& settings, const QString& pngPath);
@@ -111,6 +119,8 @@ private:
   void openModelDialog();
   void fitModelDialog();
   void saveModelDialog();
+  void evaluateModelDialog();
+  QString askSizes(const QString& title, bool& ok);
   void useModel(std::shared_ptr<const shapefactor::Model> model, const QString& origin);
 
   StudioSession* session_;
@@ -124,6 +134,8 @@ private:
   QAction* linkAction_ = nullptr;
   QAction* saveModelAction_ = nullptr;
   std::shared_ptr<const shapefactor::Model> model_;
+  QFutureWatcher<EvaluationOutcome>* evaluation_ = nullptr;
+  bool evaluationReported_ = false;  // the running evaluation's result is in the log
   bool split_ = false;
   bool linked_ = false;
   int currentView_ = 0;

@@ -1,7 +1,7 @@
 #include "PopulationFit.h"
 #include "StudioSession.h"
 #include "core/Error.h"
-#include "shapefactor/PopulationBody.h"
+#include <cstdio>
 #include <sstream>
 
 namespace sf::studio {
@@ -12,7 +12,21 @@ bool processed(const ScanEntry& entry) {
   return s.mesh && s.landmarks && s.measurements && !s.mesh->vertices.empty();
 }
 
-std::string scanName(const ScanEntry& entry) { return entry.displayName().toStdString(); }
+// The solve needs m + 2 bodies, leave-one-out one more; say so before any work.
+void requireBodies(size_t bodies, size_t sizes, size_t extra) {
+  if (sizes == 0) throwBadUsage("name at least one size, e.g. bust,waist,hip,stature");
+  const size_t needed = sizes + 2 + extra;
+  if (bodies < needed)
+    throwBadUsage("this needs at least " + std::to_string(needed) + " processed scans for " +
+                      std::to_string(sizes) + " sizes; " + std::to_string(bodies) + " are processed",
+                  "open more scans and run the pipeline on all of them (Shift+F5)");
+}
+
+std::string mm(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f mm", v);
+  return text;
+}
 
 }  // namespace
 
@@ -21,6 +35,23 @@ std::vector<int> processedScans(const StudioSession& session) {
   for (int i = 0; i < session.scanCount(); ++i)
     if (processed(session.scan(i))) indices.push_back(i);
   return indices;
+}
+
+std::vector<shapefactor::PopulationBody> processedBodies(const StudioSession& session) {
+  std::vector<shapefactor::PopulationBody> bodies;
+  for (int i : processedScans(session)) {
+    const ScanEntry& entry = session.scan(i);
+    shapefactor::PopulationBody body;
+    body.name = entry.displayName().toStdString();
+    body.mesh = *entry.state.mesh;
+    body.landmarks = *entry.state.landmarks;
+    // Measured on the mesh as `shapefactor fit` measures a body file, so that
+    // the Studio's model is the one the command line makes of the same scans.
+    body.sizes = shapefactor::measureBody(body.mesh.vertices, body.mesh, body.landmarks);
+    body.reportSizes = *entry.state.measurements;
+    bodies.push_back(std::move(body));
+  }
+  return bodies;
 }
 
 std::vector<std::string> suggestedFitSizes(const StudioSession& session) {
@@ -46,27 +77,38 @@ std::vector<std::string> parseSizeList(const std::string& text) {
 
 shapefactor::Model fitProcessedScans(const StudioSession& session, const std::vector<std::string>& sizes,
                                      const shapefactor::FitOptions& options) {
-  if (sizes.empty()) throwBadUsage("name at least one size to fit, e.g. bust,waist,hip,stature");
-  const std::vector<int> scans = processedScans(session);
-  // FitAccumulator::solve needs m + 2 bodies; say so before any work.
-  if (scans.size() < sizes.size() + 2)
-    throwBadUsage("a fit on " + std::to_string(sizes.size()) + " sizes needs at least " +
-                      std::to_string(sizes.size() + 2) + " processed scans; " + std::to_string(scans.size()) +
-                      " are processed",
-                  "open more scans and run the pipeline on all of them (Shift+F5)");
-  shapefactor::FitAccumulator sums(sizes, *session.scan(scans.front()).state.mesh);
-  for (int i : scans) {
-    const ScanEntry& entry = session.scan(i);
-    std::vector<double> g;
-    for (const std::string& size : sizes) {
-      const auto value = entry.state.measurements->get(size);
-      if (!value) throwBadUsage(scanName(entry) + " has no measured size '" + size + "'");
-      g.push_back(*value);
-    }
-    const BodyState& s = entry.state;
-    sums.add(scanName(entry), shapefactor::fitPoints(*s.mesh, *s.landmarks, *s.measurements, scanName(entry)), g);
+  requireBodies(processedScans(session).size(), sizes.size(), 0);
+  return shapefactor::fitBodies(processedBodies(session), sizes, options);
+}
+
+shapefactor::Evaluation evaluateBodies(const std::vector<shapefactor::PopulationBody>& bodies,
+                                       const std::vector<std::string>& sizes) {
+  requireBodies(bodies.size(), sizes.size(), 1);
+  shapefactor::EvaluationOptions options;
+  options.sizes = sizes;
+  return shapefactor::leaveOneOut(bodies, options);
+}
+
+EvaluationOutcome evaluateForLog(const std::vector<shapefactor::PopulationBody>& bodies,
+                                 const std::vector<std::string>& sizes) {
+  EvaluationOutcome outcome;
+  try {
+    outcome.summary = evaluationSummary(evaluateBodies(bodies, sizes), sizes);
+  } catch (const Error& e) {
+    outcome.error = e.message();
   }
-  return sums.solve(options);
+  return outcome;
+}
+
+std::string evaluationSummary(const shapefactor::Evaluation& e, const std::vector<std::string>& sizes) {
+  std::string text = "leave-one-out on " + std::to_string(e.bodies.size()) + " scans: mean vertex error " +
+                     mm(e.meanError) + " (p95 " + mm(e.meanP95) + "), scaled mean body " + mm(e.meanBaseline) +
+                     "; mean |achieved - target|";
+  for (const std::string& size : sizes) {
+    const auto gap = e.meanAbsSizeGap.find(size);
+    if (gap != e.meanAbsSizeGap.end()) text += " " + size + " " + mm(gap->second);
+  }
+  return text;
 }
 
 }  // namespace sf::studio

@@ -59,7 +59,8 @@ TEST_F(ModelMenu, TheMenuOffersFitOpenAndSave) {
   for (QAction* menu : window_->menuBar()->actions())
     if (menu->text() == "&Model")
       for (QAction* a : menu->menu()->actions()) actions << a->text();
-  EXPECT_EQ(actions, (QStringList{"&Fit model from population…", "&Open model…", "&Save model as…"}));
+  EXPECT_EQ(actions, (QStringList{"&Fit model from population…", "&Evaluate (leave-one-out)…", "&Open model…",
+                                  "&Save model as…"}));
 }
 
 TEST_F(ModelMenu, FitsTheProcessedScansAndShowsTheModel) {
@@ -78,11 +79,29 @@ TEST_F(ModelMenu, FitsTheProcessedScansAndShowsTheModel) {
 
 TEST_F(ModelMenu, AFitThatCannotBeMadeSaysWhy) {
   EXPECT_FALSE(window_->fitModel({"bust", "waist", "hip", "stature"}));  // 4 sizes need 6 scans
-  EXPECT_TRUE(window_->logText().contains("needs at least 6 processed scans; 4 are processed"))
+  EXPECT_TRUE(window_->logText().contains("needs at least 6 processed scans for 4 sizes; 4 are processed"))
       << window_->logText().toStdString();
   EXPECT_FALSE(window_->fitModel({"bust", "no_such_size"}));
   EXPECT_TRUE(window_->logText().contains("has no measured size 'no_such_size'"));
   EXPECT_EQ(parseSizeList(" bust, waist ,,hip"), (std::vector<std::string>{"bust", "waist", "hip"}));
+}
+
+TEST_F(ModelMenu, LeaveOneOutRunsOffTheGuiThreadAndLogsItsErrors) {
+  ASSERT_TRUE(window_->evaluateModel({"bust"}));
+  EXPECT_FALSE(window_->evaluateModel({"bust"})) << "one evaluation at a time";
+  ASSERT_TRUE(window_->waitForEvaluation(300000));
+  const QString log = window_->logText();
+  EXPECT_TRUE(log.contains("leave-one-out on 4 scans: mean vertex error")) << log.toStdString();
+  EXPECT_TRUE(log.contains("mean |achieved - target| bust")) << log.toStdString();
+  // Sizes measured on the mesh, as `shapefactor fit` does with body files (f001:
+  // 854.0 mm both ways); the pipeline's own bust is read on the scan, a few mm off.
+  const auto bodies = processedBodies(window_->session());
+  ASSERT_EQ(bodies.size(), 4u);
+  EXPECT_NE(*bodies[0].sizes.get("bust"), *bodies[0].reportSizes.get("bust"));
+  EXPECT_NEAR(*bodies[0].sizes.get("bust"), *bodies[0].reportSizes.get("bust"), 10.0);
+  ASSERT_TRUE(window_->evaluateModel({"bust", "hip"}));  // needs 5 scans
+  ASSERT_TRUE(window_->waitForEvaluation(60000));
+  EXPECT_TRUE(window_->logText().contains("needs at least 5 processed scans for 2 sizes"));
 }
 
 TEST_F(ModelMenu, SavedModelReadsBackWithItsSizes) {
