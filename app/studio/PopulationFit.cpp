@@ -45,10 +45,7 @@ std::vector<shapefactor::PopulationBody> processedBodies(const StudioSession& se
     body.name = entry.displayName().toStdString();
     body.mesh = *entry.state.mesh;
     body.landmarks = *entry.state.landmarks;
-    // Measured on the mesh as `shapefactor fit` measures a body file, so that
-    // the Studio's model is the one the command line makes of the same scans.
-    body.sizes = shapefactor::measureBody(body.mesh.vertices, body.mesh, body.landmarks);
-    body.reportSizes = *entry.state.measurements;
+    body.sizes = *entry.state.measurements;  // what `measure` reads on its body file
     bodies.push_back(std::move(body));
   }
   return bodies;

@@ -13,8 +13,7 @@ class StudioSession;
 
 // Indices of the scans the pipeline has taken to a measured mesh.
 std::vector<int> processedScans(const StudioSession& session);
-// Those scans as population bodies (copies: they may go to another thread),
-// sizes measured on the mesh as for a body file.
+// Those scans as population bodies (copies: they may go to another thread).
 std::vector<shapefactor::PopulationBody> processedBodies(const StudioSession& session);
 // The sizes to offer: bust, waist, hip, stature as far as every processed scan has them.
 std::vector<std::string> suggestedFitSizes(const StudioSession& session);

@@ -93,12 +93,10 @@ TEST_F(ModelMenu, LeaveOneOutRunsOffTheGuiThreadAndLogsItsErrors) {
   const QString log = window_->logText();
   EXPECT_TRUE(log.contains("leave-one-out on 4 scans: mean vertex error")) << log.toStdString();
   EXPECT_TRUE(log.contains("mean |achieved - target| bust")) << log.toStdString();
-  // Sizes measured on the mesh, as `shapefactor fit` does with body files (f001:
-  // 854.0 mm both ways); the pipeline's own bust is read on the scan, a few mm off.
   const auto bodies = processedBodies(window_->session());
   ASSERT_EQ(bodies.size(), 4u);
-  EXPECT_NE(*bodies[0].sizes.get("bust"), *bodies[0].reportSizes.get("bust"));
-  EXPECT_NEAR(*bodies[0].sizes.get("bust"), *bodies[0].reportSizes.get("bust"), 10.0);
+  EXPECT_EQ(bodies[3].name, "f004.scan.ply");
+  EXPECT_EQ(bodies[3].mesh.vertices.size(), window_->session().scan(3).state.mesh->vertices.size());
   ASSERT_TRUE(window_->evaluateModel({"bust", "hip"}));  // needs 5 scans
   ASSERT_TRUE(window_->waitForEvaluation(60000));
   EXPECT_TRUE(window_->logText().contains("needs at least 5 processed scans for 2 sizes"));

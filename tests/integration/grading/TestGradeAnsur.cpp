@@ -106,6 +106,18 @@ void openLoopWithBodyFiles(const std::string& dir) {
   EXPECT_EQ(summary["rows"].toInt(), kRows);
   EXPECT_EQ(summary["graded"].toInt(), kRows);
   EXPECT_EQ(summary["columns"].toObject()["bust"].toString(), "chestcircumference");
+  // achieved is what `shapefactor measure` reads on the written body file.
+  const auto measured = runCli({"measure", QString::fromStdString(out + "/10037.body.ply"), "--json"}, {}, 60000);
+  ASSERT_EQ(measured.exitCode, 0) << measured.err;
+  const QJsonObject values =
+      QJsonDocument::fromJson(QByteArray::fromStdString(measured.out)).object()["measurements"].toObject();
+  const auto rows = readCsv(out + "/grade.csv");
+  const auto& header = rows.front();
+  for (const char* size : {"bust", "hip", "stature"}) {
+    const size_t column = size_t(std::find(header.begin(), header.end(), std::string(size) + "_achieved") - header.begin());
+    ASSERT_LT(column, header.size()) << size;
+    EXPECT_NEAR(values[size].toDouble(-1), std::stod(rows[1][column]), 0.01) << size;  // row 1: SubjectId 10037
+  }
   const PointCloud body = io::readScan(out + "/10037.body.ply");  // the table's first SubjectId
   EXPECT_GT(body.points.size(), 100000u);
   EXPECT_EQ(body.extra.count("part"), 1u);

@@ -2,6 +2,9 @@
 #include "GradingTestModel.h"
 #include "core/Error.h"
 #include "io/ScanReader.h"
+#include "grading/DelimitedText.h"
+#include "grading/GradeTable.h"
+#include "shapefactor/BodyFile.h"
 #include "shapefactor/ModelFile.h"
 #include <gtest/gtest.h>
 #include <filesystem>
@@ -82,9 +85,28 @@ TEST_F(GradeRun, OneCsvRowPerInputRowAndASummary) {
   EXPECT_FALSE(fs::exists(request_.outDir + "/S.body.ply"));  // --bodies none
 }
 
+// The rows of grade.csv by id.
+std::map<std::string, GradeRow> csvRows(const std::string& path, const std::vector<std::string>& sizes) {
+  std::map<std::string, GradeRow> rows;
+  const auto records = splitRecords(readText(path), ',');
+  for (size_t i = 1; i < records.size(); ++i)
+    if (auto row = parseGradeCsvFields(records[i].fields, sizes)) rows[row->id] = *row;
+  return rows;
+}
+
 TEST_F(GradeRun, BodiesAreWrittenPerGradedRowNamedAfterTheId) {
   request_.bodies = "ply";
   run();
+  // achieved is what `measure` reads on the written file.
+  const auto rows = csvRows(request_.outDir + "/grade.csv", gradingTestModel().model->sizes());
+  for (const char* id : {"S", "XL"}) {
+    const std::string path = request_.outDir + "/" + id + ".body.ply";
+    const auto file = readBodyFile(path);
+    ASSERT_TRUE(file) << path;
+    const Measurements measured = shapefactor::measureBodyFile(*file, path);
+    for (const auto& [size, achieved] : rows.at(id).achieved)
+      EXPECT_NEAR(measured.get(size).value_or(-1), achieved, 0.002) << id << " " << size;
+  }
   for (const char* id : {"S", "M", "XL"}) {
     const PointCloud body = io::readScan(request_.outDir + "/" + id + ".body.ply");
     EXPECT_EQ(body.points.size(), gradingTestModel().model->vertexCount()) << id;
