@@ -7,6 +7,7 @@
 #include "core/Landmarks.h"
 #include "render/ViewKind.h"
 #include <QMainWindow>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,12 @@ class QPlainTextEdit;
 class QTabWidget;
 class QUndoStack;
 
+template <typename T> class QFutureWatcher;
+namespace sf::shapefactor { class Model; }
+
 namespace sf::studio {
+
+struct EvaluationOutcome;  // PopulationFit.h
 
 class CloudTab;
 class ContoursTab;
@@ -62,6 +68,17 @@ public:
   bool saveProjectAs(const QString& path);
   // Loads a shape-factor model (shapefactor fit) into the heatmap and morph views.
   bool openModel(const QString& path);
+  // Model > Fit model from population: fits the processed scans on `sizes`
+  // (PopulationFit.h) and shows the model like an opened one.
+  bool fitModel(const std::vector<std::string>& sizes);
+  // Model > Save model as: MODEL.ply and its MODEL.json (docs/model-file.md).
+  bool saveModel(const QString& path);
+  std::shared_ptr<const shapefactor::Model> model() const { return model_; }
+  // Model > Evaluate: leave-one-out on the processed scans, off the GUI thread;
+  // the result goes to the log. False if one is already running.
+  bool evaluateModel(const std::vector<std::string>& sizes);
+  // Tests: waits (processing events) until the evaluation has finished.
+  bool waitForEvaluation(int timeoutMs);
   void runPipeline(const std::string& from, const std::string& to, bool allScans);
   // Exports the current view (or every view with content); returns the files written.
   QStringList exportFigures(const FigureSettings& settings, const QString& pngPath);
@@ -100,6 +117,11 @@ private:
   void saveProjectDialog();
   void exportFigureDialog();
   void openModelDialog();
+  void fitModelDialog();
+  void saveModelDialog();
+  void evaluateModelDialog();
+  QString askSizes(const QString& title, bool& ok);
+  void useModel(std::shared_ptr<const shapefactor::Model> model, const QString& origin);
 
   StudioSession* session_;
   PipelineRunner* runner_;
@@ -110,6 +132,10 @@ private:
   QGridLayout* grid_;
   QAction* splitAction_ = nullptr;
   QAction* linkAction_ = nullptr;
+  QAction* saveModelAction_ = nullptr;
+  std::shared_ptr<const shapefactor::Model> model_;
+  QFutureWatcher<EvaluationOutcome>* evaluation_ = nullptr;
+  bool evaluationReported_ = false;  // the running evaluation's result is in the log
   bool split_ = false;
   bool linked_ = false;
   int currentView_ = 0;
