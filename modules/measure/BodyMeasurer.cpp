@@ -1,4 +1,5 @@
 #include "measure/BodyMeasurer.h"
+#include <optional>
 #include "core/Error.h"
 #include <algorithm>
 #include <cmath>
@@ -121,7 +122,7 @@ double BodyMeasurer::hipLevel(double low, double high) const {
 }
 
 Vec3 BodyMeasurer::navel(double crotchZ, double armpitZ, double xPlane) const {
-  const double z = crotchZ + options_.navelShare * (armpitZ - crotchZ);
+  const double z = navelLevel(crotchZ, armpitZ, options_);
   const auto y = body_.frontY(z, xPlane);
   if (!y) levelNotFound("navel (nothing on the front midline)");
   return Vec3(float(xPlane), float(*y), float(z));
@@ -152,15 +153,20 @@ Measurements BodyMeasurer::measure(const Landmarks* landmarks) const {
   // The breast area: the upper part of the trunk below the armpits (on the 30
   // ground-truth bodies the bust point lies 8-17% of the armpit-crotch span
   // below the armpits, a protruding belly from 33% on).
-  const Vec3 bust = bustPoint(chestTop - options_.breastAreaDepth * (chestTop - crotch), chestTop);
+  const auto given = [&](const char* name) -> std::optional<double> {
+    const auto it = options_.givenLevels.find(name);
+    return it == options_.givenLevels.end() ? std::nullopt : std::optional<double>(it->second);
+  };
+  const Vec3 bust = given("bust") ? Vec3(0, 0, float(*given("bust")))
+                                  : bustPoint(chestTop - options_.breastAreaDepth * (chestTop - crotch), chestTop);
   m.set("bust", body_.girth(bust.z()), bust.z());
-  const double underbust = underbustLevel(bust);
+  const double underbust = given("underbust") ? *given("underbust") : underbustLevel(bust);
   m.set("underbust", body_.girth(underbust), underbust);
 
   const double hipLow = crotch + options_.hipStartAboveCrotch;
-  const Level w = waist(hipLow, bust.z());
+  const Level w = given("waist") ? levelAt(*given("waist")) : waist(hipLow, bust.z());
   m.set("waist", w.girth, w.z);
-  const double hip = hipLevel(hipLow, w.z);
+  const double hip = given("hip") ? *given("hip") : hipLevel(hipLow, w.z);
   m.set("hip", body_.girth(hip), hip);
   const Level hipMax = maxGirth(hipLow, w.z);
   m.set("hip_max", hipMax.girth, hipMax.z);

@@ -8,6 +8,8 @@
 #include "core/Measurements.h"
 #include "core/Types.h"
 #include "measure/MeshSections.h"
+#include <map>
+#include <string>
 #include <vector>
 
 namespace sf {
@@ -82,6 +84,11 @@ struct MeasureOptions {
   // The navel level as a fraction of the way from the crotch to the armpits
   // (docs/measurements.md: the meshes have no pit at the navel).
   double navelShare = 0.495;
+  // Girth levels given rather than searched ("bust", "underbust", "waist",
+  // "hip": body-frame z, mm): a body file's carried levels, so that every size
+  // that depends on them (waist_height, hip_height, back_waist_length, the
+  // hip_max search range) reads as it did when they were found.
+  std::map<std::string, double> givenLevels;
   // body_mass_kg = body_volume_l * density (kg/L).
   double density = 1.04;
 };
@@ -93,6 +100,12 @@ struct MeasureOptions {
 Measurements measureMesh(const std::vector<Vec3>& vertices, const std::vector<Triangle>& faces,
                          const std::vector<uint8_t>& vertexPart, const Landmarks* landmarks,
                          const MeasureOptions& options = {});
+
+// The navel's height (waist_navel's level) from the crotch and the armpits'
+// mean height: options.navelShare of the way up (docs/measurements.md).
+inline double navelLevel(double crotchZ, double armpitZ, const MeasureOptions& options) {
+  return crotchZ + options.navelShare * (armpitZ - crotchZ);
+}
 
 Measurements measureCloud(const std::vector<Vec3>& points, const std::vector<uint8_t>& labels,
                           const Landmarks* landmarks, const MeasureOptions& options = {});

@@ -68,7 +68,7 @@ bool isCarried(const std::string& size) {
 // The sizes a morph can measure from its landmarks, vertices and carried levels
 // alone, without the level searches of measureMesh.
 bool isDirect(const std::string& size) {
-  return isCarried(size) || size == "stature" || size == "crotch_height" ||
+  return isCarried(size) || size == "stature" || size == "crotch_height" || size == "waist_navel" ||
          size == "armpit_left_height" || size == "armpit_right_height";
 }
 
@@ -78,7 +78,9 @@ Measurements measureAtLevels(const std::vector<Vec3>& vertices, const BodyMesh& 
                              const Landmarks& landmarks, const GirthLevels& levels,
                              const MeasureOptions& measure, const std::vector<std::string>& wanted) {
   const bool direct = !wanted.empty() && std::all_of(wanted.begin(), wanted.end(), isDirect);
-  Measurements m = direct ? Measurements{} : measureBody(vertices, layout, landmarks, measure);
+  MeasureOptions atLevels = measure;
+  for (int i = 0; i < kLevelCount; ++i) atLevels.givenLevels[kLevelNames[size_t(i)]] = levels[size_t(i)];
+  Measurements m = direct ? Measurements{} : measureBody(vertices, layout, landmarks, atLevels);
   const MeshSections sections(vertices, layout.faces, layout.part, measure.armRule);
   if (direct) {  // as measureMesh takes them
     const double floor = sections.lowestZ();
@@ -86,6 +88,9 @@ Measurements measureAtLevels(const std::vector<Vec3>& vertices, const BodyMesh& 
     m.set("crotch_height", landmarks.crotch.position.z() - floor, landmarks.crotch.position.z());
     m.set("armpit_left_height", landmarks.leftArmpit.position.z() - floor, landmarks.leftArmpit.position.z());
     m.set("armpit_right_height", landmarks.rightArmpit.position.z() - floor, landmarks.rightArmpit.position.z());
+    const double armpits = 0.5 * (landmarks.leftArmpit.position.z() + landmarks.rightArmpit.position.z());
+    const double navel = navelLevel(landmarks.crotch.position.z(), armpits, measure);
+    m.set("waist_navel", sections.girth(navel), navel);
   }
   for (int i = 0; i < kLevelCount; ++i)
     m.set(kLevelNames[size_t(i)], sections.girth(levels[size_t(i)]), levels[size_t(i)]);

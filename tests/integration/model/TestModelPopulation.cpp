@@ -151,7 +151,8 @@ TEST_F(ModelPopulation, QuickMorphMeasurementMatchesTheFullOne) {
   const Model model = fitAll(FitMode::Joint);
   const MorphedBody body = model.morph({{"bust", 900}, {"hip", 1000}});
   const BodyMesh& layout = model.referenceMesh();
-  const std::vector<std::string> sizes = {"stature", "crotch_height", "bust", "underbust", "waist", "hip"};
+  const std::vector<std::string> sizes = {"stature", "crotch_height", "bust", "underbust", "waist", "hip",
+                                         "waist_navel"};
   const Measurements quick = measureAtLevels(body.vertices, layout, body.landmarks, body.levels, {}, sizes);
   const Measurements full = measureAtLevels(body.vertices, layout, body.landmarks, body.levels);
   for (const std::string& size : sizes) {
