@@ -5,12 +5,12 @@
 # one). Fails on any crash, leak, timeout or sanitizer report; the offending
 # input is kept as build/fuzz/artifacts/<harness>-crash-* (docs/robustness.md).
 # Usage: scripts/fuzz.sh [SECONDS] [HARNESS...]
-#   harnesses: ply obj stl xyz pcd (scan readers), model (model file), project (studio project), shard (fit shard)
+#   harnesses: ply obj stl xyz pcd (scan readers), model (model file), project (studio project), shard (fit shard), bodymeta (body-file metadata)
 set -eu
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 [ $# -gt 0 ] && shift
-harnesses=${*:-ply obj stl xyz pcd model project shard}
+harnesses=${*:-ply obj stl xyz pcd model project shard bodymeta}
 # A fixed seed makes a CI run reproducible (a finding recurs on a rerun);
 # SF_FUZZ_SEED=0 lets libFuzzer pick one, for longer exploratory runs.
 seed=${SF_FUZZ_SEED:-1}

@@ -104,6 +104,17 @@ bool nearFloor(const std::vector<Vec3>& pts, const Component& comp,
   return true;
 }
 
+// A small part within attachDistanceMm of the body is the body seen sparsely
+// (the crotch and armpit vaults, where the scanner reaches few points), not a
+// separate object: removing it moved the demo's phantom07 crotch 17 mm up.
+bool attachedToBody(const std::vector<Vec3>& pts, const Component& part, const PointGrid& bodyGrid,
+                    const CleanOptions& opt) {
+  if (part.points.size() > size_t(opt.maxAttachedPoints)) return false;
+  for (uint32_t i : part.points)
+    if (!bodyGrid.within(pts[i], float(opt.attachDistanceMm)).empty()) return true;
+  return false;
+}
+
 void markObjects(const std::vector<Vec3>& pts, const PointGrid& grid,
                  const std::optional<FloorPlane>& floor, const CleanOptions& opt,
                  std::vector<uint8_t>& cause) {
@@ -114,8 +125,11 @@ void markObjects(const std::vector<Vec3>& pts, const PointGrid& grid,
         (!body || c.points.size() > body->points.size()))
       body = &c;
   if (!body) return;
+  std::vector<uint8_t> inBody(pts.size(), 0);
+  for (uint32_t i : body->points) inBody[i] = 1;
+  const PointGrid bodyGrid(pts, float(opt.attachDistanceMm), inBody);
   for (const Component& c : comps) {
-    if (&c == body) continue;
+    if (&c == body || attachedToBody(pts, c, bodyGrid, opt)) continue;
     const PointCause why = nearFloor(pts, c, floor, opt.platformHeightMm) ? PointCause::Floor
                            : c.points.size() < size_t(opt.minObjectPoints) ? PointCause::Outlier
                                                                             : PointCause::Object;

@@ -22,6 +22,10 @@ struct CleanOptions {
   int minNeighbours = 3;            // fewer within the radius: a stray point
   double platformHeightMm = 120.0;  // a component this low over the floor is part of it
   int minObjectPoints = 30;         // smaller components are stray points
+  // Components of at most maxAttachedPoints points within attachDistanceMm of
+  // the body belong to it (sparse vaults), mm.
+  double attachDistanceMm = 25.0;
+  int maxAttachedPoints = 2000;
   double minBodySizeMm = 900.0;     // a human's bounding-box diagonal, at least
   double maxBodySizeMm = 3000.0;    // ... and at most
   FloorOptions floor;

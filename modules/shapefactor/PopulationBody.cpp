@@ -88,8 +88,10 @@ Measurements measureAtLevels(const std::vector<Vec3>& vertices, const BodyMesh& 
     m.set("crotch_height", landmarks.crotch.position.z() - floor, landmarks.crotch.position.z());
     m.set("armpit_left_height", landmarks.leftArmpit.position.z() - floor, landmarks.leftArmpit.position.z());
     m.set("armpit_right_height", landmarks.rightArmpit.position.z() - floor, landmarks.rightArmpit.position.z());
-    const double armpits = 0.5 * (landmarks.leftArmpit.position.z() + landmarks.rightArmpit.position.z());
-    const double navel = navelLevel(landmarks.crotch.position.z(), armpits, measure);
+    const double armpits =
+        0.5 * (double(landmarks.leftArmpit.position.z()) + double(landmarks.rightArmpit.position.z()));
+    // In float, as the measured navel point holds it.
+    const double navel = float(navelLevel(landmarks.crotch.position.z(), armpits, measure));
     m.set("waist_navel", sections.girth(navel), navel);
   }
   for (int i = 0; i < kLevelCount; ++i)

@@ -20,6 +20,7 @@ foreach(reader IN ITEMS Ply Obj Stl Xyz Pcd)
 endforeach()
 sf_add_fuzzer(fuzz_model FuzzModel.cpp sf::shapefactor)
 sf_add_fuzzer(fuzz_shard FuzzShard.cpp sf::shapefactor)
+sf_add_fuzzer(fuzz_bodymeta FuzzBodyMeta.cpp sf::bodyfile)
 sf_add_fuzzer(fuzz_project FuzzProject.cpp sf::project)
 # The steps the project is checked against are the project unit tests' own.
 target_include_directories(fuzz_project PRIVATE "${PROJECT_SOURCE_DIR}/tests/unit/project")

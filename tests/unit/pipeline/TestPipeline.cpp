@@ -29,11 +29,11 @@ TEST(Pipeline, RunsEveryKindInOrderWithDefaultSteps) {
   Pipeline pipeline(registry);
   BodyState state;
   pipeline.run(state);
-  const std::vector<std::string> expected = {"load.one",  "align.one",    "landmarks.one",
-                                             "segment.one", "slice.one", "resample.one",
-                                             "mesh.one",  "measure.one"};
+  const std::vector<std::string> expected = {"load.one",    "clean.one", "align.one",    "landmarks.one",
+                                             "segment.one", "slice.one", "resample.one", "mesh.one",
+                                             "measure.one"};
   EXPECT_EQ(ranSteps(state), expected);
-  EXPECT_EQ(state.timingsMs.size(), 8u);
+  EXPECT_EQ(state.timingsMs.size(), 9u);
 }
 
 TEST(Pipeline, ChosenStepAndItsParametersAreUsed) {
@@ -83,10 +83,10 @@ TEST(Pipeline, ProgressSeesEachStepAndCanCancel) {
   } catch (const PipelineCancelled& cancelled) {
     EXPECT_EQ(cancelled.kind(), "slice");
   }
-  ASSERT_EQ(seen.size(), 5u);
-  EXPECT_EQ(seen.front(), "load 0/8");
-  EXPECT_EQ(seen.back(), "slice 4/8");
-  EXPECT_EQ(ranSteps(state).size(), 4u);  // load..segment ran, slice did not
+  ASSERT_EQ(seen.size(), 6u);
+  EXPECT_EQ(seen.front(), "load 0/9");
+  EXPECT_EQ(seen.back(), "slice 5/9");
+  EXPECT_EQ(ranSteps(state).size(), 5u);  // load..segment ran, slice did not
 }
 
 TEST(Pipeline, MissingKindFailsBeforeAnyStepRuns) {
@@ -99,7 +99,7 @@ TEST(Pipeline, MissingKindFailsBeforeAnyStepRuns) {
     FAIL() << "no throw";
   } catch (const Error& error) {
     EXPECT_EQ(error.kind(), ErrorKind::BadUsage);
-    EXPECT_NE(error.message().find("no align step"), std::string::npos) << error.message();
+    EXPECT_NE(error.message().find("no clean step"), std::string::npos) << error.message();
   }
   EXPECT_TRUE(state.warnings.empty());
 }
@@ -107,6 +107,7 @@ TEST(Pipeline, MissingKindFailsBeforeAnyStepRuns) {
 TEST(Pipeline, StepErrorPropagatesWithTheStepNamed) {
   StepRegistry registry;
   registry.add(fakeStep("load.one", "load"));
+  registry.add(fakeStep("clean.one", "clean"));
   registry.add(fakeStep("align.bad", "align", FakeStep::Failure::SfError));
   Pipeline pipeline(registry);
   BodyState state;

@@ -68,8 +68,8 @@ TEST(Step, OtherExceptionsBecomeInternalErrors) {
 }
 
 TEST(Step, PipelineKindsAreInDataFlowOrder) {
-  const std::vector<std::string> expected = {"load",  "align",    "landmarks", "segment",
-                                             "slice", "resample", "mesh",      "measure"};
+  const std::vector<std::string> expected = {"load",  "clean",    "align", "landmarks", "segment",
+                                             "slice", "resample", "mesh",  "measure"};
   EXPECT_EQ(pipelineKinds(), expected);
 }
 
