@@ -83,9 +83,9 @@ BodyFileMeta bodyFileMeta(const BodyState& s) {
     throw Error(ErrorKind::Internal, "no measured body mesh to write", s.name);
   BodyFileMeta meta;
   meta.fileToBody = s.frame->scanToBody;
-  const Landmarks& lm = *s.landmarks;
-  meta.landmarks = {{"left_armpit", lm.leftArmpit.position}, {"right_armpit", lm.rightArmpit.position},
-                    {"crotch", lm.crotch.position}, {"neck", lm.neck.position}};
+  // The detected ones; the measured ones follow from them and the mesh.
+  for (size_t i = 0; i < Landmarks::kDetectedCount; ++i)
+    meta.landmarks[Landmarks::kNames[i]] = s.landmarks->at(i).position;
   meta.levels = s.measurements->levels;
   for (const std::string& name : s.measurements->fromScan) meta.fromScan[name] = s.measurements->values.at(name);
   meta.density = s.measurements->density;

@@ -3,33 +3,23 @@
 #include "shapefactor/PopulationBody.h"
 
 namespace sf::shapefactor {
-namespace {
-
-std::array<Landmark*, kLandmarkCount> fields(Landmarks& lm) {
-  return {&lm.leftArmpit, &lm.rightArmpit, &lm.crotch, &lm.neck};
-}
-
-}  // namespace
 
 Landmarks landmarksOf(const BodyFileMeta& meta, const std::string& file) {
   Landmarks lm;
-  const auto all = fields(lm);
-  for (int i = 0; i < kLandmarkCount; ++i) {
-    const auto it = meta.landmarks.find(kLandmarkNames[size_t(i)]);
-    if (it == meta.landmarks.end())
-      throwBadInput(file, std::string("the body file has no ") + kLandmarkNames[size_t(i)] + " landmark");
-    all[size_t(i)]->position = it->second;
-    all[size_t(i)]->confidence = 1.0;
+  for (const char* name : kLandmarkNames) {
+    const auto it = meta.landmarks.find(name);
+    if (it == meta.landmarks.end()) throwBadInput(file, std::string("the body file has no ") + name + " landmark");
+    Landmark& l = lm.at(Landmarks::indexOf(name));
+    l.position = it->second;
+    l.confidence = 1.0;
   }
   lm.valid = true;
   return lm;
 }
 
 std::map<std::string, Vec3> landmarkMap(const Landmarks& landmarks) {
-  Landmarks copy = landmarks;
-  const auto all = fields(copy);
   std::map<std::string, Vec3> out;
-  for (int i = 0; i < kLandmarkCount; ++i) out[kLandmarkNames[size_t(i)]] = all[size_t(i)]->position;
+  for (const char* name : kLandmarkNames) out[name] = landmarks.at(Landmarks::indexOf(name)).position;
   return out;
 }
 
