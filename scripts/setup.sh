@@ -11,7 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri mesa-utils
   clang libclang-rt-14-dev
-  python3 imagemagick time ccache
+  python3 python3-matplotlib imagemagick time ccache
 )
 
 missing=()
