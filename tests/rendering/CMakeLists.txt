@@ -6,6 +6,9 @@ sf_add_test(test_render_image_tools SOURCES TestImageTools.cpp
 vtk_module_autoinit(TARGETS test_render_image_tools MODULES ${VTK_LIBRARIES})
 sf_add_test(test_render_scene_data SOURCES TestSceneData.cpp DEPS sf::render LABELS rendering)
 vtk_module_autoinit(TARGETS test_render_scene_data MODULES ${VTK_LIBRARIES})
+sf_add_test(test_render_command SOURCES TestRenderCommand.cpp
+  DEPS sf::render sf::io sf_test_support Qt6::Core LABELS rendering)
+add_dependencies(test_render_command shapefactor sf_cli_render)
 
 if(NOT EXISTS "${SF_SHARED_DATA_DIR}/population/f001.scan.ply")
   message(WARNING "No population scans at ${SF_SHARED_DATA_DIR}: view baseline tests not built")

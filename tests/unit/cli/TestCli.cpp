@@ -86,6 +86,20 @@ TEST(Cli, SplitFitUsageAndShardErrors) {
   std::filesystem::remove_all(dir);
 }
 
+// VTK and the GUI libraries took ~100 ms to load on every start; only
+// `render` needs them and opens them itself. The dynamic loader's own log
+// (LD_DEBUG) lists every library the process maps.
+TEST(Cli, StartsWithoutVtkOrGuiLibraries) {
+  qputenv("LD_DEBUG", "files");
+  const Result r = runCli({"plugins"});  // loads every step plugin, as process does
+  qunsetenv("LD_DEBUG");
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_TRUE(has(r.err, "libQt6Core")) << "no loader log: " << r.err.substr(0, 300);
+  // (OpenCV's core, used by the landmark step, brings libGLX and libX11 along.)
+  for (const char* gui : {"libvtk", "libQt6Gui", "libQt6Widgets", "libQt6OpenGL"})
+    EXPECT_FALSE(has(r.err, gui)) << gui << " is loaded at start-up";
+}
+
 TEST(Cli, NoArgumentsIsAUsageError) {
   const Result r = runCli({});
   EXPECT_EQ(r.exitCode, 2);
