@@ -2,6 +2,7 @@
 // Errors become one line on stderr and the exit code of their kind.
 #include "CommandTable.h"
 #include "core/Error.h"
+#include "core/HeapReuse.h"
 
 #include <QCoreApplication>
 #include <iostream>
@@ -60,5 +61,6 @@ int dispatch(const std::vector<std::string>& args) {
 int main(int argc, char** argv) {
   // QCoreApplication gives QPluginLoader and applicationDirPath() what they need.
   QCoreApplication app(argc, argv);
+  sf::keepFreedHeapForReuse();  // the pipeline's steps allocate and free large buffers
   return dispatch({argv + 1, argv + argc});
 }

@@ -1,4 +1,5 @@
 #include "clean/FloorFinder.h"
+#include "core/ParallelFor.h"
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -192,10 +193,14 @@ FloorResult findFloor(const std::vector<Vec3>& pts, const std::vector<uint8_t>& 
   std::vector<uint32_t> idx = usedIndices(pts, use);
   if (idx.size() < 1000) return result;
   const size_t minPoints = std::max<size_t>(200, size_t(opt.minShare * double(idx.size())));
+  // The candidate ups are independent (each RANSAC has its own seed): tried
+  // side by side, chosen in their order.
+  const std::vector<Vec3d> ups = candidateUps(pts, idx);
+  std::vector<std::optional<Candidate>> along(ups.size());
+  parallelFor(ups.size(), [&](size_t k) { along[k] = floorAlong(pts, idx, ups[k], minPoints, opt); });
   std::optional<Candidate> best;
-  for (const Vec3d& up : candidateUps(pts, idx))
-    if (auto c = floorAlong(pts, idx, up, minPoints, opt); c && (!best || c->inliers > best->inliers))
-      best = c;
+  for (const std::optional<Candidate>& c : along)
+    if (c && (!best || c->inliers > best->inliers)) best = c;
   if (!best) return result;
   result.planes.push_back(best->plane);
   const double sigma = bandSigma(pts, idx, best->plane, 2 * opt.toleranceMm);

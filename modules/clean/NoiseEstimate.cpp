@@ -1,7 +1,10 @@
 #include "clean/NoiseEstimate.h"
+#include "core/ParallelFor.h"
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 namespace sf {
 namespace {
@@ -50,34 +53,51 @@ double median(std::vector<double> v) {
 }  // namespace
 
 double medianSpacing(const std::vector<Vec3>& points, const PointGrid& grid, size_t samples) {
+  const std::vector<uint32_t> sample = spreadSample(points, grid, {}, samples);
+  std::vector<float> best(sample.size());
+  parallelFor(sample.size(), [&](size_t k) { best[k] = grid.nearestOtherSquared(sample[k]); });
   std::vector<double> nearest;
-  for (uint32_t i : spreadSample(points, grid, {}, samples)) {
-    float best = 1e30f;
-    for (uint32_t j : grid.within(points[i], 1e9f))
-      if (j != i) best = std::min(best, (points[j] - points[i]).squaredNorm());
-    if (best < 1e30f) nearest.push_back(std::sqrt(double(best)));
-  }
+  for (float b : best)
+    if (std::isfinite(b)) nearest.push_back(std::sqrt(double(b)));
   return median(std::move(nearest));
 }
 
+namespace {
+
+// The distance of point i to the plane of its neighbours (see estimateNoise)
+// and their number, or nothing when it has fewer than 6.
+std::optional<std::pair<double, size_t>> distanceToLocalPlane(
+    const std::vector<Vec3>& points, const PointGrid& grid, uint32_t i, float radiusMm,
+    const std::vector<uint8_t>& mask) {
+  std::vector<uint32_t> near = neighboursOf(points, grid, points[i], i, radiusMm, mask);
+  if (near.size() < 6) return std::nullopt;
+  // Neighbours round the noisy point lean towards its side of the surface;
+  // round its foot on the surface they do not.
+  const LocalPlane first = fitLocalPlane(points, near);
+  const Vec3d p = points[i].cast<double>();
+  const Vec3 foot = (p - first.normal * first.normal.dot(p - first.centre)).cast<float>();
+  near = neighboursOf(points, grid, foot, i, radiusMm, mask);
+  if (near.size() < 6) return std::nullopt;
+  const LocalPlane plane = fitLocalPlane(points, near);
+  return std::make_pair(std::abs(plane.normal.dot(p - plane.centre)), near.size());
+}
+
+}  // namespace
+
 double estimateNoise(const std::vector<Vec3>& points, const PointGrid& grid, float radiusMm,
                      const std::vector<uint8_t>& mask, size_t samples) {
+  const std::vector<uint32_t> sample = spreadSample(points, grid, mask, samples);
+  std::vector<std::optional<std::pair<double, size_t>>> found(sample.size());
+  parallelFor(sample.size(), [&](size_t k) {
+    found[k] = distanceToLocalPlane(points, grid, sample[k], radiusMm, mask);
+  });
   std::vector<double> dist;
   double neighbours = 0;
-  for (uint32_t i : spreadSample(points, grid, mask, samples)) {
-    std::vector<uint32_t> near = neighboursOf(points, grid, points[i], i, radiusMm, mask);
-    if (near.size() < 6) continue;
-    // Neighbours round the noisy point lean towards its side of the surface;
-    // round its foot on the surface they do not.
-    const LocalPlane first = fitLocalPlane(points, near);
-    const Vec3d p = points[i].cast<double>();
-    const Vec3 foot = (p - first.normal * first.normal.dot(p - first.centre)).cast<float>();
-    near = neighboursOf(points, grid, foot, i, radiusMm, mask);
-    if (near.size() < 6) continue;
-    const LocalPlane plane = fitLocalPlane(points, near);
-    dist.push_back(std::abs(plane.normal.dot(p - plane.centre)));
-    neighbours += double(near.size());
-  }
+  for (const auto& f : found)
+    if (f) {
+      dist.push_back(f->first);
+      neighbours += double(f->second);
+    }
   if (dist.empty()) return 0.0;
   const double n = neighbours / double(dist.size());
   // median |N(0, s)| = 0.6745 s; the fitted plane adds its own error (~s^2 / n).

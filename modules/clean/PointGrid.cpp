@@ -1,100 +1,177 @@
 #include "clean/PointGrid.h"
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 namespace sf {
 namespace {
-constexpr int64_t kBias = 1 << 20;  // 21 bits per axis: +-1e6 cells
+
+// Cell coordinates are clamped to this many cells per axis (a point a few
+// kilometres off shares the border cell instead of overflowing the keys).
+constexpr int64_t kMaxCells = int64_t(1) << 20;
+
+uint64_t hashSlot(uint64_t key, int bits) {
+  return (key * 0x9E3779B97F4A7C15ull) >> (64 - bits);  // Fibonacci hashing
 }
 
-uint64_t PointGrid::pack(int64_t x, int64_t y, int64_t z) {
-  return (uint64_t(x + kBias) << 42) | (uint64_t(y + kBias) << 21) | uint64_t(z + kBias);
+// Stable LSD radix sort of values on their bits [lo, hi): O(n), and values
+// equal in those bits keep their order.
+void radixSort(std::vector<uint64_t>& values, int lo, int hi) {
+  constexpr int kDigit = 11;
+  constexpr size_t kBuckets = size_t(1) << kDigit;
+  const int passes = std::max(0, (hi - lo + kDigit - 1) / kDigit);
+  if (passes == 0) return;
+  // Every pass's histogram in one read of the values.
+  std::vector<size_t> start(size_t(passes) * kBuckets, 0);
+  for (uint64_t v : values)
+    for (int p = 0; p < passes; ++p) ++start[size_t(p) * kBuckets + ((v >> (lo + p * kDigit)) & (kBuckets - 1))];
+  std::vector<uint64_t> tmp(values.size());
+  for (int p = 0; p < passes; ++p) {
+    size_t* bucket = start.data() + size_t(p) * kBuckets;
+    size_t sum = 0;
+    for (size_t b = 0; b < kBuckets; ++b) sum += std::exchange(bucket[b], sum);
+    const int shift = lo + p * kDigit;
+    for (uint64_t v : values) tmp[bucket[(v >> shift) & (kBuckets - 1)]++] = v;
+    values.swap(tmp);
+  }
 }
 
-uint64_t PointGrid::keyOf(const Vec3& p) const {
-  const Vec3 g = (p - origin_) / cell_;
-  return pack(int64_t(std::floor(g.x())), int64_t(std::floor(g.y())), int64_t(std::floor(g.z())));
+int bitsFor(uint64_t value) {
+  int bits = 0;
+  while (bits < 64 && (value >> bits) != 0) ++bits;
+  return bits;
 }
 
-namespace {
 constexpr uint64_t kEmpty = ~uint64_t(0);
-uint64_t mix(uint64_t k) {
-  k ^= k >> 33;
-  k *= 0xff51afd7ed558ccdull;
-  return k ^ (k >> 33);
-}
+
 }  // namespace
+
+PointGrid::Coord PointGrid::coordOf(const Vec3& p) const {
+  const Vec3 g = (p - origin_) / cell_;
+  // +1: a free border round the occupied cells, so that neighbours never wrap.
+  auto axis = [](float v) { return std::clamp(int64_t(std::floor(v)), int64_t(-2), kMaxCells) + 1; };
+  return {axis(g.x()), axis(g.y()), axis(g.z())};
+}
+
+uint64_t PointGrid::keyOf(const Coord& c) const { return uint64_t((c.x * ny_ + c.y) * nz_ + c.z); }
 
 PointGrid::PointGrid(const std::vector<Vec3>& points, float cellMm, const std::vector<uint8_t>& use)
     : points_(points), cell_(cellMm), origin_(Vec3::Zero()), pointCell_(points.size(), -1) {
-  std::vector<std::pair<uint64_t, uint32_t>> keyed;
-  keyed.reserve(points.size());
-  bool first = true;
+  auto inserted = [&](size_t i) { return (use.empty() || use[i]) && points[i].allFinite(); };
+  size_t count = 0;
+  Vec3 top = Vec3::Zero();
   for (size_t i = 0; i < points.size(); ++i)
-    if (use.empty() || use[i]) {
-      origin_ = first ? points[i] : origin_.cwiseMin(points[i]);
-      first = false;
+    if (inserted(i)) {
+      origin_ = count ? origin_.cwiseMin(points[i]) : points[i];
+      top = count++ ? top.cwiseMax(points[i]) : points[i];
     }
-  for (size_t i = 0; i < points.size(); ++i)
-    if (use.empty() || use[i]) keyed.emplace_back(keyOf(points[i]), uint32_t(i));
-  std::sort(keyed.begin(), keyed.end());
-  order_.reserve(keyed.size());
-  for (const auto& [key, i] : keyed) {
+  // floor is monotonic: the box's top corner has the largest coordinates.
+  const Coord hi = coordOf(top);
+  ny_ = hi.y + 2;
+  nz_ = hi.z + 2;
+  // Each point as one value, its cell's key above its index: sorting by the
+  // key keeps the points of a cell in ascending index.
+  const int indexBits = bitsFor(points.size());
+  const int keyBits = bitsFor(keyOf({hi.x, hi.y, hi.z}));
+  order_.reserve(count);
+  cellStart_.reserve(count / 4 + 1);
+  auto append = [&](uint64_t key, uint32_t i) {  // the points in key order
     if (cellKey_.empty() || cellKey_.back() != key) {
       cellKey_.push_back(key);
       cellStart_.push_back(uint32_t(order_.size()));
     }
-    pointCell_[i] = int64_t(cellKey_.size() - 1);
+    pointCell_[i] = int32_t(cellKey_.size() - 1);
     order_.push_back(i);
+  };
+  if (indexBits + keyBits <= 64) {
+    std::vector<uint64_t> packed;
+    packed.reserve(count);
+    for (size_t i = 0; i < points.size(); ++i)
+      if (inserted(i)) packed.push_back(keyOf(coordOf(points[i])) << indexBits | i);
+    radixSort(packed, indexBits, indexBits + keyBits);
+    const uint64_t indexMask = (uint64_t(1) << indexBits) - 1;
+    for (uint64_t v : packed) append(v >> indexBits, uint32_t(v & indexMask));
+  } else {  // a cloud spread over billions of cells
+    std::vector<std::pair<uint64_t, uint32_t>> keyed;
+    keyed.reserve(count);
+    for (size_t i = 0; i < points.size(); ++i)
+      if (inserted(i)) keyed.emplace_back(keyOf(coordOf(points[i])), uint32_t(i));
+    std::sort(keyed.begin(), keyed.end());
+    for (const auto& [key, i] : keyed) append(key, i);
   }
   cellStart_.push_back(uint32_t(order_.size()));
-  size_t slots = 16;
-  while (slots < 2 * cellKey_.size()) slots *= 2;
-  slotKey_.assign(slots, kEmpty);
-  slotCell_.assign(slots, 0);
+  slotBits_ = 4;
+  while ((size_t(1) << slotBits_) < 2 * cellKey_.size()) ++slotBits_;
+  slots_.assign(size_t(1) << slotBits_, Slot{kEmpty, 0});
+  const size_t mask = slots_.size() - 1;
   for (size_t c = 0; c < cellKey_.size(); ++c) {
-    size_t s = mix(cellKey_[c]) & (slots - 1);
-    while (slotKey_[s] != kEmpty) s = (s + 1) & (slots - 1);
-    slotKey_[s] = cellKey_[c];
-    slotCell_[s] = uint32_t(c);
+    size_t s = hashSlot(cellKey_[c], slotBits_);
+    while (slots_[s].key != kEmpty) s = (s + 1) & mask;
+    slots_[s] = {cellKey_[c], uint32_t(c)};
   }
 }
 
 int64_t PointGrid::findCell(uint64_t key) const {
-  const size_t mask = slotKey_.size() - 1;
-  for (size_t s = mix(key) & mask;; s = (s + 1) & mask) {
-    if (slotKey_[s] == key) return slotCell_[s];
-    if (slotKey_[s] == kEmpty) return -1;
+  const size_t mask = slots_.size() - 1;
+  for (size_t s = hashSlot(key, slotBits_);; s = (s + 1) & mask) {
+    if (slots_[s].key == key) return slots_[s].cell;
+    if (slots_[s].key == kEmpty) return -1;
   }
 }
 
-std::vector<uint32_t> PointGrid::cellsAround(int64_t x, int64_t y, int64_t z) const {
-  std::vector<uint32_t> out;
-  out.reserve(27);
+// The cells of the 3 x 3 columns round c, each column (z - 1, z, z + 1) found
+// with one look-up where it has its middle cell: neighbours along z are
+// neighbours in the key order too.
+CellList PointGrid::cellsAround(const Coord& c) const {
+  CellList out;
+  if (cellKey_.empty()) return out;
+  const int64_t last = int64_t(cellKey_.size()) - 1;
   for (int64_t dx = -1; dx <= 1; ++dx)
-    for (int64_t dy = -1; dy <= 1; ++dy)
-      for (int64_t dz = -1; dz <= 1; ++dz)
-        if (const int64_t c = findCell(pack(x + dx, y + dy, z + dz)); c >= 0)
-          out.push_back(uint32_t(c));
+    for (int64_t dy = -1; dy <= 1; ++dy) {
+      const Coord m{c.x + dx, c.y + dy, c.z};
+      if (m.x < 0 || m.y < 0 || m.y >= ny_ || m.z < 0 || m.z >= nz_) continue;
+      const uint64_t key = keyOf(m);
+      const int64_t middle = findCell(key);
+      for (int64_t dz = -1; dz <= 1; ++dz) {
+        if (m.z + dz < 0 || m.z + dz >= nz_) continue;
+        int64_t cell = -1;
+        if (middle >= 0) {
+          if (middle + dz >= 0 && middle + dz <= last && cellKey_[size_t(middle + dz)] == key + uint64_t(dz))
+            cell = middle + dz;
+        } else if (dz != 0) {
+          cell = findCell(key + uint64_t(dz));
+        }
+        if (cell >= 0) out.cell[out.count++] = uint32_t(cell);
+      }
+    }
   return out;
 }
 
-std::vector<uint32_t> PointGrid::neighbourCells(size_t c) const {
-  const uint64_t key = cellKey_[c], mask = (uint64_t(1) << 21) - 1;
-  return cellsAround(int64_t(key >> 42) - kBias, int64_t((key >> 21) & mask) - kBias,
-                     int64_t(key & mask) - kBias);
+float PointGrid::nearestOtherSquared(uint32_t i) const {
+  float best = std::numeric_limits<float>::infinity();
+  for (uint32_t c : cellsAround(coordOf(points_[i])))
+    for (const uint32_t* p = cellBegin(c); p != cellEnd(c); ++p)
+      if (*p != i) best = std::min(best, (points_[*p] - points_[i]).squaredNorm());
+  return best;
 }
 
 std::vector<uint32_t> PointGrid::within(const Vec3& q, float radiusMm,
                                         const std::vector<uint8_t>& mask) const {
-  const Vec3 g = (q - origin_) / cell_;
   const float r2 = radiusMm * radiusMm;
   std::vector<uint32_t> out;
-  for (uint32_t c : cellsAround(int64_t(std::floor(g.x())), int64_t(std::floor(g.y())),
-                                int64_t(std::floor(g.z()))))
+  for (uint32_t c : cellsAround(coordOf(q)))
     for (const uint32_t* p = cellBegin(c); p != cellEnd(c); ++p)
       if ((mask.empty() || mask[*p]) && (points_[*p] - q).squaredNorm() <= r2) out.push_back(*p);
   return out;
+}
+
+bool PointGrid::anyWithin(const Vec3& q, float radiusMm) const {
+  const float r2 = radiusMm * radiusMm;
+  for (uint32_t c : cellsAround(coordOf(q)))
+    for (const uint32_t* p = cellBegin(c); p != cellEnd(c); ++p)
+      if ((points_[*p] - q).squaredNorm() <= r2) return true;
+  return false;
 }
 
 }  // namespace sf

@@ -4,47 +4,111 @@
 // without a tree. Cleaning asks for the neighbours of every point, which a
 // grid answers cell by cell (27 look-ups per cell instead of per point).
 #include "core/Types.h"
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
 namespace sf {
 
+// Up to 27 cell indices (a cell and its occupied neighbours), without allocating.
+struct CellList {
+  uint32_t cell[27];
+  int count = 0;
+  const uint32_t* begin() const { return cell; }
+  const uint32_t* end() const { return cell + count; }
+};
+
 class PointGrid {
 public:
-  // Only the points with use[i] != 0 are inserted (all when use is empty).
+  // Only the finite points with use[i] != 0 are inserted (all finite ones
+  // when use is empty). Cells are numbered in (x, y, z) order of their
+  // position, and each cell lists its points in ascending index.
   PointGrid(const std::vector<Vec3>& points, float cellMm, const std::vector<uint8_t>& use = {});
 
   size_t cellCount() const { return cellStart_.size() - 1; }
   // The points of cell c (indices into the constructor's points).
   const uint32_t* cellBegin(size_t c) const { return order_.data() + cellStart_[c]; }
   const uint32_t* cellEnd(size_t c) const { return order_.data() + cellStart_[c + 1]; }
-  // The occupied cells among c and its 26 neighbours (c included).
-  std::vector<uint32_t> neighbourCells(size_t c) const;
+  // Calls f(c, cells) for every cell c in order, cells being the occupied
+  // ones among c and its 26 neighbours in (dx, dy, dz) order (c included);
+  // with forwardOnly only the neighbours after c (13 of the 26 directions),
+  // so that each touching pair of cells is seen once. Walks the sorted cells
+  // with one cursor per neighbouring column instead of a hash look-up per
+  // neighbour: the way to visit every cell's neighbourhood.
+  template <class F>
+  void forEachCell(bool forwardOnly, F&& f) const { forEachCell(0, cellCount(), forwardOnly, f); }
+  // The same for the cells first .. last - 1 (ranges can run on threads of their own).
+  template <class F>
+  void forEachCell(size_t first, size_t last, bool forwardOnly, F&& f) const;
   // The cell that holds point i, or -1 when it was not inserted.
   int64_t cellOf(size_t i) const { return pointCell_[i]; }
-  // Every inserted point within radiusMm (<= the cell size) of q; with a
-  // mask, only those with mask[i] != 0.
+  // Every inserted point within radiusMm (<= the cell size) of q, in the
+  // (dx, dy, dz) order of their cells; with a mask, only those with mask[i] != 0.
   std::vector<uint32_t> within(const Vec3& q, float radiusMm,
                                const std::vector<uint8_t>& mask = {}) const;
+  // The squared distance from inserted point i to the nearest other point in
+  // its cell and the 26 around it; infinity when there is none.
+  float nearestOtherSquared(uint32_t i) const;
+  // Whether any inserted point lies within radiusMm (<= the cell size) of q.
+  bool anyWithin(const Vec3& q, float radiusMm) const;
   float cellSize() const { return cell_; }
 
 private:
-  uint64_t keyOf(const Vec3& p) const;
-  static uint64_t pack(int64_t x, int64_t y, int64_t z);
-  std::vector<uint32_t> cellsAround(int64_t x, int64_t y, int64_t z) const;
+  struct Coord {
+    int64_t x, y, z;
+  };
+  Coord coordOf(const Vec3& p) const;
+  uint64_t keyOf(const Coord& c) const;
+  CellList cellsAround(const Coord& c) const;
+  int64_t findCell(uint64_t key) const;
 
   const std::vector<Vec3>& points_;
   float cell_;
   Vec3 origin_;
+  int64_t ny_ = 1, nz_ = 1;            // cells along y and z (with a free border): keys
+                                       // (x * ny + y) * nz + z keep (x, y, z) order
   std::vector<uint32_t> order_;        // point indices, grouped by cell
   std::vector<uint32_t> cellStart_;    // cell c holds order_[cellStart_[c] .. cellStart_[c+1])
-  std::vector<uint64_t> cellKey_;
-  std::vector<int64_t> pointCell_;
-  // Open addressing (linear probing, power-of-two size): a node-based map
-  // made the neighbour look-ups the cleaning's largest cost.
-  std::vector<uint64_t> slotKey_;
-  std::vector<uint32_t> slotCell_;
-  int64_t findCell(uint64_t key) const;
+  std::vector<uint64_t> cellKey_;      // ascending
+  std::vector<int32_t> pointCell_;
+  // Open addressing (linear probing, power-of-two size, key and cell side by
+  // side): a node-based map made the neighbour look-ups the cleaning's largest cost.
+  struct Slot {
+    uint64_t key;
+    uint32_t cell;
+  };
+  std::vector<Slot> slots_;
+  int slotBits_ = 0;                   // slots_.size() == 1 << slotBits_
 };
+
+template <class F>
+void PointGrid::forEachCell(size_t first, size_t last, bool forwardOnly, F&& f) const {
+  // Column (dx, dy) of cell c holds the keys key(c) + dx ny nz + dy nz + (-1, 0, 1);
+  // the free border keeps z - 1 and z + 1 in the column.
+  int64_t offset[9];
+  int columns = 0;
+  for (int64_t dx = -1; dx <= 1; ++dx)
+    for (int64_t dy = -1; dy <= 1; ++dy)
+      if (!forwardOnly || dx > 0 || (dx == 0 && dy >= 0)) offset[columns++] = (dx * ny_ + dy) * nz_;
+  const size_t n = cellKey_.size();
+  if (first >= last || last > n) return;
+  size_t cursor[9];
+  for (int k = 0; k < columns; ++k)
+    cursor[k] = size_t(std::lower_bound(cellKey_.begin(), cellKey_.end(),
+                                        uint64_t(int64_t(cellKey_[first]) + offset[k]) - 1) -
+                       cellKey_.begin());
+  for (size_t c = first; c < last; ++c) {
+    CellList list;
+    for (int k = 0; k < columns; ++k) {
+      const uint64_t centre = uint64_t(int64_t(cellKey_[c]) + offset[k]);
+      // own column, forward: only the cell above
+      const uint64_t lo = forwardOnly && offset[k] == 0 ? centre + 1 : centre - 1;
+      size_t& j = cursor[k];
+      while (j < n && cellKey_[j] < lo) ++j;
+      for (size_t i = j; i < n && cellKey_[i] <= centre + 1; ++i) list.cell[list.count++] = uint32_t(i);
+    }
+    f(c, list);
+  }
+}
 
 }  // namespace sf

@@ -1,9 +1,12 @@
 #include "clean/ScanCleaner.h"
 #include "clean/NoiseEstimate.h"
 #include "clean/PointGrid.h"
+#include "core/ParallelFor.h"
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
+#include <optional>
 
 namespace sf {
 namespace {
@@ -30,22 +33,41 @@ PointGrid neighbourGrid(const std::vector<Vec3>& pts, const CleanOptions& opt, d
   return fitted;
 }
 
-// Points with fewer than minNeighbours others within the cell size.
+// Whether point p has at least minNeighbours others within the radius
+// among the points of the given cells (it finds itself once, in its own cell).
+bool hasNeighbours(const std::vector<Vec3>& pts, const PointGrid& grid, uint32_t p, float r2,
+                   int minNeighbours, const uint32_t* cellsBegin, const uint32_t* cellsEnd,
+                   int& count) {
+  for (const uint32_t* n = cellsBegin; n != cellsEnd; ++n) {
+    for (const uint32_t* q = grid.cellBegin(*n); q != grid.cellEnd(*n) && count < minNeighbours; ++q)
+      count += (pts[*q] - pts[p]).squaredNorm() <= r2;
+    if (count >= minNeighbours) return true;
+  }
+  return false;
+}
+
+// Points with fewer than minNeighbours others within the cell size; most
+// find them in their own cell, the others in the neighbouring cells.
 void markStrayPoints(const std::vector<Vec3>& pts, const PointGrid& grid, float radius,
                      int minNeighbours, std::vector<uint8_t>& cause) {
   const float r2 = radius * radius;
-  for (size_t c = 0; c < grid.cellCount(); ++c) {
-    const std::vector<uint32_t> cells = grid.neighbourCells(c);
+  for (size_t i = 0; i < pts.size(); ++i)
+    if (grid.cellOf(i) < 0) cause[i] = uint8_t(PointCause::Outlier);  // not finite
+  auto markCell = [&](size_t c, const CellList& around) {
+    const uint32_t own = uint32_t(c);
     for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p) {
       int count = -1;  // the point finds itself
-      for (uint32_t n : cells) {
-        for (const uint32_t* q = grid.cellBegin(n); q != grid.cellEnd(n) && count < minNeighbours; ++q)
-          count += (pts[*q] - pts[*p]).squaredNorm() <= r2;
-        if (count >= minNeighbours) break;
-      }
-      if (count < minNeighbours) cause[*p] = uint8_t(PointCause::Outlier);
+      if (hasNeighbours(pts, grid, *p, r2, minNeighbours, &own, &own + 1, count)) continue;
+      CellList others = around;  // its own cell is counted already
+      others.count = int(std::remove(others.cell, others.cell + others.count, own) - others.cell);
+      if (!hasNeighbours(pts, grid, *p, r2, minNeighbours, others.begin(), others.end(), count))
+        cause[*p] = uint8_t(PointCause::Outlier);
     }
-  }
+  };
+  // Cells mark only their own points: ranges of cells run side by side.
+  constexpr size_t kRanges = 8;
+  const size_t n = grid.cellCount();
+  parallelFor(kRanges, [&](size_t r) { grid.forEachCell(n * r / kRanges, n * (r + 1) / kRanges, false, markCell); });
 }
 
 struct UnionFind {
@@ -72,10 +94,11 @@ std::vector<Component> components(const std::vector<Vec3>& pts, const std::vecto
     for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c) && !active[c]; ++p)
       active[c] = cause[*p] == kBody;
   UnionFind uf(grid.cellCount());
-  for (size_t c = 0; c < grid.cellCount(); ++c)
+  grid.forEachCell(true, [&](size_t c, const CellList& after) {  // each touching pair once
     if (active[c])
-      for (uint32_t n : grid.neighbourCells(c))
+      for (uint32_t n : after)
         if (active[n]) uf.unite(uint32_t(c), n);
+  });
   std::vector<int> slot(grid.cellCount(), -1);
   std::vector<Component> out;
   for (size_t c = 0; c < grid.cellCount(); ++c) {
@@ -107,11 +130,12 @@ bool nearFloor(const std::vector<Vec3>& pts, const Component& comp,
 // A small part within attachDistanceMm of the body is the body seen sparsely
 // (the crotch and armpit vaults, where the scanner reaches few points), not a
 // separate object: removing it moved the demo's phantom07 crotch 17 mm up.
-bool attachedToBody(const std::vector<Vec3>& pts, const Component& part, const PointGrid& bodyGrid,
-                    const CleanOptions& opt) {
+// The body's grid is made on first use: most scans have no small part.
+bool attachedToBody(const std::vector<Vec3>& pts, const Component& part,
+                    const std::function<const PointGrid&()>& bodyGrid, const CleanOptions& opt) {
   if (part.points.size() > size_t(opt.maxAttachedPoints)) return false;
   for (uint32_t i : part.points)
-    if (!bodyGrid.within(pts[i], float(opt.attachDistanceMm)).empty()) return true;
+    if (bodyGrid().anyWithin(pts[i], float(opt.attachDistanceMm))) return true;
   return false;
 }
 
@@ -125,9 +149,15 @@ void markObjects(const std::vector<Vec3>& pts, const PointGrid& grid,
         (!body || c.points.size() > body->points.size()))
       body = &c;
   if (!body) return;
-  std::vector<uint8_t> inBody(pts.size(), 0);
-  for (uint32_t i : body->points) inBody[i] = 1;
-  const PointGrid bodyGrid(pts, float(opt.attachDistanceMm), inBody);
+  std::optional<PointGrid> grown;
+  const auto bodyGrid = [&]() -> const PointGrid& {
+    if (!grown) {
+      std::vector<uint8_t> inBody(pts.size(), 0);
+      for (uint32_t i : body->points) inBody[i] = 1;
+      grown.emplace(pts, float(opt.attachDistanceMm), inBody);
+    }
+    return *grown;
+  };
   for (const Component& c : comps) {
     if (&c == body || attachedToBody(pts, c, bodyGrid, opt)) continue;
     const PointCause why = nearFloor(pts, c, floor, opt.platformHeightMm) ? PointCause::Floor

@@ -1,11 +1,10 @@
 #include "render/WindowSettings.h"
 
+#include "core/HeapReuse.h"
 #include "render/VtkData.h"
 
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-
-#include <malloc.h>
 
 namespace sf::render {
 
@@ -20,9 +19,6 @@ void applyWindowSettings(vtkRenderWindow* window, vtkRenderer* renderer) {
   renderer->UseDepthPeelingOff();
 }
 
-void applyProcessSettings() {
-  mallopt(M_MMAP_MAX, 0);              // large blocks from the heap too, not fresh mmap pages
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);  // keep up to 1 GB of free heap for reuse
-}
+void applyProcessSettings() { keepFreedHeapForReuse(); }
 
 }  // namespace sf::render

@@ -12,7 +12,8 @@ namespace sf::render {
 // no FXAA and no depth peeling (the views have no translucent geometry).
 void applyWindowSettings(vtkRenderWindow* window, vtkRenderer* renderer = nullptr);
 
-// Process-wide, once at start-up of a program that renders interactively:
+// Process-wide, once at start-up of a program that renders interactively
+// (core/HeapReuse.h):
 // keeps freed heap memory for reuse instead of returning it to the system.
 // llvmpipe allocates and frees its large per-frame buffers on every draw; with
 // glibc's defaults those come from fresh mmap pages, and the page faults cost
