@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Where `shapefactor process` of the dense scan spends its CPU time, per step:
+# perf samples (all threads, user and kernel) attributed to the innermost
+# ShapeFactor library on their call stack (libsf_clean.so -> clean, ...);
+# samples with none are start-up (loading libraries and plugins) or the CLI
+# (reading arguments, writing the outputs). Needs perf (Debian: linux-perf).
+# Usage: scripts/profile-process.sh [runs] [build dir]   (docs/performance.md)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+runs=${1:-5}
+build=${2:-build/release}
+scan=${SF_DENSE_SCAN:-../shared/data/bench/dense.scan.ply}
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+for ((i = 1; i <= runs; i++)); do
+  perf record -q --call-graph dwarf,16384 -F 2000 -o "$out/perf.$i" \
+    "$build/bin/shapefactor" process "$scan" --out "$out" --force >/dev/null 2>&1
+  perf script -i "$out/perf.$i" -F comm,tid,ip,sym,dso 2>/dev/null > "$out/script.$i"
+done
+echo "load average: $(cut -d' ' -f1-3 /proc/loadavg), $(nproc) cores"
+python3 - "$out"/script.* <<'PY'
+import re, statistics, sys
+per_run = []
+for path in sys.argv[1:]:
+    counts, stack = {}, []
+    def flush():
+        if not stack: return
+        where = "start-up / CLI"
+        for dso in stack:  # innermost first
+            m = re.search(r"libsf_(\w+)\.so", dso)
+            if m:
+                where = m.group(1); break
+            if "ld-linux" in dso and where == "start-up / CLI":
+                where = "start-up / CLI"; break
+        counts[where] = counts.get(where, 0) + 1
+    for line in open(path, errors="replace"):
+        if not line.strip():
+            flush(); stack = []; continue
+        if line.startswith((" ", "\t")):
+            m = re.search(r"\(([^)]*)\)\s*$", line)
+            stack.append(m.group(1) if m else "")
+        else:
+            flush(); stack = []
+    flush()
+    per_run.append(counts)
+steps = sorted({k for r in per_run for k in r}, key=lambda k: -statistics.median(r.get(k, 0) for r in per_run))
+total = statistics.median(sum(r.values()) for r in per_run)
+print(f"median CPU per run: {total / 2000 * 1000:.0f} ms (2000 samples/s, all threads)")
+for k in steps:
+    ms = statistics.median(r.get(k, 0) for r in per_run) / 2000 * 1000
+    print(f"  {k:16s} {ms:6.0f} ms")
+PY
