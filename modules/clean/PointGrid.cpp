@@ -101,6 +101,8 @@ PointGrid::PointGrid(const std::vector<Vec3>& points, float cellMm, const std::v
     for (const auto& [key, i] : keyed) append(key, i);
   }
   cellStart_.push_back(uint32_t(order_.size()));
+  position_.resize(order_.size());
+  for (size_t k = 0; k < order_.size(); ++k) position_[k] = points[order_[k]];
   slotBits_ = 4;
   while ((size_t(1) << slotBits_) < 2 * cellKey_.size()) ++slotBits_;
   slots_.assign(size_t(1) << slotBits_, Slot{kEmpty, 0});
@@ -150,9 +152,12 @@ CellList PointGrid::cellsAround(const Coord& c) const {
 
 float PointGrid::nearestOtherSquared(uint32_t i) const {
   float best = std::numeric_limits<float>::infinity();
-  for (uint32_t c : cellsAround(coordOf(points_[i])))
-    for (const uint32_t* p = cellBegin(c); p != cellEnd(c); ++p)
-      if (*p != i) best = std::min(best, (points_[*p] - points_[i]).squaredNorm());
+  const Vec3 q = points_[i];
+  for (uint32_t c : cellsAround(coordOf(q))) {
+    const Vec3* at = cellPositions(c);
+    for (const uint32_t* p = cellBegin(c); p != cellEnd(c); ++p, ++at)
+      if (*p != i) best = std::min(best, (*at - q).squaredNorm());
+  }
   return best;
 }
 
@@ -160,17 +165,19 @@ std::vector<uint32_t> PointGrid::within(const Vec3& q, float radiusMm,
                                         const std::vector<uint8_t>& mask) const {
   const float r2 = radiusMm * radiusMm;
   std::vector<uint32_t> out;
-  for (uint32_t c : cellsAround(coordOf(q)))
-    for (const uint32_t* p = cellBegin(c); p != cellEnd(c); ++p)
-      if ((mask.empty() || mask[*p]) && (points_[*p] - q).squaredNorm() <= r2) out.push_back(*p);
+  for (uint32_t c : cellsAround(coordOf(q))) {
+    const Vec3* at = cellPositions(c);
+    for (const uint32_t* p = cellBegin(c); p != cellEnd(c); ++p, ++at)
+      if ((*at - q).squaredNorm() <= r2 && (mask.empty() || mask[*p])) out.push_back(*p);
+  }
   return out;
 }
 
 bool PointGrid::anyWithin(const Vec3& q, float radiusMm) const {
   const float r2 = radiusMm * radiusMm;
   for (uint32_t c : cellsAround(coordOf(q)))
-    for (const uint32_t* p = cellBegin(c); p != cellEnd(c); ++p)
-      if ((points_[*p] - q).squaredNorm() <= r2) return true;
+    for (const Vec3* at = cellPositions(c); at != cellPositions(c + 1); ++at)
+      if ((*at - q).squaredNorm() <= r2) return true;
   return false;
 }
 

@@ -29,6 +29,9 @@ public:
   // The points of cell c (indices into the constructor's points).
   const uint32_t* cellBegin(size_t c) const { return order_.data() + cellStart_[c]; }
   const uint32_t* cellEnd(size_t c) const { return order_.data() + cellStart_[c + 1]; }
+  // Their positions, side by side in the same order (cellPositions(c)[k] ==
+  // points[cellBegin(c)[k]]): scanning a cell reads one run of memory.
+  const Vec3* cellPositions(size_t c) const { return position_.data() + cellStart_[c]; }
   // Calls f(c, cells) for every cell c in order, cells being the occupied
   // ones among c and its 26 neighbours in (dx, dy, dz) order (c included);
   // with forwardOnly only the neighbours after c (13 of the 26 directions),
@@ -68,6 +71,7 @@ private:
   int64_t ny_ = 1, nz_ = 1;            // cells along y and z (with a free border): keys
                                        // (x * ny + y) * nz + z keep (x, y, z) order
   std::vector<uint32_t> order_;        // point indices, grouped by cell
+  std::vector<Vec3> position_;         // points[order_[k]]
   std::vector<uint32_t> cellStart_;    // cell c holds order_[cellStart_[c] .. cellStart_[c+1])
   std::vector<uint64_t> cellKey_;      // ascending
   std::vector<int32_t> pointCell_;

@@ -33,14 +33,13 @@ PointGrid neighbourGrid(const std::vector<Vec3>& pts, const CleanOptions& opt, d
   return fitted;
 }
 
-// Whether point p has at least minNeighbours others within the radius
-// among the points of the given cells (it finds itself once, in its own cell).
-bool hasNeighbours(const std::vector<Vec3>& pts, const PointGrid& grid, uint32_t p, float r2,
-                   int minNeighbours, const uint32_t* cellsBegin, const uint32_t* cellsEnd,
-                   int& count) {
+// Whether the point at q (its own cell counted already) has at least
+// minNeighbours others within the radius among the points of the given cells.
+bool hasNeighbours(const PointGrid& grid, const Vec3& q, float r2, int minNeighbours,
+                   const uint32_t* cellsBegin, const uint32_t* cellsEnd, int& count) {
   for (const uint32_t* n = cellsBegin; n != cellsEnd; ++n) {
-    for (const uint32_t* q = grid.cellBegin(*n); q != grid.cellEnd(*n) && count < minNeighbours; ++q)
-      count += (pts[*q] - pts[p]).squaredNorm() <= r2;
+    for (const Vec3* at = grid.cellPositions(*n); at != grid.cellPositions(*n + 1) && count < minNeighbours; ++at)
+      count += (*at - q).squaredNorm() <= r2;
     if (count >= minNeighbours) return true;
   }
   return false;
@@ -55,12 +54,13 @@ void markStrayPoints(const std::vector<Vec3>& pts, const PointGrid& grid, float 
     if (grid.cellOf(i) < 0) cause[i] = uint8_t(PointCause::Outlier);  // not finite
   auto markCell = [&](size_t c, const CellList& around) {
     const uint32_t own = uint32_t(c);
-    for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p) {
+    const Vec3* at = grid.cellPositions(c);
+    for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p, ++at) {
       int count = -1;  // the point finds itself
-      if (hasNeighbours(pts, grid, *p, r2, minNeighbours, &own, &own + 1, count)) continue;
+      if (hasNeighbours(grid, *at, r2, minNeighbours, &own, &own + 1, count)) continue;
       CellList others = around;  // its own cell is counted already
       others.count = int(std::remove(others.cell, others.cell + others.count, own) - others.cell);
-      if (!hasNeighbours(pts, grid, *p, r2, minNeighbours, others.begin(), others.end(), count))
+      if (!hasNeighbours(grid, *at, r2, minNeighbours, others.begin(), others.end(), count))
         cause[*p] = uint8_t(PointCause::Outlier);
     }
   };
@@ -109,11 +109,12 @@ std::vector<Component> components(const std::vector<Vec3>& pts, const std::vecto
       out.emplace_back();
     }
     Component& comp = out[size_t(slot[root])];
-    for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p) {
+    const Vec3* at = grid.cellPositions(c);
+    for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p, ++at) {
       if (cause[*p] != kBody) continue;
       comp.points.push_back(*p);
-      comp.lo = comp.lo.cwiseMin(pts[*p]);
-      comp.hi = comp.hi.cwiseMax(pts[*p]);
+      comp.lo = comp.lo.cwiseMin(*at);
+      comp.hi = comp.hi.cwiseMax(*at);
     }
   }
   return out;
