@@ -4,7 +4,6 @@
 #include "core/ParallelFor.h"
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <numeric>
 #include <optional>
 
@@ -132,12 +131,34 @@ bool nearFloor(const std::vector<Vec3>& pts, const Component& comp,
 // (the crotch and armpit vaults, where the scanner reaches few points), not a
 // separate object: removing it moved the demo's phantom07 crotch 17 mm up.
 // The body's grid is made on first use: most scans have no small part.
-bool attachedToBody(const std::vector<Vec3>& pts, const Component& part,
-                    const std::function<const PointGrid&()>& bodyGrid, const CleanOptions& opt) {
-  if (part.points.size() > size_t(opt.maxAttachedPoints)) return false;
+bool attachedToBody(const std::vector<Vec3>& pts, const Component& part, const PointGrid& bodyGrid,
+                    const CleanOptions& opt) {
   for (uint32_t i : part.points)
-    if (bodyGrid().anyWithin(pts[i], float(opt.attachDistanceMm))) return true;
+    if (bodyGrid.anyWithin(pts[i], float(opt.attachDistanceMm))) return true;
   return false;
+}
+
+bool mayAttach(const Component& part, const Component& body, const CleanOptions& opt) {
+  return &part != &body && part.points.size() <= size_t(opt.maxAttachedPoints);
+}
+
+// The body's points that can lie within attachDistanceMm of a small part: those
+// in the parts' boxes grown by that distance (a grid of all of them cost as
+// much as the rest of the step when one stray cluster was near).
+std::vector<uint8_t> bodyNearSmallParts(const std::vector<Vec3>& pts, const std::vector<Component>& comps,
+                                        const Component& body, const CleanOptions& opt) {
+  std::vector<std::pair<Vec3, Vec3>> boxes;
+  const Vec3 grow = Vec3::Constant(float(opt.attachDistanceMm));
+  for (const Component& c : comps)
+    if (mayAttach(c, body, opt)) boxes.emplace_back(c.lo - grow, c.hi + grow);
+  std::vector<uint8_t> near(pts.size(), 0);
+  for (uint32_t i : body.points)
+    for (const auto& [lo, hi] : boxes)
+      if ((pts[i].array() >= lo.array()).all() && (pts[i].array() <= hi.array()).all()) {
+        near[i] = 1;
+        break;
+      }
+  return near;
 }
 
 void markObjects(const std::vector<Vec3>& pts, const PointGrid& grid,
@@ -150,17 +171,13 @@ void markObjects(const std::vector<Vec3>& pts, const PointGrid& grid,
         (!body || c.points.size() > body->points.size()))
       body = &c;
   if (!body) return;
-  std::optional<PointGrid> grown;
-  const auto bodyGrid = [&]() -> const PointGrid& {
-    if (!grown) {
-      std::vector<uint8_t> inBody(pts.size(), 0);
-      for (uint32_t i : body->points) inBody[i] = 1;
-      grown.emplace(pts, float(opt.attachDistanceMm), inBody);
-    }
-    return *grown;
-  };
+  std::optional<PointGrid> bodyGrid;  // made only when a small part needs it
   for (const Component& c : comps) {
-    if (&c == body || attachedToBody(pts, c, bodyGrid, opt)) continue;
+    if (&c == body) continue;
+    if (mayAttach(c, *body, opt)) {
+      if (!bodyGrid) bodyGrid.emplace(pts, float(opt.attachDistanceMm), bodyNearSmallParts(pts, comps, *body, opt));
+      if (attachedToBody(pts, c, *bodyGrid, opt)) continue;
+    }
     const PointCause why = nearFloor(pts, c, floor, opt.platformHeightMm) ? PointCause::Floor
                            : c.points.size() < size_t(opt.minObjectPoints) ? PointCause::Outlier
                                                                             : PointCause::Object;

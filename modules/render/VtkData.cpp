@@ -1,4 +1,5 @@
 #include "render/VtkData.h"
+#include "render/MovingMeshMapper.h"
 
 #include "core/Error.h"
 #include "render/MeshNormals.h"
@@ -160,7 +161,7 @@ void cullHiddenSide(vtkPolyData* mesh, vtkProperty* property) {
 // the input's, so moving vertices re-uploads only the vertex buffer.
 vtkSmartPointer<vtkActor> newShadedMeshActor(vtkSmartPointer<vtkPolyData> mesh) {
   updateVertexNormals(mesh);
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  auto mapper = vtkSmartPointer<MovingMeshMapper>::New();
   mapper->SetInputData(mesh);
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);

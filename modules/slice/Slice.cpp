@@ -113,12 +113,16 @@ struct Junctions {
   }
 };
 
-void reassign(const std::vector<Vec3>& pts, const Junctions& j,
+// The points of each part as it is sliced, in ascending index: visited in
+// index order, so no list needs sorting.
+void reassign(const std::vector<Vec3>& pts, const PartLabels& labels, const Junctions& j,
               std::array<std::vector<int32_t>, kPartCount>& ids) {
   std::array<std::vector<int32_t>, kPartCount> out;
-  for (int p = 0; p < kPartCount; ++p)
-    for (int32_t i : ids[p]) out[int(j.slicedWith(pts[i], Part(p)))].push_back(i);
-  parallelFor(out.size(), [&](size_t p) { std::sort(out[p].begin(), out[p].end()); });
+  for (int p = 0; p < kPartCount; ++p) out[p].reserve(ids[p].size());
+  for (size_t i = 0; i < pts.size(); ++i) {
+    if (!pts[i].allFinite()) continue;  // in no part's list (pointsPerPart)
+    out[int(j.slicedWith(pts[i], Part(labels.labels[i])))].push_back(int32_t(i));
+  }
   ids = std::move(out);
 }
 
@@ -163,7 +167,7 @@ ContourStack slice(const std::vector<Vec3>& pts, const PartLabels& labels,
     j.hasNeck = !landmarks.neck.position.isZero();
     j.armpit = {landmarks.leftArmpit.position, landmarks.rightArmpit.position};
     j.armAxis = {stack.parts[int(Part::LeftArm)].axis, stack.parts[int(Part::RightArm)].axis};
-    reassign(pts, j, ids);
+    reassign(pts, labels, j, ids);
   }
   // Parts are independent: sliced in parallel.
   parallelFor(kPartCount, [&](size_t p) { fillSlabs(pts, ids[p], half, stack.parts[p]); });

@@ -1,0 +1,34 @@
+#pragma once
+// The mapper of a triangle mesh whose vertices move while its faces stay (the
+// morph slider, the heatmap): VTK 9.1's mapper rebuilt the index buffer of
+// the 270k triangles on every frame a vertex moved, and took the mesh's
+// bounds by walking every cell (with a thread pool of its own). This one
+// keeps the index buffer while the cells are unchanged and takes the bounds
+// of the points (every vertex of the meshes shown is used by a face).
+#include <vtkOpenGLPolyDataMapper.h>
+
+namespace sf::render {
+
+class MovingMeshMapper : public vtkOpenGLPolyDataMapper {
+public:
+  static MovingMeshMapper* New();
+  vtkTypeMacro(MovingMeshMapper, vtkOpenGLPolyDataMapper);
+
+protected:
+  MovingMeshMapper() = default;
+  void ComputeBounds() override;
+  void BuildIBO(vtkRenderer* renderer, vtkActor* actor, vtkPolyData* poly) override;
+
+private:
+  // What the index buffer depends on: the cell arrays and how they are drawn.
+  struct IndexState {
+    vtkMTimeType cells[4] = {0, 0, 0, 0};
+    int representation = -1;
+    bool edges = false, vertices = false;
+    bool operator==(const IndexState& o) const;
+  };
+  IndexState built_;
+  bool haveBuilt_ = false;
+};
+
+}  // namespace sf::render
