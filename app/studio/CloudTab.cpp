@@ -82,13 +82,11 @@ void CloudTab::buildScene(vtkRenderer* renderer) const {
     options.coloring = render::CloudColoring::Height;
   options.showLandmarkNames = names_->isChecked();
   options.showLandmarks = landmarks.has_value();
-  // Two levels: while the camera moves the on-screen view draws every k-th
-  // point only (VtkView hides the detail); figures and the still view draw all.
-  const render::CloudLevels levels = render::addCloudLevels(renderer, input, options);
+  // Every point, still or moving (issue 13: no thinning while the camera moves).
+  render::addCloudView(renderer, input, options);
   // Depth shading in the view (still frames only) and in its figures.
   if (renderer == view()->renderer()) view()->setDepthShading(depthShading_->isChecked());
   else render::setEyeDomeLighting(renderer, depthShading_->isChecked());
-  if (renderer == view()->renderer()) view()->hideWhileCameraMoves(levels.detail);
 }
 
 }  // namespace sf::studio

@@ -16,7 +16,6 @@
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLState.h>
-#include <vtkProp.h>
 #include <vtkRenderer.h>
 
 #include <cmath>
@@ -113,12 +112,6 @@ void VtkView::installInteractionObservers(vtkObject* style) {
   }
 }
 
-void VtkView::hideWhileCameraMoves(vtkProp* prop) {
-  if (!prop) return;
-  hiddenWhileMoving_.emplace_back(prop);
-  prop->SetVisibility(!cameraMoving_);
-}
-
 void VtkView::setDepthShading(bool on) {
   depthShading_ = on;
   render::setEyeDomeLighting(renderer_, on && !cameraMoving_);
@@ -127,8 +120,6 @@ void VtkView::setDepthShading(bool on) {
 void VtkView::setCameraMoving(bool moving) {
   cameraMoving_ = moving;
   // No render request here: the style renders right after EndInteractionEvent.
-  for (const auto& prop : hiddenWhileMoving_)
-    if (prop) prop->SetVisibility(!moving);
   render::setEyeDomeLighting(renderer_, depthShading_ && !moving);
   if (!moving) emit cameraChanged();
 }
@@ -222,7 +213,6 @@ void VtkView::requestRender() {
 
 void VtkView::clearScene() {
   renderer_->RemoveAllViewProps();
-  hiddenWhileMoving_.clear();
   requestRender();
 }
 

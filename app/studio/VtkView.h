@@ -10,10 +10,8 @@
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
-#include <vtkWeakPointer.h>
 #include <vector>
 
-class vtkProp;
 
 namespace sf::studio {
 
@@ -32,12 +30,11 @@ public:
   // Camera presets ("front", "side", "back", "iso"); unknown names reset.
   void setCameraPreset(const QString& name);
   void resetCamera();
-  // `prop` is hidden while the camera moves (rotate, pan, zoom drags) and shown
-  // again when it stops: the level of detail of large clouds. Forgotten by clearScene.
-  void hideWhileCameraMoves(vtkProp* prop);
+  // Whether a camera drag (rotate, pan, zoom) is going on. Every prop stays
+  // drawn while it does: the cloud keeps all its points (issue 13).
   bool cameraMoving() const { return cameraMoving_; }
   // Eye-dome lighting for the still view (render/EyeDomeLighting.h); dropped
-  // while the camera moves like the hidden props, so rotation keeps its pace.
+  // while the camera moves, so rotation keeps its pace.
   void setDepthShading(bool on);
   // Schedules a redraw after the scene or camera changed.
   void requestRender();
@@ -92,7 +89,6 @@ private:
   bool dragged_ = false;
   bool cameraMoving_ = false;
   bool depthShading_ = false;
-  std::vector<vtkWeakPointer<vtkProp>> hiddenWhileMoving_;
 };
 
 }  // namespace sf::studio

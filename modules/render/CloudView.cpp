@@ -118,58 +118,6 @@ void addLandmark(vtkRenderer* renderer, const Landmark& landmark, const char* na
   renderer->AddActor2D(caption);
 }
 
-// Every k-th element, so the points and their per-point data stay aligned.
-template <class T>
-std::vector<T> everyKth(const std::vector<T>& values, size_t k) {
-  std::vector<T> kept;
-  kept.reserve(values.size() / k + 1);
-  for (size_t i = 0; i < values.size(); i += k) kept.push_back(values[i]);
-  return kept;
-}
-
-// The elements whose index is not a multiple of k (the complement of everyKth).
-template <class T>
-std::vector<T> allButEveryKth(const std::vector<T>& values, size_t k) {
-  std::vector<T> kept;
-  kept.reserve(values.size() - values.size() / k);
-  for (size_t i = 0; i < values.size(); ++i)
-    if (i % k != 0) kept.push_back(values[i]);
-  return kept;
-}
-
-// The colour range of the whole cloud, so both levels map values alike.
-std::optional<std::array<double, 2>> wholeCloudRange(const CloudViewInput& input,
-                                                     const CloudViewOptions& options) {
-  if (options.range) return options.range;
-  switch (options.coloring) {
-    case CloudColoring::Height: return finiteRange(heights(*input.points));
-    case CloudColoring::Distance:
-      if (input.distances) return robustDistanceRange(*input.distances);
-      return std::nullopt;  // addCloudView reports the missing distances
-    case CloudColoring::Part: return std::nullopt;
-  }
-  return std::nullopt;
-}
-
-// One level's points and per-point data, picked by `select` (everyKth or its complement).
-struct CloudSubset {
-  std::vector<Vec3> points;
-  std::vector<uint8_t> parts;
-  std::vector<float> distances;
-  CloudViewInput input;
-};
-
-template <class Select>
-void fillSubset(CloudSubset& subset, const CloudViewInput& input, Select select) {
-  subset.input = input;
-  subset.points = select(*input.points);
-  subset.input.points = &subset.points;
-  if (input.parts && input.parts->size() == input.points->size())
-    subset.input.parts = &(subset.parts = select(*input.parts));
-  if (input.distances && input.distances->size() == input.points->size())
-    subset.input.distances = &(subset.distances = select(*input.distances));
-}
-
 }  // namespace
 
 vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
@@ -177,21 +125,6 @@ vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
   requireInput(renderer, "renderer");
   requireInput(input.points, "the point cloud");
   if (input.points->empty()) throwBadUsage("render: the point cloud is empty");
-  if (options.maxPoints > 0 && input.points->size() > options.maxPoints) {
-    const size_t k = (input.points->size() + options.maxPoints - 1) / options.maxPoints;
-    const std::vector<Vec3> points = everyKth(*input.points, k);
-    std::vector<uint8_t> parts;
-    std::vector<float> distances;
-    CloudViewInput thinned = input;
-    thinned.points = &points;
-    if (input.parts && input.parts->size() == input.points->size())
-      thinned.parts = &(parts = everyKth(*input.parts, k));
-    if (input.distances && input.distances->size() == input.points->size())
-      thinned.distances = &(distances = everyKth(*input.distances, k));
-    CloudViewOptions all = options;
-    all.maxPoints = 0;
-    return addCloudView(renderer, thinned, all);
-  }
   const std::vector<Vec3>& points = *input.points;
   vtkSmartPointer<vtkPolyData> poly = newVertexPolyData(points);
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -231,27 +164,6 @@ vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
     if (l.neck.confidence > 0) addLandmark(renderer, l.neck, "neck", options);
   }
   return actor;
-}
-
-CloudLevels addCloudLevels(vtkRenderer* renderer, const CloudViewInput& input,
-                           const CloudViewOptions& options, size_t coarsePoints) {
-  requireInput(input.points, "the point cloud");
-  CloudViewOptions all = options;
-  all.maxPoints = 0;
-  if (coarsePoints == 0 || input.points->size() <= coarsePoints)
-    return {addCloudView(renderer, input, all), nullptr};
-  const size_t k = (input.points->size() + coarsePoints - 1) / coarsePoints;
-  all.range = wholeCloudRange(input, options);
-  CloudSubset coarse, detail;
-  fillSubset(coarse, input, [k](const auto& v) { return everyKth(v, k); });
-  fillSubset(detail, input, [k](const auto& v) { return allButEveryKth(v, k); });
-  detail.input.landmarks = nullptr;
-  CloudLevels levels;
-  levels.coarse = addCloudView(renderer, coarse.input, all);
-  CloudViewOptions detailOptions = all;
-  detailOptions.showScalarBar = false;
-  levels.detail = addCloudView(renderer, detail.input, detailOptions);
-  return levels;
 }
 
 }  // namespace sf::render

@@ -30,10 +30,6 @@ struct CloudViewOptions {
   // Height/Distance colour range; unset: height min..max, distance 0..98th percentile.
   std::optional<std::array<double, 2>> range;
   bool showScalarBar = true;                   // for Height/Distance colouring
-  // 0 = draw every point. Otherwise every k-th point (k = ceil(n / maxPoints)):
-  // llvmpipe costs about 1 us of CPU per point and frame, so an interactive
-  // view of a 320k-point scan keeps ~100k while the camera moves.
-  size_t maxPoints = 0;
 };
 
 // Adds fresh actors to `renderer`; returns the point actor (owned by the renderer).
@@ -41,21 +37,5 @@ struct CloudViewOptions {
 // per-point data (or its size differs from the points').
 vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
                        const CloudViewOptions& options = {});
-
-// A cloud split into two actors for interactive views: `coarse`, every k-th
-// point (k = ceil(n / coarsePoints)), and `detail`, all the others. Together
-// they draw every point once, with one colour range; hiding `detail` while the
-// camera moves keeps rotation fluid (under llvmpipe a frame costs about
-// 0.5 us of CPU per point) and the still view shows the full cloud. Landmarks
-// and the scalar bar belong to the coarse level. `detail` is null when the
-// cloud has at most coarsePoints points.
-struct CloudLevels {
-  vtkActor* coarse = nullptr;
-  vtkActor* detail = nullptr;
-};
-constexpr size_t kInteractiveCloudPoints = 100000;
-CloudLevels addCloudLevels(vtkRenderer* renderer, const CloudViewInput& input,
-                           const CloudViewOptions& options = {},
-                           size_t coarsePoints = kInteractiveCloudPoints);
 
 }  // namespace sf::render

@@ -22,7 +22,12 @@
 #include <QTest>
 #include <cmath>
 #include <gtest/gtest.h>
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
 #include <vtkCamera.h>
+#include <vtkMapper.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
 
 using namespace sf;
 using namespace sf::studio;
@@ -50,6 +55,20 @@ double differingShare(const QImage& a, const QImage& b) {
         ++differing;
     }
   return double(differing) / double(x.width() * x.height());
+}
+
+// Points of the visible point actors (vertex cells only): what the view draws of the cloud.
+vtkIdType drawnCloudPoints(vtkRenderer* renderer) {
+  vtkIdType points = 0;
+  vtkActorCollection* actors = renderer->GetActors();
+  actors->InitTraversal();
+  while (vtkActor* actor = actors->GetNextActor()) {
+    auto* data = actor->GetVisibility() && actor->GetMapper()
+                     ? vtkPolyData::SafeDownCast(actor->GetMapper()->GetInputAsDataSet())
+                     : nullptr;
+    if (data && data->GetNumberOfVerts() > 0) points += data->GetNumberOfVerts();
+  }
+  return points;
 }
 
 class StudioViews : public ::testing::Test {
@@ -136,9 +155,11 @@ TEST_F(StudioViews, DepthShadingToggleShadesTheCloud) {
   const QImage shaded = tab->view()->screenshot();
   shaded.save(test::outputPath("cloud_depth_shading.png"));
   EXPECT_GT(differingShare(plain, shaded), 0.02) << "the points are shaded";
-  // While the camera moves the shading is dropped (like the detail points), then
-  // back. The drag starts beside the body, away from the landmark spheres.
+  // While the camera moves the shading is dropped, then back; every point
+  // stays drawn. The drag starts beside the body, away from the landmark spheres.
   VtkView* view = tab->view();
+  const vtkIdType stillPoints = drawnCloudPoints(view->renderer());
+  EXPECT_GT(stillPoints, 10000);
   const QPointF start(view->width() / 8.0, view->height() / 2.0), end = start + QPointF(60, 0);
   QMouseEvent press(QEvent::MouseButtonPress, start, view->mapToGlobal(start), Qt::LeftButton,
                     Qt::LeftButton, Qt::NoModifier);
@@ -148,6 +169,7 @@ TEST_F(StudioViews, DepthShadingToggleShadesTheCloud) {
   QApplication::sendEvent(view, &move);
   EXPECT_TRUE(view->cameraMoving());
   EXPECT_FALSE(render::eyeDomeLightingOn(view->renderer()));
+  EXPECT_EQ(drawnCloudPoints(view->renderer()), stillPoints) << "the cloud thinned while moving";
   QMouseEvent release(QEvent::MouseButtonRelease, end, view->mapToGlobal(end), Qt::LeftButton,
                       Qt::NoButton, Qt::NoModifier);
   QApplication::sendEvent(view, &release);

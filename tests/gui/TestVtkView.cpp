@@ -90,31 +90,6 @@ TEST(VtkView, MouseDragRotatesTheCamera) {
   EXPECT_GT(moved, 0.1);
 }
 
-// The cloud's level of detail: a prop registered with hideWhileCameraMoves is
-// hidden during a rotation drag and drawn again on release.
-TEST(VtkView, DetailIsHiddenOnlyWhileTheCameraMoves) {
-  test::ensureApplication();
-  VtkView view;
-  view.resize(300, 300);
-  addRedSphere(view);
-  auto detail = vtkSmartPointer<vtkActor>::New();
-  view.renderer()->AddActor(detail);
-  view.hideWhileCameraMoves(detail);
-  ASSERT_TRUE(test::showAndWait(&view));
-  EXPECT_TRUE(detail->GetVisibility());
-  QTest::mousePress(&view, Qt::LeftButton, {}, QPoint(150, 150));
-  QMouseEvent move(QEvent::MouseMove, QPointF(180, 150), view.mapToGlobal(QPointF(180, 150)),
-                   Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
-  QApplication::sendEvent(&view, &move);
-  EXPECT_TRUE(view.cameraMoving());
-  EXPECT_FALSE(detail->GetVisibility()) << "detail drawn while rotating";
-  QTest::mouseRelease(&view, Qt::LeftButton, {}, QPoint(180, 150));
-  EXPECT_FALSE(view.cameraMoving());
-  EXPECT_TRUE(detail->GetVisibility()) << "detail missing after the drag";
-  view.clearScene();  // forgets the prop: later drags leave nothing hidden
-  EXPECT_TRUE(detail->GetVisibility());
-}
-
 // The Studio draws with the settings bench_render measures (VTK's default of
 // 8x MSAA made every llvmpipe frame several times slower).
 TEST(VtkView, UsesTheBenchmarkedWindowSettings) {

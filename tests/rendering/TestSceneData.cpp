@@ -14,7 +14,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <set>
 
 using namespace sf;
 using namespace sf::render;
@@ -81,7 +80,7 @@ TEST(SceneData, MeshNormalsPointOutwardsAndFollowMovedVertices) {
   EXPECT_GT(corner[2], 0.95);
 }
 
-TEST(SceneData, CloudLevelsDrawEveryPointOnceWithLandmarksOnTheCoarseLevel) {
+TEST(SceneData, CloudViewDrawsEveryPointInOneActorWithTheLandmarks) {
   std::vector<Vec3> points;
   std::vector<uint8_t> parts;
   for (int i = 0; i < 1000; ++i) {
@@ -91,27 +90,9 @@ TEST(SceneData, CloudLevelsDrawEveryPointOnceWithLandmarksOnTheCoarseLevel) {
   Landmarks landmarks;
   landmarks.valid = true;
   vtkNew<vtkRenderer> renderer;
-  const CloudLevels levels = addCloudLevels(renderer, {&points, &parts, nullptr, &landmarks}, {}, 300);
-  ASSERT_NE(levels.coarse, nullptr);
-  ASSERT_NE(levels.detail, nullptr);
-  vtkPolyData* coarse = meshOf(levels.coarse);
-  vtkPolyData* detail = meshOf(levels.detail);
-  EXPECT_EQ(coarse->GetNumberOfPoints(), 250);  // k = ceil(1000 / 300) = 4
-  EXPECT_EQ(coarse->GetNumberOfPoints() + detail->GetNumberOfPoints(), 1000);
-  std::set<double> xs;
-  for (vtkPolyData* level : {coarse, detail})
-    for (vtkIdType i = 0; i < level->GetNumberOfPoints(); ++i) xs.insert(level->GetPoint(i)[0]);
-  EXPECT_EQ(xs.size(), 1000u) << "a point is missing or drawn twice";
-  // Two point actors plus the landmark spheres, which belong to the coarse level only.
-  EXPECT_EQ(renderer->GetActors()->GetNumberOfItems(), 2 + 3);
-}
-
-TEST(SceneData, SmallCloudsHaveNoDetailLevel) {
-  std::vector<Vec3> points(100, Vec3(1, 2, 3));
-  CloudViewOptions options;
-  options.coloring = CloudColoring::Height;
-  vtkNew<vtkRenderer> renderer;
-  const CloudLevels levels = addCloudLevels(renderer, {&points, nullptr, nullptr, nullptr}, options, 300);
-  EXPECT_NE(levels.coarse, nullptr);
-  EXPECT_EQ(levels.detail, nullptr);
+  vtkActor* cloud = addCloudView(renderer, {&points, &parts, nullptr, &landmarks});
+  ASSERT_NE(cloud, nullptr);
+  EXPECT_EQ(meshOf(cloud)->GetNumberOfPoints(), 1000);
+  EXPECT_EQ(meshOf(cloud)->GetNumberOfVerts(), 1000);
+  EXPECT_EQ(renderer->GetActors()->GetNumberOfItems(), 1 + 3);  // the points and three spheres
 }

@@ -3,9 +3,9 @@
 // Each iteration is one frame of an 800x1200 view with the Studio's window
 // settings (render::applyWindowSettings, used by OffscreenView):
 //  - BM_RotateDenseCloud: the 320k-point dense scan, camera turning 5 degrees
-//    per frame, built as the Studio's cloud view builds it (addCloudLevels).
-//    still: every point drawn (what the view shows when the camera stops);
-//    moving: the detail level hidden, as the Studio does while the camera moves.
+//    per frame, built as the Studio's cloud view builds it (addCloudView):
+//    every point drawn in every frame, still or moving (issue 13). edl:1 adds
+//    the Studio's depth shading (which it drops while the camera moves).
 //  - BM_MorphSlider: what one move of a size slider costs in the Studio's
 //    morph view: requested size -> Model::inputsFor -> morphInto -> updateMeshVertices
 //    (points + normals in place) -> render. The model is $SF_MODEL (a
@@ -15,8 +15,8 @@
 //    Studio does it once the slider pauses (MorphTab's 250 ms timer).
 // Counters: fps (frames per second, real time) and cpu_ms_all_threads (CPU
 // of the whole process per frame, llvmpipe's threads included; steadier than
-// fps when the machine is busy). Targets (llvmpipe): cloud while rotating
-// >= 10 fps, slider >= 20 fps.
+// fps when the machine is busy). Targets (issue 13, llvmpipe): cloud while
+// rotating >= 30 fps, slider >= 60 fps (docs/performance.md).
 #include "io/PartsFile.h"
 #include "core/Error.h"
 #include "io/ScanReader.h"
@@ -61,18 +61,14 @@ void timeFrames(benchmark::State& state, Frame frame) {
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-enum CloudCamera { kStill = 0, kMoving = 1 };
-
 void BM_RotateDenseCloud(benchmark::State& state) {
   const std::string base = std::string(SF_SHARED_DATA_DIR) + "/bench/dense.scan";
   const PointCloud scan = io::readScan(base + ".ply");
   const std::vector<uint8_t> parts = io::readParts(base + ".parts", scan.size());
   render::OffscreenView view(kWidth, kHeight);
   render::CloudViewOptions options;  // the Studio's defaults (part colours, 2 px points)
-  const render::CloudLevels levels =
-      render::addCloudLevels(view.renderer(), {&scan.points, &parts, nullptr, nullptr}, options);
-  if (state.range(0) == kMoving && levels.detail) levels.detail->VisibilityOff();
-  render::setEyeDomeLighting(view.renderer(), state.range(1) != 0);  // the Studio's depth shading
+  vtkActor* cloud = render::addCloudView(view.renderer(), {&scan.points, &parts, nullptr, nullptr}, options);
+  render::setEyeDomeLighting(view.renderer(), state.range(0) != 0);  // the Studio's depth shading
   render::applyCamera(view.renderer(), render::CameraPreset::Front);
   view.render();  // uploads the points once
   timeFrames(state, [&] {
@@ -80,14 +76,9 @@ void BM_RotateDenseCloud(benchmark::State& state) {
     view.render();
   });
   state.counters["points"] = double(scan.size());
-  state.counters["points_drawn"] =
-      double(levels.coarse->GetMapper()->GetInput()->GetNumberOfPoints() +
-             (state.range(0) == kStill && levels.detail
-                  ? levels.detail->GetMapper()->GetInput()->GetNumberOfPoints()
-                  : 0));
+  state.counters["points_drawn"] = double(cloud->GetMapper()->GetInput()->GetNumberOfPoints());
 }
-BENCHMARK(BM_RotateDenseCloud)->ArgNames({"moving", "edl"})->Args({kStill, 0})->Args({kMoving, 0})
-    ->Args({kStill, 1})->Args({kMoving, 1})
+BENCHMARK(BM_RotateDenseCloud)->ArgNames({"edl"})->Arg(0)->Arg(1)
     ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
 std::string modelPath() {
