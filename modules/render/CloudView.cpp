@@ -13,12 +13,15 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkShaderProperty.h>
 #include <vtkSphereSource.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 namespace sf::render {
 namespace {
@@ -118,6 +121,46 @@ void addLandmark(vtkRenderer* renderer, const Landmark& landmark, const char* na
   renderer->AddActor2D(caption);
 }
 
+// Interleaves the low 21 bits of x with two zero bits after each.
+uint64_t spreadBits(uint64_t x) {
+  uint64_t r = 0;
+  for (int b = 0; b < 21; ++b) r |= ((x >> b) & 1u) << (3 * b);
+  return r;
+}
+
+// The points in Z order (Morton code of 2 mm cells). Drawn in this order,
+// points that follow each other land in the same screen tiles, and llvmpipe
+// draws the dense scan in about half the CPU time of the scanner's own order
+// (its binning and rasterizer threads stay in one tile's memory;
+// docs/performance.md). The image is the same: the depth test decides.
+std::vector<uint32_t> spatialOrder(const std::vector<Vec3>& points) {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<float>::max());
+  for (const Vec3& p : points)
+    if (p.allFinite()) lo = lo.cwiseMin(p);
+  constexpr float kCellMm = 2.f;
+  constexpr float kMaxCell = float((1 << 21) - 1);
+  std::vector<std::pair<uint64_t, uint32_t>> keyed(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    uint64_t key = ~uint64_t(0);  // non-finite points last
+    if (points[i].allFinite()) {
+      const Vec3 g = ((points[i] - lo) / kCellMm).cwiseMin(kMaxCell);
+      key = spreadBits(uint64_t(g.x())) | spreadBits(uint64_t(g.y())) << 1 | spreadBits(uint64_t(g.z())) << 2;
+    }
+    keyed[i] = {key, uint32_t(i)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<uint32_t> order(points.size());
+  for (size_t k = 0; k < keyed.size(); ++k) order[k] = keyed[k].second;
+  return order;
+}
+
+template <class T>
+std::vector<T> permuted(const std::vector<T>& values, const std::vector<uint32_t>& order) {
+  std::vector<T> out(order.size());
+  for (size_t k = 0; k < order.size(); ++k) out[k] = values[order[k]];
+  return out;
+}
+
 }  // namespace
 
 vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
@@ -125,14 +168,15 @@ vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
   requireInput(renderer, "renderer");
   requireInput(input.points, "the point cloud");
   if (input.points->empty()) throwBadUsage("render: the point cloud is empty");
-  const std::vector<Vec3>& points = *input.points;
+  const std::vector<uint32_t> order = spatialOrder(*input.points);
+  const std::vector<Vec3> points = permuted(*input.points, order);
   vtkSmartPointer<vtkPolyData> poly = newVertexPolyData(points);
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputData(poly);
   switch (options.coloring) {
     case CloudColoring::Part:
       requireSameCount(input.parts, input.parts ? input.parts->size() : 0, points.size(), "part");
-      poly->GetPointData()->SetScalars(partColorArray(*input.parts));
+      poly->GetPointData()->SetScalars(partColorArray(permuted(*input.parts, order)));
       mapper->SetColorModeToDirectScalars();
       mapper->ScalarVisibilityOn();
       break;
@@ -146,7 +190,7 @@ vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
     case CloudColoring::Distance:
       requireSameCount(input.distances, input.distances ? input.distances->size() : 0,
                        points.size(), "distance");
-      colorByScalar(renderer, poly, mapper, *input.distances, "distance to mesh (mm)",
+      colorByScalar(renderer, poly, mapper, permuted(*input.distances, order), "distance to mesh (mm)",
                     options.range ? *options.range : robustDistanceRange(*input.distances),
                     options.showScalarBar);
       break;
@@ -155,6 +199,10 @@ vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
   actor->SetMapper(mapper);
   actor->GetProperty()->SetPointSize(options.pointSize);
   actor->GetProperty()->SetLighting(false);  // points have no normals: show the exact colours
+  // VTK's fragment shader drops fragments of alpha 0 (none here: the colours
+  // are opaque); without the `discard` llvmpipe tests depth before shading
+  // and skips the hidden side's points (~8% of a frame of the dense scan).
+  actor->GetShaderProperty()->AddFragmentShaderReplacement("discard;", true, "", true);
   renderer->AddActor(actor);
   if (options.showLandmarks && input.landmarks && input.landmarks->valid) {
     const Landmarks& l = *input.landmarks;
