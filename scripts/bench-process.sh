@@ -6,11 +6,8 @@
 # Usage: scripts/bench-process.sh [runs] [build dir]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-runs=${1:-7}
-build=${2:-build/release}
-scan=${SF_DENSE_SCAN:-../shared/data/bench/dense.scan.ply}
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
+DEFAULT_RUNS=7
+source scripts/dense-scan-runs.sh
 walls=() rss=()
 for ((i = 1; i <= runs; i++)); do
   /usr/bin/time -f "%e %M" -o "$out/time" "$build/bin/shapefactor" process "$scan" --out "$out" --force 2>/dev/null

@@ -7,11 +7,8 @@
 # Usage: scripts/profile-process.sh [runs] [build dir]   (docs/performance.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-runs=${1:-5}
-build=${2:-build/release}
-scan=${SF_DENSE_SCAN:-../shared/data/bench/dense.scan.ply}
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
+DEFAULT_RUNS=5
+source scripts/dense-scan-runs.sh
 for ((i = 1; i <= runs; i++)); do
   perf record -q --call-graph dwarf,16384 -F 2000 -o "$out/perf.$i" \
     "$build/bin/shapefactor" process "$scan" --out "$out" --force >/dev/null 2>&1
