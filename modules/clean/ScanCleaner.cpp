@@ -130,7 +130,6 @@ bool nearFloor(const std::vector<Vec3>& pts, const Component& comp,
 // A small part within attachDistanceMm of the body is the body seen sparsely
 // (the crotch and armpit vaults, where the scanner reaches few points), not a
 // separate object: removing it moved the demo's phantom07 crotch 17 mm up.
-// The body's grid is made on first use: most scans have no small part.
 bool attachedToBody(const std::vector<Vec3>& pts, const Component& part, const PointGrid& bodyGrid,
                     const CleanOptions& opt) {
   for (uint32_t i : part.points)
