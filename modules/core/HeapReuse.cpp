@@ -11,6 +11,9 @@ namespace sf {
 void keepFreedHeapForReuse() {
   mallopt(M_MMAP_MAX, 0);              // large blocks from the heap too, not fresh mmap pages
   mallopt(M_TRIM_THRESHOLD, 1 << 30);  // keep up to 1 GB of free heap for reuse
+  // Every thread allocates from that heap (the Studio runs the pipeline on a
+  // worker thread, whose own arena would fault in 4 KB pages again).
+  mallopt(M_ARENA_MAX, 1);
   // Grow the heap once by a large untouched block and ask for transparent
   // huge pages on it: a first touch then faults 2 MB at a time instead of
   // 4 KB. Freed, the block stays as the heap's free top (the trim threshold
