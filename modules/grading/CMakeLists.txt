@@ -2,6 +2,6 @@
 # row (`shapefactor grade`).
 sf_add_module(grading
   SOURCES DelimitedText.cpp ColumnMap.cpp SizeChart.cpp SurfaceCheck.cpp Grader.cpp GradeTable.cpp
-          GradeJournal.cpp GradeSummary.cpp GradeRun.cpp
+          GradeJournal.cpp GradeSummary.cpp GradeRun.cpp SizeRun.cpp
   PUBLIC_DEPS sf::shapefactor sf::core
   PRIVATE_DEPS sf::io Qt6::Core)

@@ -1,5 +1,5 @@
 sf_add_test(test_grading
-  SOURCES TestDelimitedText.cpp TestSizeChart.cpp TestSurfaceCheck.cpp TestGrader.cpp TestGradeRun.cpp
+  SOURCES TestDelimitedText.cpp TestSizeChart.cpp TestSurfaceCheck.cpp TestGrader.cpp TestGradeRun.cpp TestSizeRun.cpp
           GradingTestModel.cpp
   DEPS sf::grading sf::shapefactor sf::io sf_test_support LABELS unit)
 # The test model is made from one population scan through the real step plugins.
