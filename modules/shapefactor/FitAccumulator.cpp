@@ -39,9 +39,20 @@ void measureReferenceSizes(ModelData& d, const MeasureOptions& options) {
 }
 
 // Samples morphs of the raw model over the population's size range (a Halton
-// design in its principal size directions, +-1.5 standard deviations), fits
-// the quadratic SizeCalibration to what they measure, and folds its linear
-// part into the factors: R <- R J^-1.
+// design in its principal size directions, +-kCalibrationSpread standard
+// deviations, kCalibrationSamplesPerTerm samples per term of the quadratic),
+// fits the quadratic SizeCalibration to what they measure, and folds its
+// linear part into the factors: R <- R J^-1.
+// Why 2 sd and 4 per term (docs/model-file.md has the comparison): requests
+// inside the population's min..max reach 2.8 sd along a principal direction;
+// with the earlier +-1.5 sd and 2 per term 60 % of the ANSUR II women inside
+// the range were extrapolations of the quadratic, and 41 of 1,291 missed their
+// bust by 2-3.6 mm open loop (none with this design). Wider (3 sd) or denser
+// designs fit the middle worse: the quadratic cannot follow the measurement
+// everywhere.
+constexpr double kCalibrationSpread = 2.0;
+constexpr size_t kCalibrationSamplesPerTerm = 4;
+
 void calibrateSizes(ModelData& d, const MeasureOptions& options) {
   const size_t m = d.sizes.size();
   const long sizes = long(m);
@@ -49,9 +60,10 @@ void calibrateSizes(ModelData& d, const MeasureOptions& options) {
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> principal(cov);
   Eigen::MatrixXd spread(sizes, sizes);
   for (long j = 0; j < sizes; ++j)
-    spread.col(j) = 1.5 * principal.eigenvectors().col(j) * std::sqrt(std::max(principal.eigenvalues()(j), 1e-6));
+    spread.col(j) =
+        kCalibrationSpread * principal.eigenvectors().col(j) * std::sqrt(std::max(principal.eigenvalues()(j), 1e-6));
   const size_t features = 1 + m + m * (m + 1) / 2;
-  const auto design = calibrationDesign(m, 2 * features);
+  const auto design = calibrationDesign(m, kCalibrationSamplesPerTerm * features);
   std::vector<std::vector<double>> raw(design.size()), measured(design.size());
   const Model model{ModelData(d)};
   const Eigen::Map<const Eigen::VectorXd> gRef(d.gRef.data(), sizes);
