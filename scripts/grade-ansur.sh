@@ -2,9 +2,11 @@
 # The ANSUR II grading run of docs/grading.md, rerunnable: process the 30
 # public scans, fit a joint model, grade all 1,986 women of the ANSUR II female
 # table (open loop timed three times, closed loop, with PLY bodies), draw the
-# figures into docs/images/ and print the numbers. Usage:
+# figures into docs/images/ and print the numbers; then a size chart made from
+# the table (scripts/size-chart-from-ansur.py) is graded in the Studio's
+# size-run view, whose screenshot and two figures go to docs/images/ too. Usage:
 #   scripts/grade-ansur.sh [BUILD_DIR] [OUT_DIR]
-# BUILD_DIR defaults to build/release (targets: apps), OUT_DIR to
+# BUILD_DIR defaults to build/release (targets: apps, with the Studio), OUT_DIR to
 # BUILD_DIR/grade-ansur. The body files (about 10 GB) are deleted after the
 # timed run unless KEEP_BODIES=1.
 set -euo pipefail
@@ -54,4 +56,24 @@ du -sh "$out/ply" | tee -a "$log"
 
 "$python" "$root/scripts/grade-figures.py" "$out/open/grade.csv" "$out/closed/grade.csv" "$root/docs/images" \
   | tee "$out/figures.md"
-echo "wrote $root/docs/images/grading-*.png, $out/figures.md and $log"
+# The size run: EU 34..44 from ANSUR's bust classes, graded in the Studio.
+"$python" "$root/scripts/size-chart-from-ansur.py" "$table" "$out/size-chart.csv"
+studio="$build/bin/shapefactor-studio"
+if [[ -x "$studio" ]]; then
+  run_studio() {  # under Xvfb when there is no display
+    if [[ -n "${DISPLAY:-}" ]]; then "$studio" "$@"
+    else QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1920x1080x24" "$studio" "$@"; fi
+  }
+  run_studio --model "$out/model.ply" --size-chart "$out/size-chart.csv" --window 1600x1000 \
+    --screenshot "$root/docs/images/studio-sizerun.png" --figure "$root/docs/images/sizerun.png" --quit
+  run_studio --model "$out/model.ply" --size-chart "$out/size-chart.csv" --camera side \
+    --figure "$out/sizerun-side.png" --quit
+  cp "$out/sizerun-side_lineup.png" "$root/docs/images/sizerun_lineup_side.png"
+  "$cli" grade "$out/model.ply" --table "$out/size-chart.csv" --out "$out/size-chart" --force > /dev/null 2>&1
+  "$cli" grade "$out/model.ply" --table "$out/size-chart.csv" --out "$out/size-chart-closed" --closed-loop --force \
+    > /dev/null 2>&1
+  echo "size chart: $out/size-chart.csv, graded in $out/size-chart/grade.csv (closed loop: $out/size-chart-closed)"
+else
+  echo "no $studio: the size-run figures are not redrawn" >&2
+fi
+echo "wrote $root/docs/images/grading-*.png, sizerun*.png, studio-sizerun.png, $out/figures.md and $log"

@@ -15,7 +15,7 @@ set_target_properties(sf_studio PROPERTIES AUTORCC ON)
 target_include_directories(sf_studio PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(sf_studio PUBLIC
   Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts Qt6::Concurrent
-  sf::pipeline sf::project sf::report sf::io sf::mesh sf::render sf::shapefactor ${VTK_LIBRARIES})
+  sf::pipeline sf::project sf::report sf::io sf::mesh sf::render sf::shapefactor sf::grading ${VTK_LIBRARIES})
 sf_set_warnings(sf_studio)
 
 add_executable(shapefactor-studio main.cpp)

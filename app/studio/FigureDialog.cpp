@@ -14,7 +14,7 @@ namespace sf::studio {
 
 FigureDialog::FigureDialog(const QString& suggestedPath, QWidget* parent) : QDialog(parent) {
   setWindowTitle(tr("Export figure"));
-  auto* form = new QFormLayout(this);
+  auto* form = form_ = new QFormLayout(this);
   width_ = new QSpinBox;
   height_ = new QSpinBox;
   for (QSpinBox* spin : {width_, height_}) {
@@ -52,6 +52,13 @@ FigureDialog::FigureDialog(const QString& suggestedPath, QWidget* parent) : QDia
         QFileDialog::getSaveFileName(this, tr("Figure file"), path_->text(), tr("PNG (*.png)"));
     if (!file.isEmpty()) path_->setText(file);
   });
+}
+
+void FigureDialog::setSingleFigure(QSize defaultSize) {
+  width_->setValue(defaultSize.width());
+  height_->setValue(defaultSize.height());
+  scope_->setCurrentIndex(0);
+  form_->setRowVisible(scope_, false);
 }
 
 FigureSettings FigureDialog::settings() const {

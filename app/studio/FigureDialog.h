@@ -5,6 +5,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QFormLayout;
 class QLineEdit;
 class QSpinBox;
 
@@ -14,6 +15,8 @@ class FigureDialog : public QDialog {
   Q_OBJECT
 public:
   explicit FigureDialog(const QString& suggestedPath, QWidget* parent = nullptr);
+  // One figure of a given default size (the size-run figures): no "all views" choice.
+  void setSingleFigure(QSize defaultSize);
   FigureSettings settings() const;
   QString path() const;
 
@@ -23,6 +26,7 @@ private:
   QCheckBox* transparent_;
   QComboBox* scope_;
   QLineEdit* path_;
+  QFormLayout* form_;
 };
 
 }  // namespace sf::studio

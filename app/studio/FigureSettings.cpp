@@ -18,16 +18,21 @@ void exportViewFigure(const ViewTab& tab, const FigureSettings& settings, const 
   if (!tab.hasContent())
     throwBadUsage("the " + tab.name().toStdString() + " view has nothing to export",
                   tab.missingContentText().toStdString());
+  // Fresh actors from the same builder as the screen (sharing actors between
+  // windows gives a black export, docs/QT6-VTK.md).
+  exportSceneFigure(*tab.view(), [&tab](vtkRenderer* renderer) { tab.buildScene(renderer); }, settings, pngPath);
+}
+
+void exportSceneFigure(const VtkView& view, const render::SceneBuilder& scene, const FigureSettings& settings,
+                       const QString& pngPath) {
   render::FigureOptions options;
   options.width = settings.width;
   options.height = settings.height;
   options.scale = settings.scale;
   options.transparent = settings.transparent;
-  // The screen's camera, widened when the figure is narrower than the view so
-  // that what is seen left to right on screen stays in the figure.
   auto camera = vtkSmartPointer<vtkCamera>::New();
-  camera->DeepCopy(tab.view()->renderer()->GetActiveCamera());
-  const double screenAspect = double(std::max(tab.view()->width(), 1)) / std::max(tab.view()->height(), 1);
+  camera->DeepCopy(view.renderer()->GetActiveCamera());
+  const double screenAspect = double(std::max(view.width(), 1)) / std::max(view.height(), 1);
   const double figureAspect = double(settings.width) / settings.height;
   if (figureAspect < screenAspect && !camera->GetParallelProjection()) {
     const double halfAngle = vtkMath::RadiansFromDegrees(camera->GetViewAngle() / 2);
@@ -35,10 +40,7 @@ void exportViewFigure(const ViewTab& tab, const FigureSettings& settings, const 
     camera->SetViewAngle(std::min(120.0, 2 * vtkMath::DegreesFromRadians(widened)));
   }
   options.copyCamera = camera;
-  // Fresh actors from the same builder as the screen (sharing actors between
-  // windows gives a black export, docs/QT6-VTK.md).
-  render::exportFigure([&tab](vtkRenderer* renderer) { tab.buildScene(renderer); }, options,
-                       pngPath.toStdString());
+  render::exportFigure(scene, options, pngPath.toStdString());
 }
 
 QString figurePathForView(const QString& pngPath, const QString& viewName) {

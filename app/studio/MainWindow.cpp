@@ -11,6 +11,7 @@
 #include "PluginsDialog.h"
 #include "PopulationFit.h"
 #include "ProjectFile.h"
+#include "SizeRunTab.h"
 #include "StudioSession.h"
 #include "VtkView.h"
 #include "core/Error.h"
@@ -67,6 +68,8 @@ MainWindow::MainWindow(QWidget* parent)
   heatmap_ = new HeatmapTab;
   allTabs_ = {cloud_, contours_, heatmap_, morph_};
   for (ViewTab* tab : allTabs_) tabs_->addTab(tab, tab->name());
+  sizeRun_ = new SizeRunTab;
+  tabs_->addTab(sizeRun_, tr("size run"));
   stale_.assign(allTabs_.size(), true);
   heatmap_->setSession(session_);
   splitPage_ = new QWidget;
@@ -86,8 +89,11 @@ MainWindow::MainWindow(QWidget* parent)
                                .arg(session_->registry().size())
                                .arg(session_->pluginReport().count("loaded")));
 
+  connect(sizeRun_, &SizeRunTab::message, this, [this](const QString& text, bool error) {
+    error ? showError(tr("Size run"), text) : log(text);
+  });
   connect(tabs_, &QTabWidget::currentChanged, this, [this](int index) {
-    if (index >= 0) currentView_ = index;
+    if (index >= 0 && size_t(index) < allTabs_.size()) currentView_ = index;
     refreshViews(false);
   });
   connect(session_, &StudioSession::scansChanged, this, &MainWindow::refreshPopulationList);
@@ -216,6 +222,8 @@ void MainWindow::buildMenus() {
   model->addAction(tr("&Open model…"), this, &MainWindow::openModelDialog);
   saveModelAction_ = model->addAction(tr("&Save model as…"), this, &MainWindow::saveModelDialog);
   saveModelAction_->setEnabled(false);
+  model->addSeparator();
+  model->addAction(tr("Open si&ze chart…"), this, &MainWindow::openSizeChartDialog);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&Plugins…"), this, [this] { showPluginsDialog(); });
@@ -269,6 +277,7 @@ void MainWindow::setSplitViews(bool split) {
       grid_->removeWidget(t);
       tabs_->addTab(t, t->name());
     }
+    tabs_->addTab(sizeRun_, tr("size run"));
     tabs_->setCurrentIndex(currentView_);
     centre_->setCurrentWidget(tabs_);
   }
@@ -371,6 +380,7 @@ void MainWindow::useModel(std::shared_ptr<const shapefactor::Model> model, const
   model_ = model;
   heatmap_->setModel(model);
   morph_->setModel(model);
+  sizeRun_->setModel(model);
   saveModelAction_->setEnabled(true);
   log(tr("%1 (%2 sizes, %3 vertices)").arg(origin).arg(model->sizes().size()).arg(model->vertexCount()));
 }
@@ -449,6 +459,21 @@ void MainWindow::evaluateModelDialog() {
   if (ok) evaluateModel(parseSizeList(text.toStdString()));
 }
 
+bool MainWindow::openSizeChart(const QString& path) {
+  setSplitViews(false);  // the size run is a tab of its own
+  tabs_->setCurrentWidget(sizeRun_);
+  return sizeRun_->openChart(path);
+}
+
+void MainWindow::openSizeChartDialog() {
+  if (!model_) return showError(tr("Size chart"), tr("No model: fit or open one first (Model menu)."));
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open size chart"), QSettings().value("lastChartDir").toString(),
+                                                    tr("Size charts (*.csv *.txt *.tsv);;All files (*)"));
+  if (path.isEmpty()) return;
+  QSettings().setValue("lastChartDir", QFileInfo(path).absolutePath());
+  openSizeChart(path);
+}
+
 bool MainWindow::saveModel(const QString& path) {
   if (!model_) {
     showError(tr("Save model"), tr("No model: fit or open one first."));
@@ -517,7 +542,7 @@ void MainWindow::refreshViews(bool all) {
     return;
   }
   const int current = tabs_->currentIndex();
-  if (current >= 0) refreshTab(size_t(current));
+  if (current >= 0 && size_t(current) < allTabs_.size()) refreshTab(size_t(current));
 }
 
 void MainWindow::refreshTab(size_t index) {

@@ -34,6 +34,7 @@ class MorphTab;
 class PipelineDock;
 class PipelineRunner;
 class PluginsDialog;
+class SizeRunTab;
 class StudioSession;
 class ViewTab;
 
@@ -51,6 +52,7 @@ public:
   ContoursTab* contoursTab() const { return contours_; }
   MorphTab* morphTab() const { return morph_; }
   HeatmapTab* heatmapTab() const { return heatmap_; }
+  SizeRunTab* sizeRunTab() const { return sizeRun_; }
   ViewTab* tab(render::ViewKind kind) const;
   ViewTab* currentTab() const;
   void showView(render::ViewKind kind);
@@ -77,6 +79,9 @@ public:
   // Model > Evaluate: leave-one-out on the processed scans, off the GUI thread;
   // the result goes to the log. False if one is already running.
   bool evaluateModel(const std::vector<std::string>& sizes);
+  // Model > Open size chart: shows the size-run tab and grades the chart with
+  // the current model there (SizeRunTab.h); false if it cannot start.
+  bool openSizeChart(const QString& path);
   // Tests: waits (processing events) until the evaluation has finished.
   bool waitForEvaluation(int timeoutMs);
   void runPipeline(const std::string& from, const std::string& to, bool allScans);
@@ -120,6 +125,7 @@ private:
   void fitModelDialog();
   void saveModelDialog();
   void evaluateModelDialog();
+  void openSizeChartDialog();
   QString askSizes(const QString& title, bool& ok);
   void useModel(std::shared_ptr<const shapefactor::Model> model, const QString& origin);
 
@@ -143,6 +149,7 @@ private:
   ContoursTab* contours_;
   HeatmapTab* heatmap_;
   MorphTab* morph_;
+  SizeRunTab* sizeRun_;             // a tab after the views, not one of allTabs_
   std::vector<ViewTab*> allTabs_;
   std::vector<bool> stale_;  // per tab: rebuild when shown
   QListWidget* population_;

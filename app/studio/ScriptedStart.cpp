@@ -2,9 +2,11 @@
 
 #include "MainWindow.h"
 #include "PipelineRunner.h"
+#include "SizeRunTab.h"
 #include "StudioSession.h"
 #include "ViewTab.h"
 #include "VtkView.h"
+#include "core/Error.h"
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QPixmap>
@@ -21,6 +23,19 @@ void settle(int ms) {
 }
 
 void printError(const QString& text) { QTextStream(stderr) << "shapefactor-studio: " << text << "\n"; }
+
+// PNG_lineup.png and PNG_contours.png at the export dialogs' default sizes.
+bool exportSizeRunFigures(const SizeRunTab& sizeRun, const QString& png) {
+  try {
+    const QSize lineup = SizeRunTab::lineupFigureSize(), contours = SizeRunTab::contourFigureSize();
+    sizeRun.exportLineup({lineup.width(), lineup.height()}, figurePathForView(png, "lineup"));
+    sizeRun.exportContours({contours.width(), contours.height()}, figurePathForView(png, "contours"));
+  } catch (const Error& e) {
+    printError(QString::fromStdString(e.message()));
+    return false;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -39,7 +54,13 @@ ScriptOutcome runScriptedStart(MainWindow& window, const StudioOptions& options)
     if (window.failedRuns() > 0) outcome.exitCode = 1;
   }
   if (!options.view.isEmpty()) window.showView(*render::parseViewKind(options.view.toStdString()));
-  if (!options.camera.isEmpty())
+  const bool sizeRun = !options.sizeChart.isEmpty();
+  if (sizeRun && (!window.openSizeChart(options.sizeChart) || !window.sizeRunTab()->waitForRun(3600 * 1000) ||
+                  !window.sizeRunTab()->hasContent()))
+    outcome.exitCode = 1;
+  if (!options.camera.isEmpty() && sizeRun)
+    window.sizeRunTab()->setFacing(*render::parseCameraPreset(options.camera.toStdString()));
+  else if (!options.camera.isEmpty())
     if (ViewTab* tab = window.currentTab())
       tab->setCameraPreset(*render::parseCameraPreset(options.camera.toStdString()));
   settle(500);
@@ -51,8 +72,11 @@ ScriptOutcome runScriptedStart(MainWindow& window, const StudioOptions& options)
       outcome.exitCode = 1;
     }
   }
-  if (!options.figure.isEmpty() && window.exportFigures({}, options.figure).isEmpty())
+  if (!options.figure.isEmpty() && sizeRun) {
+    if (!exportSizeRunFigures(*window.sizeRunTab(), options.figure)) outcome.exitCode = 1;
+  } else if (!options.figure.isEmpty() && window.exportFigures({}, options.figure).isEmpty()) {
     outcome.exitCode = 1;
+  }
   if (options.quit && outcome.exitCode != 0) {
     const QStringList lines = window.logText().split('\n');
     for (const QString& line : lines)

@@ -52,6 +52,7 @@ StudioOptions StudioOptions::parse(const QStringList& args) {
     else if (takeValue(args, i, "--project", o.project, o.error)) {}
     else if (takeValue(args, i, "--view", o.view, o.error)) {}
     else if (takeValue(args, i, "--model", o.model, o.error)) {}
+    else if (takeValue(args, i, "--size-chart", o.sizeChart, o.error)) {}
     else if (takeValue(args, i, "--camera", o.camera, o.error)) {}
     else if (takeValue(args, i, "--screenshot", o.screenshot, o.error)) {}
     else if (takeValue(args, i, "--figure", o.figure, o.error)) {}
@@ -66,6 +67,8 @@ StudioOptions StudioOptions::parse(const QStringList& args) {
     o.error = "--view must be cloud, contours, heatmap or morph, not '" + o.view + "'";
   else if (!o.camera.isEmpty() && !render::parseCameraPreset(o.camera.toStdString()))
     o.error = "--camera must be front, side, back or iso, not '" + o.camera + "'";
+  if (o.error.isEmpty() && !o.sizeChart.isEmpty() && o.model.isEmpty())
+    o.error = "--size-chart needs --model (the model the chart is graded with)";
   if (!size.isEmpty()) {
     const QStringList wh = size.split('x');
     bool okW = false, okH = false;
@@ -77,7 +80,7 @@ StudioOptions StudioOptions::parse(const QStringList& args) {
 }
 
 QString StudioOptions::usage() {
-  return "usage: shapefactor-studio [FILES...] [--project P] [--model M] [--run]\n"
+  return "usage: shapefactor-studio [FILES...] [--project P] [--model M] [--size-chart CSV] [--run]\n"
          "                          [--view NAME]"
          " [--camera front|side|back|iso] [--window WxH]\n"
          "                          [--screenshot PNG] [--figure PNG] [--quit]\n"
@@ -85,10 +88,14 @@ QString StudioOptions::usage() {
          "                as demo-output/ (its scans/, its model.ply, and --run)\n"
          "  --project P   open a studio project (.sfproj JSON) first\n"
          "  --model M     open a shape-factor model (heatmap and morph views)\n"
+         "  --size-chart CSV  grade a size chart with the model in the size-run tab\n"
+         "                (with --camera side: the line-up from the side)\n"
          "  --run         run every step on every scan\n"
          "  --view NAME   show the cloud, contours, heatmap or morph view\n"
          "  --screenshot  save the main window as PNG\n"
-         "  --figure      export the shown view as an 800x1200 PNG figure\n"
+         "  --figure      export the shown view as an 800x1200 PNG figure; with\n"
+         "                --size-chart the line-up (1600x800) and contour (1500x600)\n"
+         "                figures as PNG_lineup.png and PNG_contours.png\n"
          "  --quit        exit afterwards (exit code 1 if a scan failed)\n";
 }
 

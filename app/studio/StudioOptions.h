@@ -1,6 +1,6 @@
 #pragma once
 // The studio's command line (scriptable start):
-//   shapefactor-studio [FILES... | FOLDER] [--project P] [--model M] [--run] [--view NAME]
+//   shapefactor-studio [FILES... | FOLDER] [--project P] [--model M] [--size-chart CSV] [--run] [--view NAME]
 //                      [--camera front|side|back|iso] [--window WxH]
 //                      [--screenshot PNG] [--figure PNG] [--quit]
 #include <QSize>
@@ -12,6 +12,7 @@ struct StudioOptions {
   QStringList files;   // scans to open
   QString project;     // project file to open first
   QString model;       // shape-factor model (shapefactor fit) to open
+  QString sizeChart;   // size chart graded with the model in the size-run tab
   bool run = false;    // run all steps on every scan, then continue
   QString view;        // cloud | contours | heatmap | morph
   QString camera;      // camera preset for the shown view

@@ -7,7 +7,8 @@ find_package(X11 REQUIRED)  # libx11-dev comes with libvtk9-dev
 sf_add_module(render
   SOURCES
     Camera.cpp CloudView.cpp ColorMap.cpp ContoursView.cpp EyeDomeLighting.cpp FigureExport.cpp HeatmapView.cpp
-    ImageCompare.cpp MeshNormals.cpp MorphView.cpp RgbaImage.cpp ViewKind.cpp VtkData.cpp WindowSettings.cpp
+    ImageCompare.cpp MeshNormals.cpp MorphView.cpp RgbaImage.cpp SizeRunViews.cpp ViewKind.cpp VtkData.cpp
+    WindowSettings.cpp
   PUBLIC_DEPS sf::core ${VTK_LIBRARIES}
   PRIVATE_DEPS sf::io X11::X11)
 # Lets always-built code (the CLI's render command) know the module is there.

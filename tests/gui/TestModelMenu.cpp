@@ -54,13 +54,13 @@ MainWindow* ModelMenu::window_ = nullptr;
 QStringList ModelMenu::scans_;
 bool ModelMenu::ranOk_ = false;
 
-TEST_F(ModelMenu, TheMenuOffersFitOpenAndSave) {
+TEST_F(ModelMenu, TheMenuOffersFitOpenSaveAndSizeCharts) {
   QStringList actions;
   for (QAction* menu : window_->menuBar()->actions())
     if (menu->text() == "&Model")
       for (QAction* a : menu->menu()->actions()) actions << a->text();
   EXPECT_EQ(actions, (QStringList{"&Fit model from population…", "&Evaluate (leave-one-out)…", "&Open model…",
-                                  "&Save model as…"}));
+                                  "&Save model as…", "", "Open si&ze chart…"}));
 }
 
 TEST_F(ModelMenu, FitsTheProcessedScansAndShowsTheModel) {

@@ -29,6 +29,17 @@ TEST(StudioOptions, RejectsBadUsageWithAReason) {
   EXPECT_TRUE(StudioOptions::parse({"studio", "--frobnicate"}).error.contains("unknown option"));
   EXPECT_TRUE(StudioOptions::parse({"studio", "--window", "big"}).error.contains("--window"));
   EXPECT_TRUE(StudioOptions::parse({"studio", "--camera", "top"}).error.contains("--camera"));
+  EXPECT_TRUE(StudioOptions::parse({"studio", "--size-chart", "c.csv"}).error.contains("needs --model"));
+}
+
+TEST(StudioOptions, ASizeChartIsGradedWithTheModel) {
+  const StudioOptions o = StudioOptions::parse({"studio", "--model", "m.ply", "--size-chart", "chart.csv",
+                                                "--camera", "side", "--figure", "f.png", "--quit"});
+  EXPECT_TRUE(o.error.isEmpty()) << o.error.toStdString();
+  EXPECT_EQ(o.model, "m.ply");
+  EXPECT_EQ(o.sizeChart, "chart.csv");
+  EXPECT_EQ(o.figure, "f.png");
+  EXPECT_TRUE(StudioOptions::usage().contains("--size-chart"));
 }
 
 // `shapefactor-studio demo-output`: the demo's scans, its model, and run.

@@ -194,7 +194,7 @@ TEST_F(StudioViews, SplitModeShowsAllFourViewsAndIsRemembered) {
   EXPECT_FALSE(QSettings().value("window/split").toBool());
   auto* tabs = window_->findChild<QTabWidget*>("views");
   ASSERT_NE(tabs, nullptr);
-  EXPECT_EQ(tabs->count(), 4);
+  EXPECT_EQ(tabs->count(), 5) << "the four views and the size run";
   window_->showView(render::ViewKind::Cloud);
   QTest::qWait(300);
   EXPECT_GT(test::foregroundShare(window_->tab(render::ViewKind::Cloud)->view()->screenshot()), 0.01)

@@ -55,10 +55,10 @@ const BodyState& populationBody() {
 }
 
 render::RgbaImage checkAgainstBaseline(const std::string& name, const render::SceneBuilder& scene,
-                                       render::CameraPreset camera) {
+                                       render::CameraPreset camera, int width, int height) {
   render::FigureOptions options;
-  options.width = kBaselineWidth;
-  options.height = kBaselineHeight;
+  options.width = width;
+  options.height = height;
   options.camera = camera;
   const render::RgbaImage actual = render::renderFigure(scene, options);
   const std::string baseline = std::string(SF_TEST_SOURCE_DIR) + "/rendering/baselines/" + name + ".png";

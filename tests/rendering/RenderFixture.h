@@ -24,7 +24,7 @@ const TruthBody& truthBody();
 // f001 through every step (the real plugins of this build), cached.
 const BodyState& populationBody();
 
-// The figure size of every baseline.
+// The figure size of the body baselines (the size-run figures are landscape).
 constexpr int kBaselineWidth = 400, kBaselineHeight = 600;
 
 // Renders at the baseline size and compares with baselines/<name>.png (channel
@@ -32,6 +32,7 @@ constexpr int kBaselineWidth = 400, kBaselineHeight = 600;
 // <name>.diff.png into SF_BINARY_DIR/Testing/rendering and fails the test.
 // With SF_UPDATE_BASELINES=1 in the environment it writes the baseline instead.
 render::RgbaImage checkAgainstBaseline(const std::string& name, const render::SceneBuilder& scene,
-                                       render::CameraPreset camera = render::CameraPreset::Front);
+                                       render::CameraPreset camera = render::CameraPreset::Front,
+                                       int width = kBaselineWidth, int height = kBaselineHeight);
 
 }  // namespace sf::test
