@@ -140,7 +140,9 @@ void addLineupView(vtkRenderer* renderer, const LineupInput& input) {
     tallest = std::max(tallest, height.hi);
   }
   // Equal spacing, each body centred on its place: a row reads size by size.
-  const double spacing = widest * 1.2;
+  // From the side the arms reach forward towards the next body and the nearer
+  // side is drawn larger (perspective): more room.
+  const double spacing = widest * (input.facing == CameraPreset::Side ? 1.4 : 1.2);
   const double textHeight = std::max(tallest * 0.04, 10.0);
   for (size_t i = 0; i < input.bodies.size(); ++i) {
     const LineupBody& body = input.bodies[i];
