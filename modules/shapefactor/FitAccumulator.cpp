@@ -44,7 +44,8 @@ void measureReferenceSizes(ModelData& d, const MeasureOptions& options) {
 // fits the quadratic SizeCalibration to what they measure, and folds its
 // linear part into the factors: R <- R J^-1.
 // Why 2 sd and 4 per term (docs/model-file.md has the comparison): requests
-// inside the population's min..max reach 2.8 sd along a principal direction;
+// inside the population's min..max reach 3.6 sd along a principal direction
+// (90 % within 2.4 sd);
 // with the earlier +-1.5 sd and 2 per term 60 % of the ANSUR II women inside
 // the range were extrapolations of the quadratic, and 41 of 1,291 missed their
 // bust by 2-3.6 mm open loop (none with this design). Wider (3 sd) or denser
