@@ -7,6 +7,17 @@
 namespace sf {
 
 FrontalSilhouette::FrontalSilhouette(const std::vector<Vec3>& pts, double pixelMm, int kernelPx)
+    : FrontalSilhouette(pts, pixelMm,
+                        cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(kernelPx, kernelPx))) {}
+
+FrontalSilhouette::FrontalSilhouette(const std::vector<Vec3>& pts, double pixelMm,
+                                     int kernelWidthPx, int kernelHeightPx)
+    : FrontalSilhouette(pts, pixelMm,
+                        cv::getStructuringElement(cv::MORPH_RECT,
+                                                  cv::Size(kernelWidthPx, kernelHeightPx))) {}
+
+FrontalSilhouette::FrontalSilhouette(const std::vector<Vec3>& pts, double pixelMm,
+                                     const cv::Mat& kernel)
     : pixel_(pixelMm) {
   float minX = 1e30f, maxX = -1e30f, maxZ = -1e30f, minZ = 1e30f;
   for (const Vec3& p : pts) {
@@ -28,8 +39,6 @@ FrontalSilhouette::FrontalSilhouette(const std::vector<Vec3>& pts, double pixelM
     mask_.at<uint8_t>(px.y, px.x) = 255;
   }
   const cv::Mat raw = mask_.clone();
-  const cv::Mat kernel =
-      cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(kernelPx, kernelPx));
   cv::morphologyEx(raw, mask_, cv::MORPH_CLOSE, kernel);
 }
 

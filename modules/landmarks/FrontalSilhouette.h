@@ -11,6 +11,10 @@ namespace sf {
 class FrontalSilhouette {
 public:
   FrontalSilhouette(const std::vector<Vec3>& bodyPoints, double pixelMm, int closeKernelPx);
+  // A closing by a kernelWidthPx x kernelHeightPx rectangle: tall and narrow
+  // fills the sparse samples up and down while keeping gaps a few pixels wide.
+  FrontalSilhouette(const std::vector<Vec3>& bodyPoints, double pixelMm, int kernelWidthPx,
+                    int kernelHeightPx);
 
   const cv::Mat& mask() const { return mask_; }   // CV_8U, 255 = body
   double pixelMm() const { return pixel_; }
@@ -22,6 +26,8 @@ public:
   int cols() const { return mask_.cols; }
 
 private:
+  FrontalSilhouette(const std::vector<Vec3>& bodyPoints, double pixelMm, const cv::Mat& kernel);
+
   cv::Mat mask_;
   double pixel_, x0_ = 0, z0_ = 0;
 };

@@ -42,21 +42,26 @@ Vec3 BodyMeasurer::bustPoint(double chestLow, double chestHigh) const {
   return *p;
 }
 
-std::vector<ProfileSample> BodyMeasurer::frontProfile(const Vec3& bust) const {
-  std::vector<ProfileSample> profile;
+std::pair<std::vector<ProfileSample>, std::vector<ProfileSample>> BodyMeasurer::frontProfiles(
+    const Vec3& bust, double midX) const {
+  std::pair<std::vector<ProfileSample>, std::vector<ProfileSample>> profiles;
   const double step = options_.profileStep;
   const int samples = int(options_.foldSearchDepth / step) + 1;
-  profile.reserve(samples);
   for (int k = 0; k < samples; ++k) {
     const double z = bust.z() - k * step;
-    if (const auto y = body_.frontY(z, bust.x())) profile.push_back({z, *y});
+    const auto y = body_.frontY(z, bust.x()), mirrored = body_.frontY(z, 2 * midX - bust.x());
+    if (!y || !mirrored) continue;
+    profiles.first.push_back({z, *y});
+    profiles.second.push_back({z, *mirrored});
   }
-  return profile;
+  return profiles;
 }
 
-double BodyMeasurer::underbustLevel(const Vec3& bust) const {
-  const std::vector<ProfileSample> profile = frontProfile(bust);
-  const auto fold = FoldFinder(options_.foldStencil, options_.profileSmoothing).find(profile);
+double BodyMeasurer::underbustLevel(const Vec3& bust, double midX) const {
+  // Both breasts: a bend that only one profile shows is the rings' noise on
+  // breasts that barely stand out (a round torso), not the fold.
+  const auto [profile, mirrored] = frontProfiles(bust, midX);
+  const auto fold = FoldFinder(options_.foldStencil, options_.profileSmoothing).find(profile, mirrored);
   if (!fold) levelNotFound("inframammary fold (no concave bend below the bust point)");
   return profile[*fold].z;
 }
@@ -160,7 +165,10 @@ Measurements BodyMeasurer::measure(const Landmarks* landmarks) const {
   const Vec3 bust = given("bust") ? Vec3(0, 0, float(*given("bust")))
                                   : bustPoint(chestTop - options_.breastAreaDepth * (chestTop - crotch), chestTop);
   m.set("bust", body_.girth(bust.z()), bust.z());
-  const double underbust = given("underbust") ? *given("underbust") : underbustLevel(bust);
+  const double midX = landmarkUsable(landmarks)
+                          ? 0.5 * (landmarks->leftArmpit.position.x() + landmarks->rightArmpit.position.x())
+                          : 0.0;
+  const double underbust = given("underbust") ? *given("underbust") : underbustLevel(bust, midX);
   m.set("underbust", body_.girth(underbust), underbust);
 
   const double hipLow = crotch + options_.hipStartAboveCrotch;
@@ -170,9 +178,6 @@ Measurements BodyMeasurer::measure(const Landmarks* landmarks) const {
   m.set("hip", body_.girth(hip), hip);
   const Level hipMax = maxGirth(hipLow, w.z);
   m.set("hip_max", hipMax.girth, hipMax.z);
-  const double midX = landmarkUsable(landmarks)
-                          ? 0.5 * (landmarks->leftArmpit.position.x() + landmarks->rightArmpit.position.x())
-                          : 0.0;
   const Vec3 navelPoint = navel(crotch, chestTop, midX);
   m.set("waist_navel", body_.girth(navelPoint.z()), navelPoint.z());
   m.points["navel"] = navelPoint;

@@ -26,8 +26,12 @@ public:
   // Most anterior torso point of the breast area (between chestLow and chestHigh).
   Vec3 bustPoint(double chestLow, double chestHigh) const;
   // Front profile of the sagittal section x = bust.x, from the bust point down.
-  std::vector<ProfileSample> frontProfile(const Vec3& bust) const;
-  double underbustLevel(const Vec3& bust) const;
+  // The front profiles below the bust point at x = bust.x and at its mirror
+  // about x = midX (the other breast), sampled at the same heights.
+  std::pair<std::vector<ProfileSample>, std::vector<ProfileSample>> frontProfiles(
+      const Vec3& bust, double midX) const;
+  // Where both breasts' profiles bend into the inframammary fold.
+  double underbustLevel(const Vec3& bust, double midX) const;
   // Minimum girth between low and high.
   Level waist(double low, double high) const;
   // Most posterior trunk point between low and high.

@@ -35,12 +35,17 @@ std::vector<ProfileSample> FoldFinder::smoothed(const std::vector<ProfileSample>
   return out;
 }
 
-std::optional<size_t> FoldFinder::find(const std::vector<ProfileSample>& rawProfile) const {
-  const std::vector<ProfileSample> profile = smoothed(rawProfile);
+std::optional<size_t> FoldFinder::find(const std::vector<ProfileSample>& profile) const {
+  return find(profile, profile);
+}
+
+std::optional<size_t> FoldFinder::find(const std::vector<ProfileSample>& rawA,
+                                       const std::vector<ProfileSample>& rawB) const {
+  const std::vector<ProfileSample> a = smoothed(rawA), b = smoothed(rawB);
   std::optional<size_t> best;
   double bestBend = 0.0;
-  for (size_t k = 0; k < profile.size(); ++k) {
-    const double bend = bendAt(profile, k);
+  for (size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
+    const double bend = std::min(bendAt(a, k), bendAt(b, k));
     if (bend > bestBend) {
       bestBend = bend;
       best = k;

@@ -24,6 +24,10 @@ public:
   // from receding backwards to running down or forwards); empty when the
   // profile has no concave bend at all.
   std::optional<size_t> find(const std::vector<ProfileSample>& profile) const;
+  // The same over two profiles sampled at the same heights (the two breasts):
+  // the sample where the smaller of their two bends is largest.
+  std::optional<size_t> find(const std::vector<ProfileSample>& a,
+                             const std::vector<ProfileSample>& b) const;
 
   // Signed turning angle (radians, > 0 concave) at sample k; 0 at the ends.
   double bendAt(const std::vector<ProfileSample>& profile, size_t k) const;

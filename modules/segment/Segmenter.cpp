@@ -1,5 +1,6 @@
 #include "segment/Segmenter.h"
 #include "core/Error.h"
+#include "segment/ArmGaps.h"
 #include <cmath>
 
 namespace sf {
@@ -26,17 +27,21 @@ struct Borders {
   }
 };
 
-Part classify(const Vec3& p, const Borders& b) {
+Part classify(const Vec3& p, const Borders& b, const ArmGaps& gaps) {
   const Landmarks& lm = b.lm;
   const double armpitTop = std::max(lm.leftArmpit.position.z(), lm.rightArmpit.position.z());
   // The head is above the neck border and between the shoulders.
   if (b.head(p) > 0 && p.z() > armpitTop) {
     if (b.arm(p, lm.leftArmpit, +1) <= 0 && b.arm(p, lm.rightArmpit, -1) <= 0) return Part::Head;
   }
-  // Arms: beyond the border plane above the armpit; below it the gap already
-  // separates arm from torso, so beyond the armpit's vertical is enough.
+  // Arms: beyond the frontal gap below the armpit where it is open; else
+  // beyond the border plane (and, deeper down, beyond the armpit's vertical).
   for (int s : {+1, -1}) {
     const Landmark& armpit = s > 0 ? lm.leftArmpit : lm.rightArmpit;
+    if (const auto gap = gaps.centreAt(s, p.z())) {
+      if (s * (p.x() - *gap) > 0) return s > 0 ? Part::LeftArm : Part::RightArm;
+      continue;
+    }
     const double beyond = s * (p.x() - armpit.position.x());
     const bool below = p.z() < armpit.position.z() - 60;
     const bool isArm = below ? beyond > 0 && p.z() > lm.crotch.position.z() - 200 &&
@@ -69,10 +74,11 @@ PartLabels segmentBody(const std::vector<Vec3>& pts, const Landmarks& lm,
   if (!lm.valid)
     throw Error(ErrorKind::BadUsage, "segmentation needs landmarks", {}, "segment");
   const Borders borders{lm, opt};
+  const ArmGaps gaps(pts, lm);
   PartLabels labels;
   labels.labels.resize(pts.size());
   for (size_t i = 0; i < pts.size(); ++i)
-    labels.labels[i] = static_cast<uint8_t>(classify(pts[i], borders));
+    labels.labels[i] = static_cast<uint8_t>(classify(pts[i], borders, gaps));
   requireEveryPart(labels, opt.minPartPoints);
   return labels;
 }

@@ -75,6 +75,9 @@ protected:
     MeasureOptions meshOptions;
     meshOptions.buttockPlateau = p.getDouble(parameters(), "buttock_plateau");
     meshOptions.density = p.getDouble(parameters(), "density");
+    // The rings carry the scan's noise (a few tenths of a mm from ring to
+    // ring): the fold search smooths the front profile as on scan points.
+    meshOptions.profileSmoothing = meshOptions.cloudProfileSmoothing;
     Measurements m = useMesh
                          ? measureMesh(s.mesh->vertices, s.mesh->faces, s.mesh->part, lm, meshOptions)
                          : measureCloud(s.bodyPoints, s.labels->labels, lm);

@@ -10,7 +10,6 @@
 #include <gtest/gtest.h>
 #include <cmath>
 #include <map>
-#include <set>
 #include <sstream>
 
 namespace sf::test {
@@ -56,16 +55,8 @@ TEST(DemoCommand, FindsItsPhantomsAndPrintsWhatMeasureReads) {
   ASSERT_EQ(table.size(), 8u) << demo.out;
   const std::map<std::string, double> limit = {{"stature", 3},   {"bust", 9}, {"underbust", 9},
                                                {"waist", 9},     {"hip", 9},  {"crotch_height", 5}};
-  // Known miss (issue 14, open): phantom07's breasts barely stand out from a
-  // round torso (bust - underbust 41 mm); its bust level and underbust fold
-  // are ill-defined on the body mesh (bust about +12, underbust -24 mm).
-  const std::set<std::pair<std::string, std::string>> knownMisses = {{"phantom07", "bust"},
-                                                                     {"phantom07", "underbust"}};
   for (const auto& [body, sizes] : table)
-    for (const auto& [size, diff] : sizes)
-      if (!knownMisses.count({body, size})) {
-        EXPECT_LE(std::abs(diff), limit.at(size)) << body << " " << size;
-      }
+    for (const auto& [size, diff] : sizes) EXPECT_LE(std::abs(diff), limit.at(size)) << body << " " << size;
 
   int morphs = 0;
   for (const std::string& line : text) {

@@ -1,5 +1,6 @@
 #include "measure/FoldFinder.h"
 #include <gtest/gtest.h>
+#include <algorithm>
 
 namespace {
 
@@ -41,4 +42,24 @@ TEST(FoldFinder, ConvexOrStraightProfilesHaveNoFold) {
   }
   EXPECT_FALSE(sf::FoldFinder(8.0).find(straight).has_value());
   EXPECT_FALSE(sf::FoldFinder(8.0).find(convex).has_value());
+}
+
+TEST(FoldFinder, TheFoldIsWhereBothBreastsBend) {
+  // A gentle fold at 1170 on both sides (slope 0.2 -> 0.1) and, on one side
+  // only, a sharper kink at 1120 such as ring noise makes: the fold is the
+  // bend the two profiles share.
+  std::vector<sf::ProfileSample> left, right;
+  for (double z = 1200; z >= 1080; z -= 0.5) {
+    const double gentle = z > 1170 ? 0.2 * (1200 - z) : 6 + 0.1 * (1170 - z);
+    right.push_back({z, -150 + gentle});
+    const double kink = z <= 1130 ? 0.5 * (1130 - std::max(z, 1120.0)) : 0.0;  // recedes, then stops
+    left.push_back({z, -150 + gentle + kink});
+  }
+  const sf::FoldFinder finder(8.0);
+  const auto oneSide = finder.find(left);
+  ASSERT_TRUE(oneSide.has_value());
+  EXPECT_NEAR(left[*oneSide].z, 1120, 2.0) << "the kink alone wins on one profile";
+  const auto both = finder.find(left, right);
+  ASSERT_TRUE(both.has_value());
+  EXPECT_NEAR(left[*both].z, 1170, 2.0);
 }

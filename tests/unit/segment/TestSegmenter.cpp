@@ -1,8 +1,10 @@
 #include "core/Error.h"
 #include "landmarks/LandmarkDetector.h"
 #include "phantom/PhantomScan.h"
+#include "phantom/PopulationSampler.h"
 #include "segment/Segmenter.h"
 #include <gtest/gtest.h>
+#include <cstdio>
 
 TEST(Segmenter, PhantomPartsMatchTheTruth) {
   sf::ScanOptions o;
@@ -47,4 +49,33 @@ TEST(Segmenter, RefusesLandmarksThatLeaveAPartEmpty) {
     EXPECT_EQ(e.kind(), sf::ErrorKind::BadInput);
     EXPECT_NE(e.message().find("left_arm has only"), std::string::npos) << e.message();
   }
+}
+
+// A heavy torso beside close arms: below the armpits the gap narrows to about
+// 7 mm (the demo's phantom07). The arm's inner side is arm there, not torso:
+// on the torso it widens the bust by 12 mm.
+TEST(Segmenter, NarrowArmGapKeepsTheArmOffTheTorso) {
+  const std::vector<sf::PhantomSizes> population = sf::samplePopulation(8, 2009);
+  sf::ScanOptions o;
+  o.seed = 7;
+  const sf::PhantomScan s = sf::makePhantomScan(population[6], o);
+  const sf::Landmarks lm = sf::detectLandmarks(s.truth.bodyPoints, 1670);
+  const sf::PartLabels labels = sf::segmentBody(s.truth.bodyPoints, lm);
+  const double armpitZ = s.truth.landmarksBody.leftArmpit.position.z();
+  size_t armPoints = 0, armOnTorso = 0, torsoPoints = 0, torsoOnArm = 0;
+  for (size_t i = 0; i < labels.labels.size(); ++i) {
+    const double z = s.truth.bodyPoints[i].z();
+    if (z > armpitZ - 20 || z < armpitZ - 150) continue;  // the chest beside the arms
+    const auto truth = sf::Part(s.truth.labels.labels[i]), found = sf::Part(labels.labels[i]);
+    const bool truthArm = truth == sf::Part::LeftArm || truth == sf::Part::RightArm;
+    const bool foundArm = found == sf::Part::LeftArm || found == sf::Part::RightArm;
+    if (truthArm) ++armPoints, armOnTorso += found == sf::Part::Torso;
+    if (truth == sf::Part::Torso) ++torsoPoints, torsoOnArm += foundArm;
+  }
+  std::printf("chest beside the arms: %zu of %zu arm points on the torso, %zu of %zu torso points on an arm\n",
+              armOnTorso, armPoints, torsoOnArm, torsoPoints);
+  ASSERT_GT(armPoints, 1000u);
+  // The border planes alone left 52 (0.8 %) there.
+  EXPECT_LE(double(armOnTorso), 0.002 * double(armPoints));
+  EXPECT_LE(double(torsoOnArm), 0.002 * double(torsoPoints));
 }
