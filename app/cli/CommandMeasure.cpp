@@ -57,9 +57,9 @@ public:
     for (const auto& [k, v] : m.values) {
       char line[128];
       const auto level = m.levels.find(k);
-      std::snprintf(line, sizeof line, "%-20s %8.1f mm", k.c_str(), v);
+      std::snprintf(line, sizeof line, "%-20s %8.1f %s", k.c_str(), v, unitOf(k));
       ctx.out() << line;
-      if (level != m.levels.end() && k.find("height") == std::string::npos && k != "stature")
+      if (level != m.levels.end() && levelIsInformative(k))
         ctx.out() << "   at height " << int(level->second + 0.5) << " mm";
       ctx.out() << "\n";
     }

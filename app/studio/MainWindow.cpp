@@ -7,6 +7,7 @@
 #include "MorphTab.h"
 #include "MoveLandmarkCommand.h"
 #include "PipelineDock.h"
+#include "SizesPanel.h"
 #include "PipelineRunner.h"
 #include "PluginsDialog.h"
 #include "PopulationFit.h"
@@ -147,6 +148,11 @@ void MainWindow::buildDocks() {
   pipelineDock->setObjectName("pipelineDock");
   pipelineDock->setWidget(dock_);
   addDockWidget(Qt::RightDockWidgetArea, pipelineDock);
+
+  auto* sizesDock = new QDockWidget(tr("Sizes"));
+  sizesDock->setObjectName("sizesDock");
+  sizesDock->setWidget(new SizesPanel(*session_));
+  addDockWidget(Qt::RightDockWidgetArea, sizesDock);
 
   log_ = new QPlainTextEdit;
   log_->setObjectName("log");

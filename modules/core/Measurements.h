@@ -11,6 +11,23 @@
 
 namespace sf {
 
+// The unit a size is given in: "L" for *_l, "kg" for *_kg, else "mm".
+inline const char* unitOf(const std::string& name) {
+  auto endsWith = [&](const char* tail) {
+    const std::string t(tail);
+    return name.size() > t.size() && name.compare(name.size() - t.size(), t.size(), t) == 0;
+  };
+  if (endsWith("_l")) return "L";
+  if (endsWith("_kg")) return "kg";
+  return "mm";
+}
+
+// Whether a size's level says more than its value (heights and stature are
+// their own levels).
+inline bool levelIsInformative(const std::string& name) {
+  return name.find("height") == std::string::npos && name != "stature";
+}
+
 struct Measurements {
   std::map<std::string, double> values;  // name -> mm (or L, kg: see the name)
   std::map<std::string, double> levels;  // name -> height of the section, mm

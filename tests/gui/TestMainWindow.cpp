@@ -28,6 +28,7 @@
 #include <QTest>
 #include <QUndoStack>
 #include <gtest/gtest.h>
+#include <map>
 
 using namespace sf;
 using namespace sf::studio;
@@ -200,6 +201,25 @@ TEST_F(StudioWindow, DraggingALandmarkRerunsAndUndoRestoresIt) {
   EXPECT_LT((window_->session().scan(0).state.landmarks->crotch.position - moved).norm(), 1e-3f);
   window_->undoStack().undo();
   ASSERT_TRUE(window_->runner().waitForFinished(300000));
+}
+
+TEST_F(StudioWindow, SizesPanelListsEverySizeTheMeasureStepGave) {
+  auto* table = window_->findChild<QTableWidget*>("sizesTable");
+  ASSERT_NE(table, nullptr);
+  const Measurements& m = *window_->session().scan(0).state.measurements;
+  ASSERT_GE(m.values.size(), 25u);
+  ASSERT_EQ(table->rowCount(), int(m.values.size()));
+  std::map<std::string, std::pair<double, std::string>> shown;  // name -> value, unit
+  for (int r = 0; r < table->rowCount(); ++r)
+    shown[table->item(r, 0)->text().toStdString()] = {table->item(r, 1)->text().toDouble(),
+                                                      table->item(r, 2)->text().toStdString()};
+  for (const auto& [name, value] : m.values) {
+    ASSERT_TRUE(shown.count(name)) << name;
+    EXPECT_NEAR(shown[name].first, value, 0.051) << name;
+  }
+  EXPECT_EQ(shown["body_volume_l"].second, "L");
+  EXPECT_EQ(shown["body_mass_kg"].second, "kg");
+  EXPECT_EQ(shown["bust"].second, "mm");
 }
 
 TEST_F(StudioWindow, FigureExportWritesTheExactPixelSize) {
