@@ -6,75 +6,100 @@
 
 namespace sf {
 
-AxisSections::AxisSections(const std::vector<Vec3>& vertices, std::vector<Triangle> triangles,
+AxisSections::AxisSections(const std::vector<Vec3>& vertices, const std::vector<Triangle>& triangles,
                            Vec3d axis)
-    : vertices_(&vertices), triangles_(std::move(triangles)), axis_(axis.normalized()) {
+    : vertices_(&vertices), triangleCount_(triangles.size()), axis_(axis.normalized()) {
   // u: the axis' frame; X projected off the axis (Y when the axis is along X).
   const Vec3d seed = std::abs(axis_.x()) < 0.9 ? Vec3d::UnitX() : Vec3d::UnitY();
   u_ = (seed - seed.dot(axis_) * axis_).normalized();
   v_ = axis_.cross(u_);
-  t_.assign(vertices.size(), 0.0);
-  for (const Triangle& tri : triangles_)
-    for (int32_t i : tri) t_[size_t(i)] = coordinate(vertices[size_t(i)]);
-  buildBins();
+  buildBins(triangles);
 }
 
-void AxisSections::buildBins() {
-  if (triangles_.empty()) return;
+void AxisSections::buildBins(const std::vector<Triangle>& triangles) {
+  if (triangles.empty()) return;
   // Bin width ~ the mean triangle extent along the axis: each triangle lands
   // in one or two bins and each bin holds about one ring of triangles.
-  std::vector<double> lo(triangles_.size()), hi(triangles_.size());
+  const std::vector<Vec3>& p = *vertices_;
+  std::vector<std::pair<double, double>> range(triangles.size());
   double extentSum = 0;
   tLow_ = std::numeric_limits<double>::infinity();
   tHigh_ = -tLow_;
-  for (size_t k = 0; k < triangles_.size(); ++k) {
-    const Triangle& tri = triangles_[k];
-    const double a = t_[size_t(tri[0])], b = t_[size_t(tri[1])], c = t_[size_t(tri[2])];
-    lo[k] = std::min({a, b, c});
-    hi[k] = std::max({a, b, c});
-    extentSum += hi[k] - lo[k];
-    tLow_ = std::min(tLow_, lo[k]);
-    tHigh_ = std::max(tHigh_, hi[k]);
+  for (size_t k = 0; k < triangles.size(); ++k) {
+    const Triangle& tri = triangles[k];
+    const double a = coordinate(p[size_t(tri[0])]), b = coordinate(p[size_t(tri[1])]),
+                 c = coordinate(p[size_t(tri[2])]);
+    range[k] = {std::min({a, b, c}), std::max({a, b, c})};
+    extentSum += range[k].second - range[k].first;
+    tLow_ = std::min(tLow_, range[k].first);
+    tHigh_ = std::max(tHigh_, range[k].second);
   }
   const double span = std::max(tHigh_ - tLow_, 1e-3);
-  binWidth_ = std::clamp(extentSum / double(triangles_.size()), span / 100000.0, span / 16.0);
+  binWidth_ = std::clamp(extentSum / double(triangles.size()), span / 100000.0, span / 16.0);
   const size_t bins = size_t(span / binWidth_) + 2;
   auto binOf = [&](double t) {
     return std::min(bins - 1, size_t(std::max(0.0, (t - tLow_) / binWidth_)));
   };
   binStart_.assign(bins + 1, 0);
-  for (size_t k = 0; k < triangles_.size(); ++k)
-    for (size_t b = binOf(lo[k]); b <= binOf(hi[k]); ++b) ++binStart_[b + 1];
+  for (const auto& [lo, hi] : range)
+    for (size_t b = binOf(lo); b <= binOf(hi); ++b) ++binStart_[b + 1];
   for (size_t b = 0; b < bins; ++b) binStart_[b + 1] += binStart_[b];
-  binTri_.resize(binStart_.back());
+  binTriangles_.resize(binStart_.back());
   std::vector<uint32_t> fill(binStart_.begin(), binStart_.end() - 1);
-  for (size_t k = 0; k < triangles_.size(); ++k)
-    for (size_t b = binOf(lo[k]); b <= binOf(hi[k]); ++b) binTri_[fill[b]++] = uint32_t(k);
+  for (size_t k = 0; k < triangles.size(); ++k)
+    for (size_t b = binOf(range[k].first); b <= binOf(range[k].second); ++b)
+      binTriangles_[fill[b]++] = triangles[k];
+}
+
+Vec2 AxisSections::toPlane(const Vec3& p) const {
+  const Vec3d q = p.cast<double>();
+  return Vec2(float(q.dot(u_)), float(q.dot(v_)));
 }
 
 std::vector<Vec2> AxisSections::section(double t) const {
   std::vector<Vec2> out;
-  out.reserve(256);
-  auto toPlane = [&](const Vec3& p) {
-    const Vec3d q = p.cast<double>();
-    return Vec2(float(q.dot(u_)), float(q.dot(v_)));
-  };
+  sectionInto(t, out);
+  return out;
+}
+
+void AxisSections::sectionInto(double t, std::vector<Vec2>& out) const {
+  out.clear();
   forEachSegment(t, [&](const Segment& s) {
     out.push_back(toPlane(s.a));
     out.push_back(toPlane(s.b));
   });
-  return out;
 }
 
-double AxisSections::girth(double t) const { return convexHullPerimeter(section(t)); }
+double AxisSections::girth(double t) const {
+  thread_local std::vector<Vec2> points;  // reused: no allocation per section
+  sectionInto(t, points);
+  return convexHullPerimeter(points);
+}
 
-Vec3d AxisSections::centre(double t) const {
-  const std::vector<Vec2> hull = convexHull(section(t));
+Vec3d AxisSections::centreOfPoints(const std::vector<Vec2>& points, double t) const {
+  const std::vector<Vec2> hull = convexHull(points);
   if (hull.empty()) return Vec3d::Zero();
   Vec2 mean = Vec2::Zero();
   for (const Vec2& p : hull) mean += p;
   mean /= float(hull.size());
   return double(mean.x()) * u_ + double(mean.y()) * v_ + t * axis_;
+}
+
+Vec3d AxisSections::centre(double t) const { return centreOfPoints(section(t), t); }
+
+Vec3d AxisSections::centreOf(const std::vector<Vec3>& vertices, const std::vector<Triangle>& triangles,
+                             const Vec3d& axis, double t) {
+  const AxisSections frame(vertices, {}, axis);  // no bins: the axis' frame only
+  std::vector<Vec2> points;
+  Segment segment;
+  for (const Triangle& tri : triangles) {
+    const double tv[3] = {frame.coordinate(vertices[size_t(tri[0])]), frame.coordinate(vertices[size_t(tri[1])]),
+                          frame.coordinate(vertices[size_t(tri[2])])};
+    if (!crossTriangle(vertices, tri, tv, t, segment)) continue;
+    points.push_back(frame.toPlane(segment.a));
+    points.push_back(frame.toPlane(segment.b));
+  }
+  return frame.centreOfPoints(points, t);
 }
 
 }  // namespace sf

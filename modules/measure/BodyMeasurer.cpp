@@ -159,12 +159,14 @@ Measurements BodyMeasurer::measure(const Landmarks* landmarks) const {
   };
   const Vec3 bust = given("bust") ? Vec3(0, 0, float(*given("bust")))
                                   : bustPoint(chestTop - options_.breastAreaDepth * (chestTop - crotch), chestTop);
-  m.set("bust", body_.girth(bust.z()), bust.z());
+  // A given level is kept in double: measureAtLevels takes the carried girths here.
+  const double bustZ = given("bust") ? *given("bust") : double(bust.z());
+  m.set("bust", body_.girth(bustZ), bustZ);
   const double underbust = given("underbust") ? *given("underbust") : underbustLevel(bust);
   m.set("underbust", body_.girth(underbust), underbust);
 
   const double hipLow = crotch + options_.hipStartAboveCrotch;
-  const Level w = given("waist") ? levelAt(*given("waist")) : waist(hipLow, bust.z());
+  const Level w = given("waist") ? levelAt(*given("waist")) : waist(hipLow, bustZ);
   m.set("waist", w.girth, w.z);
   const double hip = given("hip") ? *given("hip") : hipLevel(hipLow, w.z);
   m.set("hip", body_.girth(hip), hip);

@@ -30,7 +30,8 @@ public:
   // or the sections cannot tell.
   virtual std::optional<double> backY(double, double) const { return std::nullopt; }
 
-  double girth(double h) const;
+  // Convex-hull perimeter of section(h).
+  virtual double girth(double h) const;
   double lowestZ() const { return zMin_; }
   double highestZ() const { return zMax_; }
   bool hasPart(Part p) const { return (presentParts_ & partBit(p)) != 0; }

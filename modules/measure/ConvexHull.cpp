@@ -1,6 +1,8 @@
 #include "measure/ConvexHull.h"
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace sf {
 namespace {
@@ -12,19 +14,45 @@ double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
          (double(a.y()) - o.y()) * (double(b.x()) - o.x());
 }
 
-bool lexicographicLess(const Vec2& a, const Vec2& b) {
-  return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+// A float's bits mapped so that unsigned order is the float order.
+uint32_t orderedBits(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, sizeof u);
+  return (u & 0x80000000u) ? ~u : (u | 0x80000000u);
+}
+float fromOrderedBits(uint32_t u) {
+  u = (u & 0x80000000u) ? (u & 0x7fffffffu) : ~u;
+  float f;
+  std::memcpy(&f, &u, sizeof f);
+  return f;
 }
 
-}  // namespace
+// The points sorted by x then y, without repeats. Through 64-bit keys: the
+// sort of every section's points is most of the measure step's time, and
+// integer keys sort about three times faster than float pairs
+// (docs/measurements.md "Speed").
+void sortDistinct(const std::vector<Vec2>& points, std::vector<Vec2>& out) {
+  thread_local std::vector<uint64_t> keys;  // reused: no allocation per section
+  keys.resize(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+    keys[i] = uint64_t(orderedBits(points[i].x())) << 32 | orderedBits(points[i].y());
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  out.resize(keys.size());
+  for (size_t i = 0; i < keys.size(); ++i)
+    out[i] = Vec2(fromOrderedBits(uint32_t(keys[i] >> 32)), fromOrderedBits(uint32_t(keys[i])));
+}
 
-std::vector<Vec2> convexHull(std::vector<Vec2> points) {
-  std::sort(points.begin(), points.end(), lexicographicLess);
-  points.erase(std::unique(points.begin(), points.end()), points.end());
+// Andrew's monotone chain into `hull`; `sorted` is scratch.
+void hullInto(const std::vector<Vec2>& input, std::vector<Vec2>& sorted, std::vector<Vec2>& hull) {
+  sortDistinct(input, sorted);
+  const std::vector<Vec2>& points = sorted;
   const size_t n = points.size();
-  if (n < 3) return points;
-
-  std::vector<Vec2> hull(2 * n);
+  if (n < 3) {
+    hull = points;
+    return;
+  }
+  hull.resize(2 * n);
   size_t k = 0;
   for (size_t i = 0; i < n; ++i) {  // lower chain
     while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
@@ -35,17 +63,26 @@ std::vector<Vec2> convexHull(std::vector<Vec2> points) {
     hull[k++] = points[i];
   }
   hull.resize(k - 1);  // the last point repeats the first
+}
+
+}  // namespace
+
+std::vector<Vec2> convexHull(const std::vector<Vec2>& points) {
+  std::vector<Vec2> sorted, hull;
+  hullInto(points, sorted, hull);
   return hull;
 }
 
-double convexHullPerimeter(std::vector<Vec2> points) {
-  const std::vector<Vec2> hull = convexHull(std::move(points));
+double convexHullPerimeter(const std::vector<Vec2>& points) {
+  thread_local std::vector<Vec2> sorted, hull;
+  hullInto(points, sorted, hull);
   if (hull.size() < 2) return 0.0;
   double length = 0.0;
   for (size_t i = 0; i < hull.size(); ++i) {
     const Vec2& a = hull[i];
     const Vec2& b = hull[(i + 1) % hull.size()];
-    length += std::hypot(double(b.x()) - a.x(), double(b.y()) - a.y());
+    const double dx = double(b.x()) - a.x(), dy = double(b.y()) - a.y();
+    length += std::sqrt(dx * dx + dy * dy);  // not hypot: a libm call per edge
   }
   return length;
 }

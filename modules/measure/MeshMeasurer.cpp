@@ -59,14 +59,19 @@ MeshMeasurer::MeshMeasurer(const std::vector<Vec3>& vertices, const std::vector<
                            const std::vector<uint8_t>& vertexPart, const BodySections& trunk,
                            const MeasureOptions& options)
     : vertices_(vertices), faces_(faces), part_(vertexPart), trunk_(trunk), options_(options),
-      floor_(trunk.lowestZ()), stature_(trunk.highestZ() - trunk.lowestZ()) {}
-
-AxisSections MeshMeasurer::legSections(Part side) const {
-  return AxisSections(vertices_, trianglesOfParts(faces_, part_, partBit(side), 2), Vec3d::UnitZ());
+      floor_(trunk.lowestZ()), stature_(trunk.highestZ() - trunk.lowestZ()) {
+  // The limbs' faces in one pass (a face has two or more vertices in at most
+  // one part): each limb's sections are binned from its own list.
+  for (const Triangle& t : faces_) {
+    const uint8_t a = part_[size_t(t[0])], b = part_[size_t(t[1])], c = part_[size_t(t[2])];
+    const uint8_t major = (a == b || a == c) ? a : (b == c ? b : uint8_t(kPartCount));
+    if (major < kPartCount && Part(major) != Part::Torso && Part(major) != Part::Head)
+      partFaces_[major].push_back(t);
+  }
 }
 
 LegSizes MeshMeasurer::leg(Part side, double crotchZ) const {
-  const AxisSections s = legSections(side);
+  const AxisSections s(vertices_, partFaces_[size_t(side)], Vec3d::UnitZ());
   if (s.empty()) notFound(std::string(partName(side)) + " (no triangles)");
   const double S = stature_, step = options_.limbSearchStep, tol = options_.limbPlateau;
   auto g = [&](double z) { return s.girth(z); };
@@ -99,18 +104,20 @@ LegSizes MeshMeasurer::leg(Part side, double crotchZ) const {
 }
 
 ArmSizes MeshMeasurer::arm(Part side, const Vec3& armpit) const {
-  std::vector<Triangle> tris = trianglesOfParts(faces_, part_, partBit(side), 2);
+  const std::vector<Triangle>& tris = partFaces_[size_t(side)];
   if (tris.empty()) notFound(std::string(partName(side)) + " (no triangles)");
   const double S = stature_;
   // The arm's axis through the centres of two horizontal sections: the upper
   // arm below the armpit and the forearm (fractions of the arm's drop, which
   // holds for any abduction).
-  const AxisSections horizontal(vertices_, tris, Vec3d::UnitZ());
-  const double drop = armpit.z() - horizontal.low();  // armpit to the hand's tip
-  const Vec3d upper = horizontal.centre(armpit.z() - 0.15 * drop);
-  const Vec3d fore = horizontal.centre(armpit.z() - 0.6 * drop);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Triangle& t : tris)
+    for (int32_t i : t) lowest = std::min(lowest, double(vertices_[size_t(i)].z()));
+  const double drop = armpit.z() - lowest;  // armpit to the hand's tip
+  const Vec3d upper = AxisSections::centreOf(vertices_, tris, Vec3d::UnitZ(), armpit.z() - 0.15 * drop);
+  const Vec3d fore = AxisSections::centreOf(vertices_, tris, Vec3d::UnitZ(), armpit.z() - 0.6 * drop);
   if (upper.isZero() || fore.isZero()) notFound(std::string(partName(side)) + " axis");
-  const AxisSections s(vertices_, std::move(tris), fore - upper);
+  const AxisSections s(vertices_, tris, fore - upper);
   const double tArmpit = s.coordinate(armpit), tEnd = s.high();
   const double step = options_.limbSearchStep, tol = options_.limbPlateau;
   auto g = [&](double t) { return s.girth(t); };
@@ -125,27 +132,42 @@ ArmSizes MeshMeasurer::arm(Part side, const Vec3& armpit) const {
   const PlateauLevel wrist = plateauExtreme(g, tEnd - 0.2 * S, tEnd - 0.08 * S, step, tol, true);
   if (!(wrist.value > 0)) notFound("wrist");
   out.wrist = {level(wrist.t), wrist.value, extremeCrossing(s, wrist.t, lateral)};
-  out.acromion = acromion(side, armpit);
   return out;
 }
 
-Vec3 MeshMeasurer::acromion(Part side, const Vec3& armpit) const {
-  // The frontal outline's top z per x over the shoulder: vertical sections
-  // (planes x = const) of the upper body's triangles.
-  std::vector<Triangle> tris;
-  for (const Triangle& t : faces_) {
-    bool above = true;
-    for (int32_t i : t) above = above && vertices_[size_t(i)].z() > armpit.z();
-    if (above) tris.push_back(t);
-  }
-  const AxisSections vertical(vertices_, std::move(tris), Vec3d::UnitX());
+std::vector<Triangle> MeshMeasurer::upperBodyFaces(double z) const {
+  std::vector<Triangle> out;
+  for (const Triangle& t : faces_)
+    if (vertices_[size_t(t[0])].z() > z || vertices_[size_t(t[1])].z() > z || vertices_[size_t(t[2])].z() > z)
+      out.push_back(t);
+  return out;
+}
+
+Vec3 MeshMeasurer::acromion(Part side, const Vec3& armpit, const std::vector<Triangle>& upperBody) const {
   const double sign = isLeft(side) ? 1.0 : -1.0;
+  const double half = 0.5 * options_.acromionSlopeBase, step = 0.5, steep = -options_.acromionSlope;
+  const double from = armpit.x() + sign * 0.04 * stature_, to = 0.5 * armpit.x();
+  // The frontal outline's top z per x over the shoulder: vertical sections
+  // (planes x = const) of the triangles above the armpit. Only planes between
+  // from and to (and half a slope chord beyond) are cut: the triangles outside
+  // that strip are left out of the bins.
+  const double stripLow = std::min(from, to) - half - 1.0, stripHigh = std::max(from, to) + half + 1.0;
+  std::vector<Triangle> tris;
+  for (const Triangle& t : upperBody) {
+    bool above = true, left = true, right = true;
+    for (int32_t i : t) {
+      const Vec3& p = vertices_[size_t(i)];
+      above = above && p.z() > armpit.z();
+      left = left && p.x() < stripLow;
+      right = right && p.x() > stripHigh;
+    }
+    if (above && !left && !right) tris.push_back(t);
+  }
+  const AxisSections vertical(vertices_, tris, Vec3d::UnitX());
   auto top = [&](double x) { return extremeCrossing(vertical, x, Vec3d::UnitZ()); };
   // Walk inwards from over the arm until the outline is flatter than the
   // threshold (the deltoid rounds into the shoulder's top): inwards, because
   // the neck's side is steep too.
-  const double half = 0.5 * options_.acromionSlopeBase, step = 0.5, steep = -options_.acromionSlope;
-  const double from = armpit.x() + sign * 0.04 * stature_, to = 0.5 * armpit.x();
   auto slopeAt = [&](double x) {  // dz per mm outwards
     return (top(x + sign * half).z() - top(x - sign * half).z()) / (2 * half);
   };
@@ -188,7 +210,8 @@ LimbGirth MeshMeasurer::neckBase(double armpitZ) const {
   return {z, g(z), Vec3::Zero()};
 }
 
-double MeshMeasurer::shoulderWidth(const Vec3& left, const Vec3& right, const Vec3& cervicale) const {
+double MeshMeasurer::shoulderWidth(const Vec3& left, const Vec3& right, const Vec3& cervicale,
+                                   const std::vector<Triangle>& upperBody) const {
   const Vec3d a = left.cast<double>(), b = right.cast<double>(), c = cervicale.cast<double>();
   const Vec3d across = (b - a).normalized();
   const Vec3d normal = across.cross(c - a).normalized();
@@ -201,8 +224,10 @@ double MeshMeasurer::shoulderWidth(const Vec3& left, const Vec3& right, const Ve
     const double u = across.dot(q), w = sign * up.dot(q);
     if (w > 0 && u > 0 && u < (b - a).norm()) points.emplace_back(float(u), float(w));
   };
-  // One pass over the triangles crossing the plane (only the shoulders' do).
-  for (const Triangle& t : faces_) {
+  // The kept points lie above the acromion chord when the plane's up points
+  // up (a standing body): then only the upper body's faces can give them.
+  const std::vector<Triangle>& faces = sign * up.z() > 0 ? upperBody : faces_;
+  for (const Triangle& t : faces) {
     double d[3];
     for (int k = 0; k < 3; ++k) d[k] = normal.dot(vertices_[size_t(t[k])].cast<double>() - a);
     for (int e = 0; e < 3; ++e) {
@@ -228,13 +253,45 @@ double MeshMeasurer::backWaistLength(const Vec3& cervicale, double waistZ) const
 
 double MeshMeasurer::volumeLitres() const { return enclosedVolume(vertices_, faces_) * 1e-6; }
 
-void MeshMeasurer::measure(const Vec3& crotch, const Vec3& leftArmpit, const Vec3& rightArmpit,
-                           Measurements& m) const {
+LimbSizes MeshMeasurer::limbs(double crotchZ, const Vec3& leftArmpit, const Vec3& rightArmpit) const {
+  return {leg(Part::LeftLeg, crotchZ), leg(Part::RightLeg, crotchZ), arm(Part::LeftArm, leftArmpit),
+          arm(Part::RightArm, rightArmpit)};
+}
+
+void MeshMeasurer::addTrunkSizes(const Vec3& leftArmpit, const Vec3& rightArmpit, Measurements& m) const {
+  auto mean = [](double a, double b) { return 0.5 * (a + b); };
+  const std::vector<Triangle> upperBody = upperBodyFaces(std::min(leftArmpit.z(), rightArmpit.z()));
+  const Vec3 left = acromion(Part::LeftArm, leftArmpit, upperBody);
+  const Vec3 right = acromion(Part::RightArm, rightArmpit, upperBody);
+  m.points["left_acromion"] = left;
+  m.points["right_acromion"] = right;
+
+  const LimbGirth neck = neckBase(mean(leftArmpit.z(), rightArmpit.z()));
+  m.set("neck_base", neck.girth, neck.level);
+  const double midX = mean(leftArmpit.x(), rightArmpit.x());
+  const auto backY = trunk_.backY(neck.level, midX);
+  if (!backY) notFound("cervicale");
+  const Vec3 cervicale(float(midX), float(*backY), float(neck.level));
+  m.points["cervicale"] = cervicale;
+  m.set("shoulder_width", shoulderWidth(left, right, cervicale, upperBody), cervicale.z());
+  const double waistZ = m.levels.at("waist");
+  m.set("back_waist_length", backWaistLength(cervicale, waistZ), waistZ);
+  m.set("waist_height", waistZ - floor_, waistZ);
+  const double hipZ = m.levels.at("hip");
+  m.set("hip_height", hipZ - floor_, hipZ);
+
+  const double litres = volumeLitres();
+  m.set("body_volume_l", litres);
+  m.set("body_mass_kg", litres * options_.density);
+  m.density = options_.density;
+}
+
+void MeshMeasurer::addLimbSizes(const LimbSizes& limbs, Measurements& m) const {
   auto mean = [](double a, double b) { return 0.5 * (a + b); };
   auto setLimb = [&](const char* name, const LimbGirth& l, const LimbGirth& r) {
     m.set(name, mean(l.girth, r.girth), mean(l.level, r.level));
   };
-  const LegSizes legL = leg(Part::LeftLeg, crotch.z()), legR = leg(Part::RightLeg, crotch.z());
+  const LegSizes &legL = limbs.leftLeg, &legR = limbs.rightLeg;
   setLimb("thigh", legL.thigh, legR.thigh);
   setLimb("knee", legL.knee, legR.knee);
   setLimb("calf", legL.calf, legR.calf);
@@ -246,35 +303,14 @@ void MeshMeasurer::measure(const Vec3& crotch, const Vec3& leftArmpit, const Vec
   m.points["left_ankle"] = legL.ankle.landmark;
   m.points["right_ankle"] = legR.ankle.landmark;
 
-  const ArmSizes armL = arm(Part::LeftArm, leftArmpit), armR = arm(Part::RightArm, rightArmpit);
+  const ArmSizes &armL = limbs.leftArm, &armR = limbs.rightArm;
   setLimb("upper_arm", armL.upperArm, armR.upperArm);
   setLimb("wrist", armL.wrist, armR.wrist);
-  m.points["left_acromion"] = armL.acromion;
-  m.points["right_acromion"] = armR.acromion;
   m.points["left_wrist"] = armL.wrist.landmark;
   m.points["right_wrist"] = armR.wrist.landmark;
-  const double armLength = mean((armL.acromion - armL.wrist.landmark).norm(),
-                                (armR.acromion - armR.wrist.landmark).norm());
-  m.set("arm_length", armLength, mean(armL.acromion.z(), armR.acromion.z()));
-
-  const LimbGirth neck = neckBase(mean(leftArmpit.z(), rightArmpit.z()));
-  m.set("neck_base", neck.girth, neck.level);
-  const double midX = mean(leftArmpit.x(), rightArmpit.x());
-  const auto backY = trunk_.backY(neck.level, midX);
-  if (!backY) notFound("cervicale");
-  const Vec3 cervicale(float(midX), float(*backY), float(neck.level));
-  m.points["cervicale"] = cervicale;
-  m.set("shoulder_width", shoulderWidth(armL.acromion, armR.acromion, cervicale), cervicale.z());
-  const double waistZ = m.levels.at("waist");
-  m.set("back_waist_length", backWaistLength(cervicale, waistZ), waistZ);
-  m.set("waist_height", waistZ - floor_, waistZ);
-  const double hipZ = m.levels.at("hip");
-  m.set("hip_height", hipZ - floor_, hipZ);
-
-  const double litres = volumeLitres();
-  m.set("body_volume_l", litres);
-  m.set("body_mass_kg", litres * options_.density);
-  m.density = options_.density;
+  const Vec3 left = m.points.at("left_acromion"), right = m.points.at("right_acromion");
+  const double armLength = mean((left - armL.wrist.landmark).norm(), (right - armR.wrist.landmark).norm());
+  m.set("arm_length", armLength, mean(left.z(), right.z()));
 }
 
 }  // namespace sf

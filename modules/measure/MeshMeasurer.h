@@ -11,6 +11,7 @@
 #include "measure/AxisSections.h"
 #include "measure/BodySections.h"
 #include "measure/Measure.h"
+#include <array>
 
 namespace sf {
 
@@ -21,7 +22,8 @@ struct LimbGirth {
 };
 
 struct LegSizes { LimbGirth thigh, knee, calf, ankle; };
-struct ArmSizes { LimbGirth upperArm, wrist; Vec3 acromion = Vec3::Zero(); };
+struct ArmSizes { LimbGirth upperArm, wrist; };
+struct LimbSizes { LegSizes leftLeg, rightLeg; ArmSizes leftArm, rightArm; };
 
 class MeshMeasurer {
 public:
@@ -31,10 +33,15 @@ public:
                const std::vector<uint8_t>& vertexPart, const BodySections& trunk,
                const MeasureOptions& options);
 
-  // Adds the sizes and landmarks to m, which must hold the trunk's sizes
-  // (waist, hip levels) already. crotch and armpits: body frame, mm.
-  void measure(const Vec3& crotch, const Vec3& leftArmpit, const Vec3& rightArmpit,
-               Measurements& m) const;
+  // The four limbs' sizes: independent of the trunk's, so measureMesh takes
+  // them on a second thread. crotch and armpits: body frame, mm.
+  LimbSizes limbs(double crotchZ, const Vec3& leftArmpit, const Vec3& rightArmpit) const;
+  // Adds the neck, shoulder, back and volume sizes and landmarks to m, which
+  // must hold the trunk's sizes (waist, hip levels) already.
+  void addTrunkSizes(const Vec3& leftArmpit, const Vec3& rightArmpit, Measurements& m) const;
+  // Adds the limbs' sizes and landmarks and the arm length (which needs the
+  // acromions addTrunkSizes put into m).
+  void addLimbSizes(const LimbSizes& limbs, Measurements& m) const;
 
   LegSizes leg(Part side, double crotchZ) const;
   ArmSizes arm(Part side, const Vec3& armpit) const;
@@ -43,22 +50,27 @@ public:
   LimbGirth neckBase(double armpitZ) const;
   // Lateral end of the shoulder's top outline: coming in from over the arm,
   // where the outline becomes flatter than options.acromionSlope.
-  Vec3 acromion(Part side, const Vec3& armpit) const;
-  // Tape from acromion to acromion over the back through the cervicale.
-  double shoulderWidth(const Vec3& left, const Vec3& right, const Vec3& cervicale) const;
+  // upperBody: the faces reaching above the armpit (upperBodyFaces).
+  Vec3 acromion(Part side, const Vec3& armpit, const std::vector<Triangle>& upperBody) const;
+  // Tape from acromion to acromion over the back through the cervicale;
+  // upperBody: the faces reaching above the acromions.
+  double shoulderWidth(const Vec3& left, const Vec3& right, const Vec3& cervicale,
+                       const std::vector<Triangle>& upperBody) const;
   // Tape down the back's midline profile from the cervicale to the waist level.
   double backWaistLength(const Vec3& cervicale, double waistZ) const;
   double volumeLitres() const;
+  // The faces with a vertex above z: the shoulders' sizes only look there.
+  std::vector<Triangle> upperBodyFaces(double z) const;
 
 private:
-  AxisSections legSections(Part side) const;
-
   const std::vector<Vec3>& vertices_;
   const std::vector<Triangle>& faces_;
   const std::vector<uint8_t>& part_;
   const BodySections& trunk_;
   MeasureOptions options_;
   double floor_ = 0, stature_ = 0;
+  // Per part (index = Part): the faces with two or more vertices in it.
+  std::array<std::vector<Triangle>, kPartCount> partFaces_;
 };
 
 }  // namespace sf

@@ -25,6 +25,7 @@ public:
                const std::vector<uint8_t>& vertexPart, ArmTriangleRule rule);
 
   std::vector<Vec2> section(double h) const override;
+  double girth(double h) const override { return horizontal_.girth(h); }
   std::optional<double> frontY(double h, double xPlane) const override;
   std::optional<double> backY(double h, double xPlane) const override;
 

@@ -80,20 +80,21 @@ Measurements measureAtLevels(const std::vector<Vec3>& vertices, const BodyMesh& 
   const bool direct = !wanted.empty() && std::all_of(wanted.begin(), wanted.end(), isDirect);
   MeasureOptions atLevels = measure;
   for (int i = 0; i < kLevelCount; ++i) atLevels.givenLevels[kLevelNames[size_t(i)]] = levels[size_t(i)];
-  Measurements m = direct ? Measurements{} : measureBody(vertices, layout, landmarks, atLevels);
+  // measureMesh takes the carried girths at the given levels itself.
+  if (!direct) return measureBody(vertices, layout, landmarks, atLevels);
+  Measurements m;
   const MeshSections sections(vertices, layout.faces, layout.part, measure.armRule);
-  if (direct) {  // as measureMesh takes them
-    const double floor = sections.lowestZ();
-    m.set("stature", sections.highestZ() - floor, sections.highestZ());
-    m.set("crotch_height", landmarks.crotch.position.z() - floor, landmarks.crotch.position.z());
-    m.set("armpit_left_height", landmarks.leftArmpit.position.z() - floor, landmarks.leftArmpit.position.z());
-    m.set("armpit_right_height", landmarks.rightArmpit.position.z() - floor, landmarks.rightArmpit.position.z());
-    const double armpits =
-        0.5 * (double(landmarks.leftArmpit.position.z()) + double(landmarks.rightArmpit.position.z()));
-    // In float, as the measured navel point holds it.
-    const double navel = float(navelLevel(landmarks.crotch.position.z(), armpits, measure));
-    m.set("waist_navel", sections.girth(navel), navel);
-  }
+  // The quick path, as measureMesh takes them.
+  const double floor = sections.lowestZ();
+  m.set("stature", sections.highestZ() - floor, sections.highestZ());
+  m.set("crotch_height", landmarks.crotch.position.z() - floor, landmarks.crotch.position.z());
+  m.set("armpit_left_height", landmarks.leftArmpit.position.z() - floor, landmarks.leftArmpit.position.z());
+  m.set("armpit_right_height", landmarks.rightArmpit.position.z() - floor, landmarks.rightArmpit.position.z());
+  const double armpits =
+      0.5 * (double(landmarks.leftArmpit.position.z()) + double(landmarks.rightArmpit.position.z()));
+  // In float, as the measured navel point holds it.
+  const double navel = float(navelLevel(landmarks.crotch.position.z(), armpits, measure));
+  m.set("waist_navel", sections.girth(navel), navel);
   for (int i = 0; i < kLevelCount; ++i)
     m.set(kLevelNames[size_t(i)], sections.girth(levels[size_t(i)]), levels[size_t(i)]);
   return m;
