@@ -13,26 +13,33 @@ Measurements measureMesh(const std::vector<Vec3>& vertices, const std::vector<Tr
   const MeshMeasurer mesh(vertices, faces, vertexPart, body, options);
   if (!landmarks || !landmarks->valid) {  // the limbs and shoulders need the armpits and crotch
     Measurements m = BodyMeasurer(body, options).measure(landmarks);
-    m.set("body_volume_l", mesh.volumeLitres());
-    m.set("body_mass_kg", mesh.volumeLitres() * options.density);
-    m.density = options.density;
+    mesh.addVolume(mesh.volumeLitres(), m);
     return m;
   }
   const Vec3& left = landmarks->leftArmpit.position;
   const Vec3& right = landmarks->rightArmpit.position;
-  // The limbs do not depend on the trunk's sizes: on a second core
+  const double crotch = landmarks->crotch.position.z();
+  // Four independent tasks of about equal work, two per core on two cores
   // (docs/measurements.md "Speed").
   Measurements m;
   LimbSizes limbs;
-  parallelFor(2, [&](size_t task) {
-    if (task == 1) {
-      limbs = mesh.limbs(landmarks->crotch.position.z(), left, right);
-      return;
+  double litres = 0;
+  parallelFor(4, [&](size_t task) {
+    if (task == 0) {
+      m = BodyMeasurer(body, options).measure(landmarks);
+      mesh.addTrunkSizes(left, right, m);
+    } else if (task == 1) {
+      limbs.leftLeg = mesh.leg(Part::LeftLeg, crotch);
+      limbs.rightLeg = mesh.leg(Part::RightLeg, crotch);
+    } else if (task == 2) {
+      limbs.leftArm = mesh.arm(Part::LeftArm, left);
+      limbs.rightArm = mesh.arm(Part::RightArm, right);
+    } else {
+      litres = mesh.volumeLitres();
     }
-    m = BodyMeasurer(body, options).measure(landmarks);
-    mesh.addTrunkSizes(left, right, m);
   });
   mesh.addLimbSizes(limbs, m);
+  mesh.addVolume(litres, m);
   return m;
 }
 

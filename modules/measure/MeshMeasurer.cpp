@@ -251,12 +251,7 @@ double MeshMeasurer::backWaistLength(const Vec3& cervicale, double waistZ) const
   return posteriorTapeLength(zy);
 }
 
-double MeshMeasurer::volumeLitres() const { return enclosedVolume(vertices_, faces_) * 1e-6; }
-
-LimbSizes MeshMeasurer::limbs(double crotchZ, const Vec3& leftArmpit, const Vec3& rightArmpit) const {
-  return {leg(Part::LeftLeg, crotchZ), leg(Part::RightLeg, crotchZ), arm(Part::LeftArm, leftArmpit),
-          arm(Part::RightArm, rightArmpit)};
-}
+double MeshMeasurer::volumeLitres() const { return unionVolume(vertices_, faces_, part_) * 1e-6; }
 
 void MeshMeasurer::addTrunkSizes(const Vec3& leftArmpit, const Vec3& rightArmpit, Measurements& m) const {
   auto mean = [](double a, double b) { return 0.5 * (a + b); };
@@ -279,8 +274,9 @@ void MeshMeasurer::addTrunkSizes(const Vec3& leftArmpit, const Vec3& rightArmpit
   m.set("waist_height", waistZ - floor_, waistZ);
   const double hipZ = m.levels.at("hip");
   m.set("hip_height", hipZ - floor_, hipZ);
+}
 
-  const double litres = volumeLitres();
+void MeshMeasurer::addVolume(double litres, Measurements& m) const {
   m.set("body_volume_l", litres);
   m.set("body_mass_kg", litres * options_.density);
   m.density = options_.density;

@@ -33,15 +33,15 @@ public:
                const std::vector<uint8_t>& vertexPart, const BodySections& trunk,
                const MeasureOptions& options);
 
-  // The four limbs' sizes: independent of the trunk's, so measureMesh takes
-  // them on a second thread. crotch and armpits: body frame, mm.
-  LimbSizes limbs(double crotchZ, const Vec3& leftArmpit, const Vec3& rightArmpit) const;
-  // Adds the neck, shoulder, back and volume sizes and landmarks to m, which
-  // must hold the trunk's sizes (waist, hip levels) already.
+  // Adds the neck, shoulder and back sizes and landmarks to m, which must hold
+  // the trunk's sizes (waist, hip levels) already. Armpits: body frame, mm.
   void addTrunkSizes(const Vec3& leftArmpit, const Vec3& rightArmpit, Measurements& m) const;
-  // Adds the limbs' sizes and landmarks and the arm length (which needs the
-  // acromions addTrunkSizes put into m).
+  // Adds the limbs' sizes (leg(), arm(): independent of the trunk's, so
+  // measureMesh takes them on another core) and landmarks and the arm length
+  // (which needs the acromions addTrunkSizes put into m).
   void addLimbSizes(const LimbSizes& limbs, Measurements& m) const;
+  // body_volume_l and body_mass_kg from volumeLitres().
+  void addVolume(double litres, Measurements& m) const;
 
   LegSizes leg(Part side, double crotchZ) const;
   ArmSizes arm(Part side, const Vec3& armpit) const;
@@ -58,6 +58,7 @@ public:
                        const std::vector<Triangle>& upperBody) const;
   // Tape down the back's midline profile from the cervicale to the waist level.
   double backWaistLength(const Vec3& cervicale, double waistZ) const;
+  // The union of the parts (unionVolume), litres.
   double volumeLitres() const;
   // The faces with a vertex above z: the shoulders' sizes only look there.
   std::vector<Triangle> upperBodyFaces(double z) const;

@@ -41,6 +41,71 @@ TEST(BodyVolume, CappedPrismIsAreaTimesHeight) {
   EXPECT_NEAR(enclosedVolume(v, f), area * 200, 1e-5 * area * 200);  // float vertices
 }
 
+namespace {
+
+// A closed axis-aligned box as 12 outward faces, appended with `part`.
+void addBox(test::PartMesh& m, const Vec3& lo, const Vec3& hi, Part part) {
+  const int32_t b = int32_t(m.vertices.size());
+  for (int k = 0; k < 8; ++k)
+    m.vertices.emplace_back(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z());
+  m.part.resize(m.vertices.size(), uint8_t(part));
+  const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& f : q) {
+    m.faces.push_back({b + f[0], b + f[1], b + f[2]});
+    m.faces.push_back({b + f[0], b + f[2], b + f[3]});
+  }
+}
+
+// A closed 72-gon prism of radius r from z0 to z1 on the z axis (fans at both ends).
+void addPrism(test::PartMesh& m, double r, double z0, double z1, Part part) {
+  const int n = 72;
+  const int32_t b = int32_t(m.vertices.size());
+  for (double z : {z0, z1})
+    for (int k = 0; k < n; ++k)
+      m.vertices.emplace_back(float(r * std::cos(2 * M_PI * k / n)), float(r * std::sin(2 * M_PI * k / n)), float(z));
+  m.vertices.emplace_back(0.f, 0.f, float(z0));
+  m.vertices.emplace_back(0.f, 0.f, float(z1));
+  m.part.resize(m.vertices.size(), uint8_t(part));
+  for (int k = 0; k < n; ++k) {
+    const int32_t a = b + k, c = b + (k + 1) % n;
+    m.faces.push_back({a, c, c + n});
+    m.faces.push_back({a, c + n, a + n});
+    m.faces.push_back({b + 2 * n, c, a});
+    m.faces.push_back({b + 2 * n + 1, a + n, c + n});
+  }
+}
+
+}  // namespace
+
+TEST(BodyVolume, OverlappingClosedPartsCountTheirCommonSpaceOnce) {
+  test::PartMesh m;
+  addBox(m, {0, 0, 0}, {10, 10, 10}, Part::Torso);
+  addBox(m, {5, 0, 0}, {15, 10, 10}, Part::LeftArm);
+  EXPECT_NEAR(enclosedVolume(m.vertices, m.faces), 2000.0, 1e-9);  // the overlap twice
+  EXPECT_NEAR(unionVolume(m.vertices, m.faces, m.part), 1500.0, 1e-6);
+  // The body mesh's joins: a leg's tube running 50 mm into the torso's.
+  test::PartMesh tubes;
+  addPrism(tubes, 50, 0, 200, Part::LeftLeg);
+  addPrism(tubes, 50, 150, 350, Part::Torso);
+  const double area = 0.5 * 72 * 50 * 50 * std::sin(2 * M_PI / 72);
+  EXPECT_NEAR(unionVolume(tubes.vertices, tubes.faces, tubes.part), area * 350, 1e-3 * area * 350);
+  // Apart: the plain sum.
+  test::PartMesh apart;
+  addBox(apart, {0, 0, 0}, {10, 10, 10}, Part::Torso);
+  addBox(apart, {20, 0, 0}, {30, 10, 10}, Part::LeftArm);
+  EXPECT_NEAR(unionVolume(apart.vertices, apart.faces, apart.part), 2000.0, 1e-9);
+}
+
+TEST(BodyVolume, PiecesOfOneSkinAreMeasuredTogether) {
+  // One closed box whose faces carry two parts (as the truth meshes' and the
+  // phantom's): neither part is closed, so the volume is what all enclose.
+  test::PartMesh m;
+  addBox(m, {0, 0, 0}, {10, 10, 20}, Part::Torso);
+  for (size_t v = 0; v < m.vertices.size(); ++v)
+    if (m.vertices[v].z() > 10) m.part[v] = uint8_t(Part::Head);
+  EXPECT_NEAR(unionVolume(m.vertices, m.faces, m.part), 2000.0, 1e-9);
+}
+
 TEST(PlateauSearch, FlatExtremeIsTakenAtThePlateauCentre) {
   // Minimum flat (within 0.5) from 100 to 140, its lowest sample at 103.
   auto f = [](double t) {
