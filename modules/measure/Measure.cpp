@@ -1,4 +1,5 @@
 #include "measure/Measure.h"
+#include "core/ParallelFor.h"
 #include "measure/BodyMeasurer.h"
 #include "measure/CloudSections.h"
 #include "measure/MeshMeasurer.h"
@@ -9,16 +10,36 @@ Measurements measureMesh(const std::vector<Vec3>& vertices, const std::vector<Tr
                          const std::vector<uint8_t>& vertexPart, const Landmarks* landmarks,
                          const MeasureOptions& options) {
   const MeshSections body(vertices, faces, vertexPart, options.armRule);
-  Measurements m = BodyMeasurer(body, options).measure(landmarks);
   const MeshMeasurer mesh(vertices, faces, vertexPart, body, options);
-  if (landmarks && landmarks->valid) {
-    mesh.measure(landmarks->crotch.position, landmarks->leftArmpit.position,
-                 landmarks->rightArmpit.position, m);
-  } else {  // the limbs and shoulders need the armpits and crotch
-    m.set("body_volume_l", mesh.volumeLitres());
-    m.set("body_mass_kg", mesh.volumeLitres() * options.density);
-    m.density = options.density;
+  if (!landmarks || !landmarks->valid) {  // the limbs and shoulders need the armpits and crotch
+    Measurements m = BodyMeasurer(body, options).measure(landmarks);
+    mesh.addVolume(mesh.volumeLitres(), m);
+    return m;
   }
+  const Vec3& left = landmarks->leftArmpit.position;
+  const Vec3& right = landmarks->rightArmpit.position;
+  const double crotch = landmarks->crotch.position.z();
+  // Four independent tasks of about equal work, two per core on two cores
+  // (docs/measurements.md "Speed").
+  Measurements m;
+  LimbSizes limbs;
+  double litres = 0;
+  parallelFor(4, [&](size_t task) {
+    if (task == 0) {
+      m = BodyMeasurer(body, options).measure(landmarks);
+      mesh.addTrunkSizes(left, right, m);
+    } else if (task == 1) {
+      limbs.leftLeg = mesh.leg(Part::LeftLeg, crotch);
+      limbs.rightLeg = mesh.leg(Part::RightLeg, crotch);
+    } else if (task == 2) {
+      limbs.leftArm = mesh.arm(Part::LeftArm, left);
+      limbs.rightArm = mesh.arm(Part::RightArm, right);
+    } else {
+      litres = mesh.volumeLitres();
+    }
+  });
+  mesh.addLimbSizes(limbs, m);
+  mesh.addVolume(litres, m);
   return m;
 }
 
