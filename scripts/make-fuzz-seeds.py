@@ -203,7 +203,7 @@ def text(s):
     return struct.pack("<I", len(s)) + s.encode()
 
 
-def shard_bytes(sizes, bodies, reference="mean", mode=0, flags=3, ridge=0.0):
+def shard_bytes(sizes, bodies, reference="mean", mode=0, flags=3, ridge=0.0, density=1.04):
     """bodies: (name, points[P][3], g[m]); sums shifted by the first body."""
     vertices, faces, parts = shard_layout()
     m, n, points = len(sizes), len(bodies), vertices + 8
@@ -229,9 +229,9 @@ def shard_bytes(sizes, bodies, reference="mean", mode=0, flags=3, ridge=0.0):
     ref = [b for b in bodies if b[0] == reference]
     flags |= 4 if ref else 0
     f64 = lambda values: struct.pack("<%dd" % len(values), *values)
-    out = b"SFSHARD\n" + struct.pack("<II", 1, m) + struct.pack("<7I", SHARD_RAYS, *SHARD_RINGS)
+    out = b"SFSHARD\n" + struct.pack("<II", 2, m) + struct.pack("<7I", SHARD_RAYS, *SHARD_RINGS)
     out += struct.pack("<QQQQ", vertices, len(faces), topology_hash(vertices, faces, parts), n)
-    out += struct.pack("<IId", mode, flags, ridge) + text(reference) + b"".join(text(s) for s in sizes)
+    out += struct.pack("<IIdd", mode, flags, ridge, density) + text(reference) + b"".join(text(s) for s in sizes)
     out += b"".join(struct.pack("<3I", *f) for f in faces) + bytes(parts)
     out += f64(sg) + f64([c for p in sv for c in p])
     out += f64(sum_g) + f64(sum_gg) + f64(sum_v) + f64(sum_vg) + f64(sum_vv) + f64(lo) + f64(hi)
@@ -255,7 +255,8 @@ def shard_bodies(count):
 def shard_seeds():
     write("shard", "joint-mean.acc", shard_bytes(["bust", "waist"], shard_bodies(6)))
     write("shard", "paper-member.acc",
-          shard_bytes(["bust", "waist"], shard_bodies(5), reference="body2", mode=1, flags=0, ridge=2.5))
+          shard_bytes(["bust", "waist"], shard_bodies(5), reference="body2", mode=1, flags=0, ridge=2.5,
+                      density=1.1))
     write("shard", "empty.acc", shard_bytes(["stature"], []))
 
 

@@ -67,7 +67,7 @@ private:
     const std::string target = out ? *out : *partial;
     for (const std::string& input : inputs) io::ensureNotSameFile(input, target);
 
-    const FitAccumulator sums = accumulate(ctx, inputs, work, parseSizeList(*sizesText), fit.reference);
+    const FitAccumulator sums = accumulate(ctx, inputs, work, parseSizeList(*sizesText), fit);
     if (partial) {
       FitShard(sums, fit).write(*partial);
       ctx.out() << "shard " << *partial << ": " << sums.count() << " bodies, " << sums.pointCount()
@@ -101,14 +101,19 @@ private:
     return 0;
   }
 
-  // The bodies streamed into the sums one at a time (memory: one body).
+  // The bodies streamed into the sums one at a time (memory: one body). The
+  // model takes the bodies' density (fit.measure).
   static FitAccumulator accumulate(CommandContext& ctx, const std::vector<std::string>& inputs,
                                    const std::string& work, const std::vector<std::string>& sizes,
-                                   const std::string& reference) {
+                                   FitOptions& fit) {
     std::optional<FitAccumulator> sums;
     for (const std::string& file : bodyFilesOf(ctx, inputs, work)) {
       const PopulationBody body = loadPopulationBody(file);
-      if (!sums) sums.emplace(sizes, body.mesh, reference);
+      if (!sums) {
+        sums.emplace(sizes, body.mesh, fit.reference);
+        fit.measure.density = body.density;
+      }
+      checkSameDensity(fit.measure.density, body, file);
       sums->add(body.name, fitPoints(body), sizesOf(body, sizes));
     }
     if (!sums) throwBadUsage("fit needs body meshes or scans");

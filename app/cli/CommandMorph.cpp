@@ -2,6 +2,7 @@
 #include "BodyMeshFile.h"
 #include "Command.h"
 #include "core/Error.h"
+#include "core/Measurements.h"
 #include "io/AtomicFile.h"
 #include "shapefactor/BodyFile.h"
 #include "shapefactor/ModelFile.h"
@@ -37,8 +38,8 @@ public:
   std::string name() const override { return "morph"; }
   std::string summary() const override { return "model + requested sizes -> new body, re-measured"; }
   std::string help() const override {
-    return "usage: shapefactor morph MODEL.ply --set SIZE=MM [--set ...] --out FILE.(ply|obj|stl)\n"
-           "  --set SIZE=MM     a requested size (any of the model's sizes); others stay at g_ref\n"
+    return "usage: shapefactor morph MODEL.ply --set SIZE=VALUE [--set ...] --out FILE.(ply|obj|stl)\n"
+           "  --set SIZE=VALUE     a requested size (any of the model's sizes); others stay at g_ref\n"
            "  --predict-unset   unset sizes follow the population's size regression instead\n"
            "  --closed-loop     adjust the model inputs until every requested size is met (0.1 mm)\n"
            "  --json OUT        requested, inputs, achieved and warnings as JSON\n"
@@ -59,14 +60,14 @@ public:
     args.finish();
     if (positionals.size() != 1) throwBadUsage("morph needs exactly one MODEL.ply");
     if (!out) throwBadUsage("morph needs --out FILE.(ply|obj|stl)");
-    if (sets.empty()) throwBadUsage("morph needs at least one --set SIZE=MM");
+    if (sets.empty()) throwBadUsage("morph needs at least one --set SIZE=VALUE");
     extensionCheck(*out);
 
     const Model model = readModel(positionals.front());
     std::map<std::string, double> requested;
     for (const std::string& s : sets) {
       const size_t eq = s.find('=');
-      if (eq == std::string::npos || eq == 0) throwBadUsage("--set needs SIZE=MM, got '" + s + "'");
+      if (eq == std::string::npos || eq == 0) throwBadUsage("--set needs SIZE=VALUE, got '" + s + "'");
       requested[s.substr(0, eq)] = parseNumber(s.substr(eq + 1), "--set " + s.substr(0, eq));
     }
     const MorphOutcome outcome = morphToSizes(model, requested, options);
@@ -101,10 +102,12 @@ private:
       out << pad(o.inputs.at(name));
       out << (ach != o.achieved.end() ? pad(ach->second) : std::string("       n/a"));
       if (req != o.requested.end() && ach != o.achieved.end()) out << pad(ach->second - req->second);
-      out << "\n";
+      out << "  " << unitOf(name) << "\n";
     }
+    const bool allMm = std::all_of(model.sizes().begin(), model.sizes().end(),
+                                   [](const std::string& s) { return std::string(unitOf(s)) == "mm"; });
     out.precision(2);
-    out << "max gap " << o.maxGap << " mm";
+    out << "max gap " << o.maxGap << (allMm ? " mm" : " (in each size's unit)");
     if (options.closedLoop) out << " after " << o.iterations << " extra measurements";
     out << "\n";
   }

@@ -14,8 +14,9 @@ LandmarkDragger::LandmarkDragger(VtkView* view, LandmarkSource source, QObject* 
 std::optional<QPoint> LandmarkDragger::screenPosition(const std::string& name) const {
   std::optional<Landmarks> landmarks = source_();
   if (!landmarks || !landmarks->valid) return std::nullopt;
-  const Landmark* landmark = landmarkByName(*landmarks, name);
-  if (!landmark) return std::nullopt;
+  const size_t index = Landmarks::indexOf(name);
+  if (index == Landmarks::kCount || !landmarks->has(index)) return std::nullopt;
+  const Landmark* landmark = &landmarks->at(index);
   vtkRenderer* renderer = view_->renderer();
   const Vec3& p = landmark->position;
   renderer->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);

@@ -113,9 +113,9 @@ MainWindow::MainWindow(QWidget* parent)
   connect(runner_, &PipelineRunner::finished, this, [this](bool cancelled) {
     dock_->setRunning(false);
     if (cancelled) log(tr("run cancelled"));
-    std::vector<int> pending;
+    std::vector<std::pair<int, std::string>> pending;
     pending.swap(pendingReruns_);
-    for (int index : pending) rerunAfterLandmarks(index);
+    for (const auto& [index, from] : pending) rerunFrom(index, from);
   });
 
   for (const PluginReport::Entry& entry : session_->pluginReport().entries)
@@ -582,7 +582,7 @@ void MainWindow::onLandmarkEdited(int scanIndex, std::string name, Landmark befo
   if (scanIndex < 0 || scanIndex >= session_->scanCount()) return;
   const bool wasManual = session_->scan(scanIndex).manualLandmarks.count(name) > 0;
   undo_->push(new MoveLandmarkCommand(*session_, scanIndex, name, before, wasManual, position,
-                                      [this](int index) { rerunAfterLandmarks(index); }));
+                                      [this, name](int index) { rerunFrom(index, firstStepAfterMoving(name)); }));
   log(tr("moved %1 to (%2, %3, %4) mm")
           .arg(QString::fromStdString(name))
           .arg(position.x(), 0, 'f', 1)
@@ -590,14 +590,14 @@ void MainWindow::onLandmarkEdited(int scanIndex, std::string name, Landmark befo
           .arg(position.z(), 0, 'f', 1));
 }
 
-void MainWindow::rerunAfterLandmarks(int scanIndex) {
-  if (!session_->scan(scanIndex).hasRun("segment")) return;  // nothing later to update
+void MainWindow::rerunFrom(int scanIndex, const std::string& kind) {
+  if (!session_->scan(scanIndex).hasRun(kind)) return;  // nothing later to update
   if (runner_->busy()) {
-    pendingReruns_.push_back(scanIndex);
+    pendingReruns_.emplace_back(scanIndex, kind);
     return;
   }
   dock_->setRunning(true);
-  runner_->start({scanIndex}, "segment", {});
+  runner_->start({scanIndex}, kind, {});
 }
 
 QStringList MainWindow::exportFigures(const FigureSettings& settings, const QString& pngPath) {

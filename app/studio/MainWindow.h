@@ -116,7 +116,8 @@ private:
   void onCurrentScanChanged(int index);
   void onScanUpdated(int index);
   void onLandmarkEdited(int scanIndex, std::string name, Landmark before, Vec3 position);
-  void rerunAfterLandmarks(int scanIndex);
+  // Reruns the scan from pipeline kind `kind` to the end, after a landmark edit.
+  void rerunFrom(int scanIndex, const std::string& kind);
   void openScansDialog();
   void openProjectDialog();
   void saveProjectDialog();
@@ -159,7 +160,7 @@ private:
   QString projectPath_;
   bool interactive_ = true;
   int failedRuns_ = 0;
-  std::vector<int> pendingReruns_;
+  std::vector<std::pair<int, std::string>> pendingReruns_;  // scan, first kind
 };
 
 }  // namespace sf::studio

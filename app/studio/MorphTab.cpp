@@ -3,6 +3,7 @@
 #include "ScanEntry.h"
 #include "VtkView.h"
 #include "core/Error.h"
+#include "core/Measurements.h"
 #include "render/MorphView.h"
 #include "report/BodyReport.h"
 #include "shapefactor/BodyFile.h"
@@ -53,7 +54,7 @@ MorphTab::MorphTab(QWidget* parent) : ViewTab(render::ViewKind::Morph, parent) {
   warningLabel_->setStyleSheet("color: #b35900;");
   sizes_ = new QTableWidget(0, 3);
   sizes_->setObjectName("morphSizes");
-  sizes_->setHorizontalHeaderLabels({tr("size"), tr("requested mm"), tr("achieved mm")});
+  sizes_->setHorizontalHeaderLabels({tr("size"), tr("requested"), tr("achieved")});
   sizes_->verticalHeader()->hide();
   sizes_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   sizes_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
@@ -113,7 +114,7 @@ void MorphTab::buildSizeControls() {
     spin->setObjectName(QString::fromStdString("size_" + name));
     spin->setRange(range[0], range[1]);
     spin->setDecimals(1);
-    spin->setSuffix(" mm");
+    spin->setSuffix(QString(" ") + unitOf(name));  // mm, or kg for body_mass_kg
     spin->setValue(requested_[name]);
     auto* slider = new QSlider(Qt::Horizontal);
     slider->setRange(0, kSliderSteps);
@@ -195,7 +196,7 @@ void MorphTab::fillSizeTable() {
   auto addRow = [this](const QString& name, const QString& requested, double achieved) {
     const int row = sizes_->rowCount();
     sizes_->insertRow(row);
-    sizes_->setItem(row, 0, new QTableWidgetItem(name));
+    sizes_->setItem(row, 0, new QTableWidgetItem(name + " (" + unitOf(name.toStdString()) + ")"));
     sizes_->setItem(row, 1, new QTableWidgetItem(requested));
     sizes_->setItem(row, 2, new QTableWidgetItem(QString::number(achieved, 'f', 1)));
   };

@@ -46,6 +46,7 @@ std::vector<shapefactor::PopulationBody> processedBodies(const StudioSession& se
     body.mesh = *entry.state.mesh;
     body.landmarks = *entry.state.landmarks;
     body.sizes = *entry.state.measurements;  // what `measure` reads on its body file
+    if (body.sizes.density > 0) body.density = body.sizes.density;
     bodies.push_back(std::move(body));
   }
   return bodies;

@@ -21,17 +21,22 @@ QString ScanEntry::statusText() const {
 }
 
 const std::vector<std::string>& landmarkNames() {
-  static const std::vector<std::string> names = {"left_armpit", "right_armpit", "crotch",
-                                                 "neck"};
+  static const std::vector<std::string> names(Landmarks::kNames.begin(), Landmarks::kNames.end());
   return names;
 }
 
 Landmark* landmarkByName(Landmarks& landmarks, const std::string& name) {
-  if (name == "left_armpit") return &landmarks.leftArmpit;
-  if (name == "right_armpit") return &landmarks.rightArmpit;
-  if (name == "crotch") return &landmarks.crotch;
-  if (name == "neck") return &landmarks.neck;
-  return nullptr;
+  const size_t i = Landmarks::indexOf(name);
+  return i < Landmarks::kCount ? &landmarks.at(i) : nullptr;
+}
+
+bool isMeasuredLandmark(const std::string& name) {
+  const size_t i = Landmarks::indexOf(name);
+  return i >= Landmarks::kDetectedCount && i < Landmarks::kCount;
+}
+
+std::string firstStepAfterMoving(const std::string& landmark) {
+  return isMeasuredLandmark(landmark) ? "measure" : "segment";
 }
 
 void applyManualLandmarks(ScanEntry& entry) {
@@ -40,6 +45,7 @@ void applyManualLandmarks(ScanEntry& entry) {
     if (Landmark* landmark = landmarkByName(*entry.state.landmarks, name)) {
       landmark->position = position;
       landmark->manual = true;
+      landmark->located = isMeasuredLandmark(name);
       landmark->confidence = 1.0;
       landmark->warning.clear();
     }

@@ -22,9 +22,15 @@ struct ScanEntry {
   QString statusText() const;
 };
 
-// Landmark names in the order shown: left_armpit, right_armpit, crotch, neck.
+// Every landmark's name (Landmarks::kNames): the landmark step's four, then
+// those the measure step finds on the body mesh.
 const std::vector<std::string>& landmarkNames();
 Landmark* landmarkByName(Landmarks& landmarks, const std::string& name);
+// Whether the measure step finds it (acromions, cervicale, ...), not the landmark step.
+bool isMeasuredLandmark(const std::string& name);
+// The pipeline kind to rerun from after the user moved the landmark: the
+// segment step for the landmark step's, the measure step for the others.
+std::string firstStepAfterMoving(const std::string& landmark);
 // Writes the manual positions into state.landmarks (flagged manual).
 void applyManualLandmarks(ScanEntry& entry);
 

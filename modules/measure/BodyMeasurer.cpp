@@ -180,7 +180,7 @@ Measurements BodyMeasurer::measure(const Landmarks* landmarks) const {
   m.set("hip", body_.girth(hip), hip);
   const Level hipMax = maxGirth(hipLow, w.z);
   m.set("hip_max", hipMax.girth, hipMax.z);
-  const Vec3 navelPoint = navel(crotch, chestTop, midX);
+  const Vec3 navelPoint = placedLandmark(landmarks, "navel").value_or(navel(crotch, chestTop, midX));
   m.set("waist_navel", body_.girth(navelPoint.z()), navelPoint.z());
   m.points["navel"] = navelPoint;
   return m;

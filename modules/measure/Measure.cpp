@@ -27,10 +27,10 @@ Measurements measureMesh(const std::vector<Vec3>& vertices, const std::vector<Tr
   parallelFor(4, [&](size_t task) {
     if (task == 0) {
       m = BodyMeasurer(body, options).measure(landmarks);
-      mesh.addTrunkSizes(left, right, m);
+      mesh.addTrunkSizes(left, right, m, landmarks);
     } else if (task == 1) {
-      limbs.leftLeg = mesh.leg(Part::LeftLeg, crotch);
-      limbs.rightLeg = mesh.leg(Part::RightLeg, crotch);
+      limbs.leftLeg = mesh.leg(Part::LeftLeg, crotch, landmarks);
+      limbs.rightLeg = mesh.leg(Part::RightLeg, crotch, landmarks);
     } else if (task == 2) {
       limbs.leftArm = mesh.arm(Part::LeftArm, left);
       limbs.rightArm = mesh.arm(Part::RightArm, right);
@@ -38,7 +38,7 @@ Measurements measureMesh(const std::vector<Vec3>& vertices, const std::vector<Tr
       litres = mesh.volumeLitres();
     }
   });
-  mesh.addLimbSizes(limbs, m);
+  mesh.addLimbSizes(limbs, m, landmarks);
   mesh.addVolume(litres, m);
   return m;
 }

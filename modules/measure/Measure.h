@@ -5,6 +5,7 @@
 // and the ground truth's README ("Measurements"); every girth is the
 // horizontal convex-hull perimeter of the arms-excluded section.
 #include "core/Landmarks.h"
+#include <optional>
 #include "core/Measurements.h"
 #include "core/Types.h"
 #include "measure/MeshSections.h"
@@ -100,6 +101,17 @@ struct MeasureOptions {
 Measurements measureMesh(const std::vector<Vec3>& vertices, const std::vector<Triangle>& faces,
                          const std::vector<uint8_t>& vertexPart, const Landmarks* landmarks,
                          const MeasureOptions& options = {});
+
+// The position the user placed landmark `name` (Landmarks::kNames) at by hand
+// (Studio drag, flagged manual), if any. The measure step then takes the sizes
+// that rest on it there instead of finding the landmark itself.
+inline std::optional<Vec3> placedLandmark(const Landmarks* landmarks, const char* name) {
+  if (!landmarks) return std::nullopt;
+  const size_t i = Landmarks::indexOf(name);
+  if (i == Landmarks::kCount || i < Landmarks::kDetectedCount) return std::nullopt;
+  const Landmark& l = landmarks->at(i);
+  return l.manual && l.located ? std::optional<Vec3>(l.position) : std::nullopt;
+}
 
 // The navel's height (waist_navel's level) from the crotch and the armpits'
 // mean height: options.navelShare of the way up (docs/measurements.md).

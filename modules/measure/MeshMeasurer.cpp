@@ -70,7 +70,7 @@ MeshMeasurer::MeshMeasurer(const std::vector<Vec3>& vertices, const std::vector<
   }
 }
 
-LegSizes MeshMeasurer::leg(Part side, double crotchZ) const {
+LegSizes MeshMeasurer::leg(Part side, double crotchZ, const Landmarks* placed) const {
   const AxisSections s(vertices_, partFaces_[size_t(side)], Vec3d::UnitZ());
   if (s.empty()) notFound(std::string(partName(side)) + " (no triangles)");
   const double S = stature_, step = options_.limbSearchStep, tol = options_.limbPlateau;
@@ -79,22 +79,33 @@ LegSizes MeshMeasurer::leg(Part side, double crotchZ) const {
   auto at = [&](const PlateauLevel& p, const Vec3d& markDir) {
     return LimbGirth{p.t, p.value, extremeCrossing(s, p.t, markDir)};
   };
+  const bool left = isLeft(side);
+  // A landmark the user placed is the level itself, the landmark where it is.
+  auto placedAt = [&](const char* name, PlateauLevel& level) -> std::optional<Vec3> {
+    const std::optional<Vec3> p = placedLandmark(placed, name);
+    if (p) level = {double(p->z()), g(p->z()), g(p->z())};
+    return p;
+  };
   LegSizes out;
   // Ankle: the smallest girth above the foot; calf: the largest below the knee.
-  const PlateauLevel ankle = plateauExtreme(g, floor_ + 0.04 * S, floor_ + 0.2 * S, step, tol, true);
+  PlateauLevel ankle = plateauExtreme(g, floor_ + 0.04 * S, floor_ + 0.2 * S, step, tol, true);
+  const std::optional<Vec3> placedAnkle = placedAt(left ? "left_ankle" : "right_ankle", ankle);
   if (!(ankle.value > 0)) notFound("ankle");
   out.ankle = at(ankle, lateral);
+  if (placedAnkle) out.ankle.landmark = *placedAnkle;
   const PlateauLevel calf = plateauExtreme(g, ankle.t + 0.025 * S, floor_ + 0.26 * S, step, tol, false);
   if (!(calf.value > 0)) notFound("calf");
   out.calf = at(calf, lateral);
   // Knee: the narrowest section in the knee's band of the crotch height (the
   // leg has a second, shallower dip above the knee on some bodies).
   const double legLength = crotchZ - floor_;
-  const PlateauLevel knee =
+  PlateauLevel knee =
       plateauExtreme(g, floor_ + options_.kneeBand[0] * legLength,
                      floor_ + options_.kneeBand[1] * legLength, step, options_.kneePlateau, true);
+  const std::optional<Vec3> placedKnee = placedAt(left ? "left_knee" : "right_knee", knee);
   if (!(knee.value > 0)) notFound("knee");
   out.knee = at(knee, front);
+  if (placedKnee) out.knee.landmark = *placedKnee;
   // Thigh: the largest girth just below the crotch.
   const PlateauLevel thigh = plateauExtreme(g, crotchZ - options_.thighBelowCrotchMax,
                                             crotchZ - options_.thighBelowCrotchMin, 0.5 * step, tol, false);
@@ -253,11 +264,14 @@ double MeshMeasurer::backWaistLength(const Vec3& cervicale, double waistZ) const
 
 double MeshMeasurer::volumeLitres() const { return unionVolume(vertices_, faces_, part_) * 1e-6; }
 
-void MeshMeasurer::addTrunkSizes(const Vec3& leftArmpit, const Vec3& rightArmpit, Measurements& m) const {
+void MeshMeasurer::addTrunkSizes(const Vec3& leftArmpit, const Vec3& rightArmpit, Measurements& m,
+                                 const Landmarks* placed) const {
   auto mean = [](double a, double b) { return 0.5 * (a + b); };
   const std::vector<Triangle> upperBody = upperBodyFaces(std::min(leftArmpit.z(), rightArmpit.z()));
-  const Vec3 left = acromion(Part::LeftArm, leftArmpit, upperBody);
-  const Vec3 right = acromion(Part::RightArm, rightArmpit, upperBody);
+  const std::optional<Vec3> placedLeft = placedLandmark(placed, "left_acromion");
+  const std::optional<Vec3> placedRight = placedLandmark(placed, "right_acromion");
+  const Vec3 left = placedLeft ? *placedLeft : acromion(Part::LeftArm, leftArmpit, upperBody);
+  const Vec3 right = placedRight ? *placedRight : acromion(Part::RightArm, rightArmpit, upperBody);
   m.points["left_acromion"] = left;
   m.points["right_acromion"] = right;
 
@@ -266,7 +280,8 @@ void MeshMeasurer::addTrunkSizes(const Vec3& leftArmpit, const Vec3& rightArmpit
   const double midX = mean(leftArmpit.x(), rightArmpit.x());
   const auto backY = trunk_.backY(neck.level, midX);
   if (!backY) notFound("cervicale");
-  const Vec3 cervicale(float(midX), float(*backY), float(neck.level));
+  const Vec3 cervicale =
+      placedLandmark(placed, "cervicale").value_or(Vec3(float(midX), float(*backY), float(neck.level)));
   m.points["cervicale"] = cervicale;
   m.set("shoulder_width", shoulderWidth(left, right, cervicale, upperBody), cervicale.z());
   const double waistZ = m.levels.at("waist");
@@ -282,7 +297,7 @@ void MeshMeasurer::addVolume(double litres, Measurements& m) const {
   m.density = options_.density;
 }
 
-void MeshMeasurer::addLimbSizes(const LimbSizes& limbs, Measurements& m) const {
+void MeshMeasurer::addLimbSizes(const LimbSizes& limbs, Measurements& m, const Landmarks* placed) const {
   auto mean = [](double a, double b) { return 0.5 * (a + b); };
   auto setLimb = [&](const char* name, const LimbGirth& l, const LimbGirth& r) {
     m.set(name, mean(l.girth, r.girth), mean(l.level, r.level));
@@ -302,10 +317,12 @@ void MeshMeasurer::addLimbSizes(const LimbSizes& limbs, Measurements& m) const {
   const ArmSizes &armL = limbs.leftArm, &armR = limbs.rightArm;
   setLimb("upper_arm", armL.upperArm, armR.upperArm);
   setLimb("wrist", armL.wrist, armR.wrist);
-  m.points["left_wrist"] = armL.wrist.landmark;
-  m.points["right_wrist"] = armR.wrist.landmark;
+  const Vec3 wristL = placedLandmark(placed, "left_wrist").value_or(armL.wrist.landmark);
+  const Vec3 wristR = placedLandmark(placed, "right_wrist").value_or(armR.wrist.landmark);
+  m.points["left_wrist"] = wristL;
+  m.points["right_wrist"] = wristR;
   const Vec3 left = m.points.at("left_acromion"), right = m.points.at("right_acromion");
-  const double armLength = mean((left - armL.wrist.landmark).norm(), (right - armR.wrist.landmark).norm());
+  const double armLength = mean((left - wristL).norm(), (right - wristR).norm());
   m.set("arm_length", armLength, mean(left.z(), right.z()));
 }
 

@@ -35,15 +35,19 @@ public:
 
   // Adds the neck, shoulder and back sizes and landmarks to m, which must hold
   // the trunk's sizes (waist, hip levels) already. Armpits: body frame, mm.
-  void addTrunkSizes(const Vec3& leftArmpit, const Vec3& rightArmpit, Measurements& m) const;
+  // Acromions and cervicale the user placed (placedLandmark) are taken as placed.
+  void addTrunkSizes(const Vec3& leftArmpit, const Vec3& rightArmpit, Measurements& m,
+                     const Landmarks* placed = nullptr) const;
   // Adds the limbs' sizes (leg(), arm(): independent of the trunk's, so
   // measureMesh takes them on another core) and landmarks and the arm length
-  // (which needs the acromions addTrunkSizes put into m).
-  void addLimbSizes(const LimbSizes& limbs, Measurements& m) const;
+  // (which needs the acromions addTrunkSizes put into m). Placed wrists give
+  // the arm length.
+  void addLimbSizes(const LimbSizes& limbs, Measurements& m, const Landmarks* placed = nullptr) const;
   // body_volume_l and body_mass_kg from volumeLitres().
   void addVolume(double litres, Measurements& m) const;
 
-  LegSizes leg(Part side, double crotchZ) const;
+  // A placed knee or ankle (placedLandmark) sets its girth's level.
+  LegSizes leg(Part side, double crotchZ, const Landmarks* placed = nullptr) const;
   ArmSizes arm(Part side, const Vec3& armpit) const;
   // The neck's smallest girth, then down from it to where the girth reaches
   // (1 + neckBaseFlare) times that: the neck base level.

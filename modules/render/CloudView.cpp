@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <utility>
 
 namespace sf::render {
@@ -81,11 +82,22 @@ void colorByScalar(vtkRenderer* renderer, vtkPolyData* poly, vtkPolyDataMapper* 
   if (scalarBar) addScalarBar(renderer, table, title);
 }
 
-void addLandmark(vtkRenderer* renderer, const Landmark& landmark, const char* name,
+// "left armpit" for "left_armpit".
+std::string landmarkCaption(size_t index) {
+  std::string caption = Landmarks::kNames[index];
+  std::replace(caption.begin(), caption.end(), '_', ' ');
+  return caption;
+}
+
+// Landmark i of Landmarks::kNames: the landmark step's in magenta (orange when
+// doubtful), those the measure step found on the mesh in blue and smaller, so
+// a user tells the detector's from the measurements' at a glance.
+void addLandmark(vtkRenderer* renderer, const Landmark& landmark, size_t index,
                  const CloudViewOptions& options) {
+  const bool measured = index >= Landmarks::kDetectedCount;
   auto sphere = vtkSmartPointer<vtkSphereSource>::New();
   sphere->SetCenter(landmark.position.x(), landmark.position.y(), landmark.position.z());
-  sphere->SetRadius(options.landmarkRadiusMm);
+  sphere->SetRadius(options.landmarkRadiusMm * (measured ? 0.7 : 1.0));
   sphere->SetThetaResolution(16);
   sphere->SetPhiResolution(12);
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -93,7 +105,8 @@ void addLandmark(vtkRenderer* renderer, const Landmark& landmark, const char* na
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   // Low confidence shows orange instead of magenta, so doubtful detections stand out.
-  if (landmark.confidence < 0.5) actor->GetProperty()->SetColor(1.0, 0.55, 0.0);
+  if (measured) actor->GetProperty()->SetColor(0.1, 0.45, 0.95);
+  else if (landmark.confidence < 0.5) actor->GetProperty()->SetColor(1.0, 0.55, 0.0);
   else actor->GetProperty()->SetColor(0.9, 0.1, 0.8);
   renderer->AddActor(actor);
   if (!options.showLandmarkNames) return;
@@ -101,14 +114,17 @@ void addLandmark(vtkRenderer* renderer, const Landmark& landmark, const char* na
   // name and the exact place stay visible even where the sphere is hidden
   // (armpits and crotch are inside the cloud's silhouette).
   auto caption = vtkSmartPointer<vtkCaptionActor2D>::New();
-  caption->SetCaption(name);
+  caption->SetCaption(landmarkCaption(index).c_str());
   caption->SetAttachmentPoint(landmark.position.x(), landmark.position.y(), landmark.position.z());
   caption->BorderOff();
   caption->LeaderOn();
   caption->ThreeDimensionalLeaderOff();
   caption->GetProperty()->SetColor(0.1, 0.1, 0.1);
   caption->GetProperty()->SetLineWidth(1);
-  caption->SetPosition(options.landmarkRadiusMm > 0 ? 18 : 12, 18);  // pixels from the point
+  // Pixels from the point; the cervicale's sits above the neck's, which it
+  // is next to in a front view.
+  const bool cervicale = std::string(Landmarks::kNames[index]) == "cervicale";
+  caption->SetPosition(options.landmarkRadiusMm > 0 ? 18 : 12, cervicale ? 42 : 18);
   caption->SetPosition2(0.22, 0.035);  // box size, fraction of the viewport: scales with the figure
   vtkTextProperty* text = caption->GetCaptionTextProperty();
   text->SetColor(0.1, 0.1, 0.1);
@@ -206,10 +222,10 @@ vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
   renderer->AddActor(actor);
   if (options.showLandmarks && input.landmarks && input.landmarks->valid) {
     const Landmarks& l = *input.landmarks;
-    addLandmark(renderer, l.leftArmpit, "left armpit", options);
-    addLandmark(renderer, l.rightArmpit, "right armpit", options);
-    addLandmark(renderer, l.crotch, "crotch", options);
-    if (l.neck.confidence > 0) addLandmark(renderer, l.neck, "neck", options);
+    for (size_t i = 0; i < Landmarks::kCount; ++i) {
+      if (!l.has(i) || (&l.at(i) == &l.neck && l.neck.confidence <= 0)) continue;
+      addLandmark(renderer, l.at(i), i, options);
+    }
   }
   return actor;
 }

@@ -53,6 +53,7 @@ void writeMorphFile(const std::string& path, const Model& model, const MorphedBo
   BodyFileMeta meta;
   meta.landmarks = landmarkMap(body.landmarks);
   for (int i = 0; i < kLevelCount; ++i) meta.levels[kLevelNames[size_t(i)]] = body.levels[size_t(i)];
+  meta.density = model.data().density;
   writeBodyFile(path, mesh, meta);
 }
 

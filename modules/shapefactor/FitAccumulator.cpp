@@ -292,6 +292,7 @@ Model FitAccumulator::solve(const FitOptions& options) const {
   d.sizes = sizes_;
   d.reference = options.reference;
   d.ridge = options.ridge;
+  d.density = options.measure.density;
   d.members = members_;
   d.layout = layout_;
   d.population.count = n_;

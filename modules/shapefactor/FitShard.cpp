@@ -212,8 +212,11 @@ bool hasStandardOffsets(const BodyMesh& layout) {
 
 void checkSameOptions(const FitOptions& a, const FitOptions& b, const std::string& otherName) {
   if (a.mode != b.mode || a.ridge != b.ridge || a.measureReference != b.measureReference ||
-      a.calibrateSizes != b.calibrateSizes || a.reference != b.reference)
-    throwBadInput(otherName, "the shard was written with other fit options (--mode, --ridge, --reference)",
+      a.calibrateSizes != b.calibrateSizes || a.reference != b.reference ||
+      a.measure.density != b.measure.density)
+    throwBadInput(otherName,
+                  "the shard was written with other fit options (--mode, --ridge, --reference) or "
+                  "from bodies of another density (process --density)",
                   "every part of a split fit needs the same options");
 }
 
@@ -263,6 +266,7 @@ std::string FitShard::encode() const {
           (options_.calibrateSizes ? kFlagCalibrateSizes : 0) |
           (a.hasReferenceBody() ? kFlagReferenceBody : 0));
   out.f64(options_.ridge);
+  out.f64(options_.measure.density);
   out.text(a.referenceName_);
   for (const std::string& size : a.sizes_) out.text(size);
   for (const Triangle& f : layout.faces)
@@ -328,6 +332,9 @@ FitShard FitShard::parse(std::string_view bytes, const std::string& name) {
   const bool referenceBody = flags & kFlagReferenceBody;
   options.ridge = in.f64("the ridge");
   if (options.ridge < 0) in.fail("the ridge is negative");
+  options.measure.density = in.f64("the density");
+  if (!(options.measure.density >= 0.5 && options.measure.density <= 2.0))
+    in.fail("the density is outside 0.5..2 kg/L");
   options.reference = in.text("the reference name");
   std::vector<std::string> sizes = distinctNames(in, m, "the size names");
   readFaces(in, layout, faceCount, faceHash);

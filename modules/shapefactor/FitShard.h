@@ -11,7 +11,7 @@
 
 namespace sf::shapefactor {
 
-constexpr int kShardFormatVersion = 1;
+constexpr int kShardFormatVersion = 2;  // 2: the bodies' density
 
 class FitShard {
 public:

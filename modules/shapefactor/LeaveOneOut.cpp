@@ -30,10 +30,16 @@ std::vector<double> sizesOf(const PopulationBody& body, const std::vector<std::s
   return g;
 }
 
+double populationDensity(const std::vector<PopulationBody>& bodies) {
+  for (const PopulationBody& b : bodies) checkSameDensity(bodies.front().density, b, b.name);
+  return bodies.front().density;
+}
+
 Model fitBodies(const std::vector<PopulationBody>& bodies, const std::vector<std::string>& sizes,
-                const FitOptions& options) {
+                FitOptions options) {
   if (bodies.empty()) throwBadUsage("no bodies to fit");
   FitAccumulator sums(sizes, bodies.front().mesh, options.reference);
+  options.measure.density = populationDensity(bodies);  // the model weighs as its bodies
   for (const PopulationBody& b : bodies) sums.add(b.name, fitPoints(b), sizesOf(b, sizes));
   return sums.solve(options);
 }
@@ -61,6 +67,8 @@ Evaluation leaveOneOut(const std::vector<PopulationBody>& bodies, const Evaluati
                           " bodies, got " + std::to_string(bodies.size()));
   if (opt.fit.reference != "mean")
     throwBadUsage("leave-one-out uses the mean reference body", "drop --reference");
+  FitOptions fit = opt.fit;
+  fit.measure.density = populationDensity(bodies);
   std::vector<std::vector<Vec3>> points;
   std::vector<std::vector<double>> sizes;
   FitAccumulator sums(opt.sizes, bodies.front().mesh);
@@ -72,7 +80,7 @@ Evaluation leaveOneOut(const std::vector<PopulationBody>& bodies, const Evaluati
   Evaluation out;
   for (size_t i = 0; i < bodies.size(); ++i) {
     sums.remove(bodies[i].name, points[i], sizes[i]);
-    const Model model = sums.solve(opt.fit);
+    const Model model = sums.solve(fit);
     sums.add(bodies[i].name, points[i], sizes[i]);
 
     BodyEvaluation e;

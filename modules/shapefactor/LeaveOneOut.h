@@ -50,8 +50,12 @@ Evaluation leaveOneOut(const std::vector<PopulationBody>& bodies, const Evaluati
 // Each body's chosen sizes in order; BadInput naming the body if one is missing.
 std::vector<double> sizesOf(const PopulationBody& body, const std::vector<std::string>& sizes);
 
-// The model of `bodies` for `sizes` (streamed through a FitAccumulator).
+// The bodies' common density (checkSameDensity); bodies must not be empty.
+double populationDensity(const std::vector<PopulationBody>& bodies);
+
+// The model of `bodies` for `sizes` (streamed through a FitAccumulator), at
+// the bodies' density whatever options.measure says.
 Model fitBodies(const std::vector<PopulationBody>& bodies, const std::vector<std::string>& sizes,
-                const FitOptions& options);
+                FitOptions options);
 
 }  // namespace sf::shapefactor

@@ -36,6 +36,9 @@ struct ModelData {
   std::vector<double> gRef;            // m reference sizes, mm
   std::string reference = "mean";      // "mean" or the member's name
   double ridge = 0.0;                  // mm^2, added to the size covariance's diagonal
+  // kg/L of body_mass_kg: the density the bodies were measured with, so the
+  // model's morphs weigh what its bodies weighed.
+  double density = MeasureOptions{}.density;
   PopulationSizes population;
   std::vector<std::string> members;    // names of the fitted bodies
   BodyMesh layout;                     // faces, part, rings; vertices = reference body

@@ -98,6 +98,7 @@ std::string sidecarJson(const Model& model, const std::string& plyName) {
       {"g_ref", toJson(d.gRef)},
       {"reference", q(d.reference)},
       {"ridge", d.ridge},
+      {"density_kg_per_l", d.density},
       {"population", QJsonObject{{"n", d.population.count},
                                  {"members", stringsJson(d.members)},
                                  {"mean", toJson(d.population.mean)},
@@ -211,6 +212,10 @@ void readSizes(const SidecarReader& reader, ModelData& d) {
   d.gRef = reader.numbers(root, "g_ref", m);
   d.reference = root.value("reference").toString("mean").toStdString();
   d.ridge = root.value("ridge").toDouble();
+  // Models written before the density travelled were measured at the default.
+  d.density = root.value("density_kg_per_l").toDouble(MeasureOptions{}.density);
+  if (!(d.density >= 0.5 && d.density <= 2.0))
+    throwBadInput(reader.name(), "density_kg_per_l outside 0.5..2 kg/L");
   if (root.contains("size_jacobian")) d.sizeJacobian = reader.numbers(root, "size_jacobian", m * m);
   if (root.contains("size_calibration")) {
     const QJsonObject c = root.value("size_calibration").toObject();

@@ -91,7 +91,8 @@ int closeLoop(MorphProbe& probe, std::vector<double>& g, const std::vector<int>&
 
 }  // namespace
 
-Measurements measureMorph(const Model& model, const MorphedBody& body, const MeasureOptions& options) {
+Measurements measureMorph(const Model& model, const MorphedBody& body, MeasureOptions options) {
+  options.density = model.data().density;
   const BodyMesh& layout = model.referenceMesh();
   return measureAtLevels(body.vertices, layout, body.landmarks, body.levels, options, model.sizes());
 }

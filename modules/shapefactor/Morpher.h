@@ -38,8 +38,8 @@ MorphOutcome morphToSizes(const Model& model, const std::map<std::string, double
 
 // The sizes of a morph: girths at its own carried levels, heights from its
 // landmarks (measureAtLevels, quick path when the model sizes allow it).
-Measurements measureMorph(const Model& model, const MorphedBody& body,
-                          const MeasureOptions& options = {});
+// At the model's density (ModelData::density), whatever options.density says.
+Measurements measureMorph(const Model& model, const MorphedBody& body, MeasureOptions options = {});
 
 // "bust=1200 mm is outside the population's range 820.1..1050.3 mm" per size.
 std::vector<std::string> rangeWarnings(const Model& model, const std::map<std::string, double>& requested);

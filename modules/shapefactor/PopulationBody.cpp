@@ -113,6 +113,13 @@ std::string bodyName(const std::string& path) {
 
 }  // namespace
 
+void checkSameDensity(double density, const PopulationBody& body, const std::string& file) {
+  if (body.density == density) return;
+  throwBadInput(file, "the body's mass was measured at " + std::to_string(body.density) +
+                          " kg/L, the other bodies' at " + std::to_string(density) + " kg/L",
+                "process every body of a model with the same --density");
+}
+
 PopulationBody loadPopulationBody(const std::string& path, const MeasureOptions& measure) {
   std::optional<BodyFile> file = readBodyFile(path);
   if (!file)
@@ -123,6 +130,7 @@ PopulationBody loadPopulationBody(const std::string& path, const MeasureOptions&
   body.scanToBody = file->meta.fileToBody;
   body.landmarks = landmarksOf(file->meta, path);
   body.sizes = measureBodyFile(*file, path, measure);
+  body.density = body.sizes.density > 0 ? body.sizes.density : measure.density;
   body.mesh = std::move(file->mesh);
   return body;
 }

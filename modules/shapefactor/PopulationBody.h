@@ -33,6 +33,7 @@ struct PopulationBody {
   Landmarks landmarks;         // body frame
   Measurements sizes;          // measureBodyFile: what `measure` reads on the file
   Mat4d scanToBody = Mat4d::Identity();
+  double density = MeasureOptions{}.density;  // kg/L its body_mass_kg was measured with
 };
 
 // Vertices followed by the landmark positions (kLandmarkNames order): the
@@ -49,6 +50,10 @@ GirthLevels levelsFromPoints(const std::vector<Vec3>& points, size_t vertexCount
 // it as `measure` does. Throws sf::Error(BadInput) naming the file that is
 // missing, malformed or not a body file.
 PopulationBody loadPopulationBody(const std::string& path, const MeasureOptions& measure = {});
+
+// A model's bodies weigh at one density (ModelData::density): throws BadInput
+// naming `file` when `body` was measured with another than `density`.
+void checkSameDensity(double density, const PopulationBody& body, const std::string& file);
 
 // Measures a body-frame mesh (vertices, faces, parts) with its landmarks.
 Measurements measureBody(const std::vector<Vec3>& vertices, const BodyMesh& layout,

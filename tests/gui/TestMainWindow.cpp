@@ -203,6 +203,39 @@ TEST_F(StudioWindow, DraggingALandmarkRerunsAndUndoRestoresIt) {
   ASSERT_TRUE(window_->runner().waitForFinished(300000));
 }
 
+// The landmarks the measure step finds are shown and draggable too: moving an
+// acromion outwards reruns the measure step alone and widens the shoulders.
+TEST_F(StudioWindow, DraggingAnAcromionRemeasuresTheShoulders) {
+  window_->showView(render::ViewKind::Cloud);
+  CloudTab* cloud = window_->cloudTab();
+  cloud->setCameraPreset(render::CameraPreset::Front);
+  settle();
+  for (const char* name : {"left_acromion", "right_acromion", "cervicale", "left_wrist", "right_wrist",
+                           "left_knee", "right_knee", "left_ankle", "right_ankle", "navel"})
+    EXPECT_TRUE(cloud->dragger()->screenPosition(name).has_value()) << name << " is shown";
+  const double shoulders = *window_->session().scan(0).state.measurements->get("shoulder_width");
+  const QPoint start = *cloud->dragger()->screenPosition("left_acromion");
+  const QPoint other = *cloud->dragger()->screenPosition("right_acromion");
+  ASSERT_EQ(cloud->dragger()->landmarkNear(start), "left_acromion");
+  const QPoint end = start + QPoint(start.x() > other.x() ? 12 : -12, 0);  // away from the other one
+  VtkView* view = cloud->view();
+  QTest::mousePress(view, Qt::LeftButton, {}, start);
+  QMouseEvent move(QEvent::MouseMove, QPointF(end), view->mapToGlobal(QPointF(end)), Qt::NoButton,
+                   Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(view, &move);
+  QTest::mouseRelease(view, Qt::LeftButton, {}, end);
+  ASSERT_TRUE(window_->runner().waitForFinished(300000));
+  const ScanEntry& scan = window_->session().scan(0);
+  EXPECT_TRUE(scan.state.landmarks->leftAcromion.manual);
+  EXPECT_GT(*scan.state.measurements->get("shoulder_width"), shoulders + 5.0);
+  EXPECT_TRUE(window_->logText().contains(": ran 1 step(s)")) << "the measure step alone: "
+                                                            << window_->logText().toStdString();
+  window_->undoStack().undo();
+  ASSERT_TRUE(window_->runner().waitForFinished(300000));
+  EXPECT_NEAR(*window_->session().scan(0).state.measurements->get("shoulder_width"), shoulders, 1e-6);
+  EXPECT_FALSE(window_->session().scan(0).state.landmarks->leftAcromion.manual);
+}
+
 TEST_F(StudioWindow, SizesPanelListsEverySizeTheMeasureStepGave) {
   auto* table = window_->findChild<QTableWidget*>("sizesTable");
   ASSERT_NE(table, nullptr);

@@ -11,6 +11,7 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileInfo>
 #include <QMenuBar>
@@ -75,6 +76,23 @@ TEST_F(ModelMenu, FitsTheProcessedScansAndShowsTheModel) {
   const auto small = window_->model()->morph({{"bust", 850}}), large = window_->model()->morph({{"bust", 950}});
   EXPECT_GT(shapefactor::measureMorph(*window_->model(), large).get("bust").value_or(0),
             shapefactor::measureMorph(*window_->model(), small).get("bust").value_or(0) + 50);
+}
+
+// The paper's second driver: weight. A slider in kg morphs the body, and the
+// achieved mass follows the request.
+TEST_F(ModelMenu, TheMassSliderMorphsTheBodyInKilograms) {
+  ASSERT_TRUE(window_->fitModel({"stature", "body_mass_kg"})) << window_->logText().toStdString();
+  MorphTab* tab = window_->morphTab();
+  auto* spin = tab->findChild<QDoubleSpinBox*>("size_body_mass_kg");
+  ASSERT_TRUE(spin);
+  EXPECT_EQ(spin->suffix(), " kg");
+  EXPECT_EQ(tab->findChild<QDoubleSpinBox*>("size_stature")->suffix(), " mm");
+  const double reference = window_->model()->data().gRef[1];
+  const double request = std::min(spin->maximum(), reference + 3.0);
+  ASSERT_TRUE(tab->setRequestedSize("body_mass_kg", request));
+  tab->remeasure();
+  EXPECT_NEAR(tab->achievedSizes().at("body_mass_kg"), request, 0.5);
+  EXPECT_GT(tab->achievedSizes().at("body_mass_kg"), reference + 1.0);
 }
 
 TEST_F(ModelMenu, AFitThatCannotBeMadeSaysWhy) {

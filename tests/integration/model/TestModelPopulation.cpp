@@ -2,10 +2,12 @@
 // by `shapefactor process` into a temporary folder: leave-one-out vertex
 // errors (joint vs paper vs baseline), distance to the clean ground-truth
 // surfaces, and requested vs achieved sizes with and without the closed loop.
+#include "core/Error.h"
 #include "shapefactor/BodyFile.h"
 #include "shapefactor/FitAccumulator.h"
 #include "shapefactor/FitShard.h"
 #include "shapefactor/LeaveOneOut.h"
+#include "shapefactor/ModelFile.h"
 #include "shapefactor/SurfaceDistance.h"
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
@@ -283,6 +285,61 @@ TEST_F(ModelPopulation, MeasureOfAWrittenMorphReadsTheSizesMorphReported) {
     }
   }
   std::printf("measure of %d written morphs (ply, obj, stl) vs morph's achieved: worst %.4f mm\n", files, worst);
+}
+
+// The paper drives its bodies by height, weight, bust and waist (issue 11):
+// body_mass_kg is a size like the others in the fit, the morph and `measure`
+// of the written file. Gaps: mm for lengths, kg for the mass.
+TEST_F(ModelPopulation, HeightWeightBustWaistDriveTheModel) {
+  const std::vector<std::string> sizes = {"stature", "body_mass_kg", "bust", "waist"};
+  const Model model = fitBodies(bodies_, sizes, FitOptions{});
+  double openWorst = 0, closedWorst = 0, massWorst = 0, measureWorst = 0;
+  for (const auto& request : requestsInside(model)) {
+    MorphOptions options;
+    const MorphOutcome open = morphToSizes(model, request, options);
+    EXPECT_TRUE(open.warnings.empty());
+    for (const auto& [name, value] : request) {
+      double& worst = name == "body_mass_kg" ? massWorst : openWorst;
+      worst = std::max(worst, std::abs(open.achieved.at(name) - value));
+    }
+    options.closedLoop = true;
+    closedWorst = std::max(closedWorst, morphToSizes(model, request, options).maxGap);
+    const std::string path = dir_ + "/driven.ply";
+    writeMorphFile(path, model, open.body);
+    const Measurements measured = measureBodyFile(*readBodyFile(path), path);
+    expectSameSizes(open.achieved, measured, path);
+    measureWorst = std::max(measureWorst, largestDifference(open.achieved, measured));
+  }
+  std::printf("stature, body_mass_kg, bust, waist: 20 requests, open loop worst %.2f mm and %.3f kg, "
+              "closed loop %.3f, measure vs morph %.4f\n", openWorst, massWorst, closedWorst, measureWorst);
+  EXPECT_LE(openWorst, 2.0);
+  EXPECT_LE(massWorst, 0.1);  // kg
+  EXPECT_LE(closedWorst, 0.5);
+}
+
+// The bodies' density travels through the model into its morphs, so a morph
+// weighs as a body of the population would.
+TEST_F(ModelPopulation, TheBodiesDensityTravelsIntoTheMorphs) {
+  std::vector<PopulationBody> bodies = bodies_;
+  for (PopulationBody& b : bodies) {
+    b.density = 1.1;
+    b.sizes.values["body_mass_kg"] = *b.sizes.get("body_volume_l") * 1.1;
+  }
+  const std::vector<std::string> sizes = {"stature", "body_mass_kg"};
+  const Model fitted = fitBodies(bodies, sizes, FitOptions{});
+  const std::string modelPath = dir_ + "/dense-model.ply";
+  writeModel(modelPath, fitted);
+  const Model model = readModel(modelPath);
+  EXPECT_DOUBLE_EQ(model.data().density, 1.1);
+  const MorphOutcome morph = morphToSizes(model, {{"body_mass_kg", 62.0}});
+  const std::string path = dir_ + "/dense-morph.ply";
+  writeMorphFile(path, model, morph.body);
+  const Measurements measured = measureBodyFile(*readBodyFile(path), path);
+  EXPECT_NEAR(*measured.get("body_mass_kg"), *measured.get("body_volume_l") * 1.1, 1e-6);
+  EXPECT_NEAR(*measured.get("body_mass_kg"), morph.achieved.at("body_mass_kg"), 0.01);
+
+  bodies[3].density = 1.04;  // one body processed with another --density
+  EXPECT_THROW(fitBodies(bodies, sizes, FitOptions{}), Error);
 }
 
 TEST_F(ModelPopulation, MeasureOfAProcessedBodyReadsItsReport) {

@@ -132,3 +132,30 @@ TEST_F(MeasureGroundTruth, ScansAreMeasuredCloseToTruth) {
 }
 
 }  // namespace
+
+// A landmark the user placed by hand (a Studio drag: manual and located) is
+// where the sizes resting on it are taken; the others do not move.
+TEST_F(MeasureGroundTruth, PlacedLandmarksDriveTheSizesThatRestOnThem) {
+  GroundTruthBody b = sf::test::loadGroundTruthBody("f001");
+  const sf::Measurements found = sf::measureMesh(b.vertices, b.faces, b.vertexPart, &b.landmarks);
+  auto place = [&](const char* name, const sf::Vec3& shift) {
+    sf::Landmark& l = b.landmarks.at(sf::Landmarks::indexOf(name));
+    l.position = found.points.at(name) + shift;
+    l.manual = l.located = true;
+  };
+  place("left_acromion", sf::Vec3(20, 0, 0));      // 20 mm outwards (+x: the subject's left)
+  place("left_knee", sf::Vec3(0, 0, 30));          // 30 mm up
+  place("navel", sf::Vec3(0, 0, -20));             // 20 mm down
+  const sf::Measurements placed = sf::measureMesh(b.vertices, b.faces, b.vertexPart, &b.landmarks);
+  auto change = [&](const char* size) { return placed.values.at(size) - found.values.at(size); };
+  EXPECT_GT(change("shoulder_width"), 10.0) << "the tape reaches the moved acromion";
+  const sf::Vec3 wrist = found.points.at("left_wrist"), acromion = found.points.at("left_acromion");
+  const double leftArm = (b.landmarks.leftAcromion.position - wrist).norm() - (acromion - wrist).norm();
+  EXPECT_NEAR(change("arm_length"), 0.5 * leftArm, 1e-3) << "the mean of both arms, one moved";
+  EXPECT_GT(std::abs(leftArm), 5.0);
+  EXPECT_NEAR(change("knee_height"), 15.0, 0.5) << "one knee of two, 30 mm up";
+  EXPECT_NEAR(placed.levels.at("waist_navel") - found.levels.at("waist_navel"), -20.0, 0.01);
+  EXPECT_LT((placed.points.at("left_acromion") - b.landmarks.leftAcromion.position).norm(), 1e-4f);
+  for (const char* unchanged : {"bust", "waist", "hip", "stature", "calf", "wrist", "back_waist_length"})
+    EXPECT_DOUBLE_EQ(placed.values.at(unchanged), found.values.at(unchanged)) << unchanged;
+}

@@ -115,6 +115,7 @@ TEST(FitShard, WrittenFileReadsBackToTheSameModel) {
   EXPECT_EQ(points, 0.0);
   EXPECT_EQ(factors, 0.0);
   EXPECT_EQ(read.data().members.size(), 20u);
+  EXPECT_EQ(read.data().density, shard.options().measure.density);
 }
 
 TEST(FitShard, EmptyShardMergesAsNothing) {
@@ -152,6 +153,10 @@ TEST(FitShard, RefusesShardsThatDoNotBelongTogether) {
   FitOptions paper = options;
   paper.mode = FitMode::Paper;
   EXPECT_EQ(kindOf([&] { a.merge(shardOf(pop, 10, 20, paper), "b.acc"); }), ErrorKind::BadInput);
+  // Bodies processed with another density (their masses are not comparable).
+  FitOptions denser = options;
+  denser.measure.density = 1.1;
+  EXPECT_EQ(kindOf([&] { a.merge(roundTrip(shardOf(pop, 10, 20, denser)), "b.acc"); }), ErrorKind::BadInput);
   // Other sizes.
   auto fewer = pop;
   fewer.sizes.pop_back();
