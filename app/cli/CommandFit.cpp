@@ -125,7 +125,7 @@ private:
     out << "model " << path << " (+ " << modelSidecarPath(path) << "): " << fitModeName(d.mode)
         << " mode, " << d.population.count << " bodies, reference " << d.reference << ", "
         << model.vertexCount() << " vertices\n";
-    out << "size        g_ref     min      max     mean |r| mm/mm  mean R^2\n";
+    out << "size            g_ref     min      max     mean |r| mm/unit  mean R^2\n";
     out.setf(std::ios::fixed);
     out.precision(1);
     for (size_t k = 0; k < d.sizes.size(); ++k) {
@@ -133,10 +133,10 @@ private:
       const std::vector<float> r2 = model.r2(d.sizes[k]);
       double m = 0, r = 0;
       for (size_t v = 0; v < mag.size(); ++v) m += mag[v] / double(mag.size()), r += r2[v] / double(r2.size());
-      out << d.sizes[k] << std::string(10 - std::min<size_t>(9, d.sizes[k].size()), ' ') << d.gRef[k]
+      out << d.sizes[k] << std::string(14 - std::min<size_t>(13, d.sizes[k].size()), ' ') << d.gRef[k]
           << "  " << d.population.min[k] << "  " << d.population.max[k];
       out.precision(3);
-      out << "   " << m << "        " << r << "\n";
+      out << "   " << m << "          " << r << "\n";
       out.precision(1);
     }
     double rms = 0, r2 = 0;

@@ -1,6 +1,7 @@
 #include "RenderInputs.h"
 
 #include "Command.h"
+#include "core/Measurements.h"
 #include "core/Error.h"
 #include "io/ScanReader.h"
 #include "mesh/MeshDistance.h"
@@ -133,7 +134,7 @@ void RenderScene::chooseHeatmapField() {
       heatmapValues_.push_back(normals.empty() ? r.norm() : r.dot(normals[i]));
     }
     title = size + (field == "factor" ? " factor |r|" : " factor along normal");
-    heatmapUnit_ = "mm/mm";
+    heatmapUnit_ = std::string("mm/") + unitOf(size);
   } else if (field == "r2" && !size.empty()) {
     heatmapValues_ = property("r2_" + size);
     title = "R^2 of " + size;

@@ -4,6 +4,7 @@
 #include "StudioSession.h"
 #include "VertexPlot.h"
 #include "VtkView.h"
+#include "core/Measurements.h"
 #include "render/HeatmapView.h"
 #include "shapefactor/Model.h"
 #include <QComboBox>
@@ -123,12 +124,12 @@ std::vector<float> HeatmapTab::modelField(const QString& id, QString& title, QSt
   const std::string size = id.section(':', 1).toStdString();
   if (id.startsWith("normal:")) {
     title = QString::fromStdString(size) + " factor (normal)";
-    unit = "mm/mm";
+    unit = QString("mm/") + unitOf(size);
     return model_->factorAlongNormal(size);
   }
   if (id.startsWith("magnitude:")) {
     title = QString::fromStdString(size) + " factor |r|";
-    unit = "mm/mm";
+    unit = QString("mm/") + unitOf(size);
     return model_->factorMagnitude(size);
   }
   if (id.startsWith("r2:")) {

@@ -1,5 +1,6 @@
 #include "VertexPlot.h"
 
+#include "core/Measurements.h"
 #include <QChart>
 #include <QLineSeries>
 #include <QScatterSeries>
@@ -48,12 +49,14 @@ void VertexPlot::setData(const VertexPlotData& data) {
   y_->setRange(lo - margin, hi + margin);
   const double xMargin = std::max(1.0, 0.04 * (data.xMax - data.xMin));
   x_->setRange(data.xMin - xMargin, data.xMax + xMargin);
-  x_->setTitleText(tr("%1, mm").arg(data.size));
-  chart_->setTitle(tr("vertex %1, %2: R² = %3, slope %4 mm/mm")
+  const QString unit = unitOf(data.size.toStdString());
+  x_->setTitleText(tr("%1, %2").arg(data.size, unit));
+  chart_->setTitle(tr("vertex %1, %2: R² = %3, slope %4 mm/%5")
                        .arg(data.vertex)
                        .arg(data.size)
                        .arg(data.r2, 0, 'f', 3)
-                       .arg(data.slope, 0, 'f', 3));
+                       .arg(data.slope, 0, 'f', 3)
+                       .arg(unit));
 }
 
 void VertexPlot::clearData() {
