@@ -20,6 +20,10 @@ namespace sf {
 struct BodyState {
   std::string name;                    // scan stem, for messages and outputs
   PointCloud scan;                     // as loaded, in mm, scan frame; after clean: the body only
+  // A mesh scan is loaded as samples spread by area (io/SurfaceSampler): per
+  // vertex of the file, the sample standing for it (to give results per
+  // vertex, e.g. the .parts file). Empty when the file's points are the scan.
+  std::vector<uint32_t> sampleOfInputVertex;
   std::optional<ScanCleaning> cleaning;  // what clean removed from the loaded scan
   std::vector<Vec3> bodyPoints;        // scan points in the body frame (after align)
   std::optional<BodyFrame> frame;

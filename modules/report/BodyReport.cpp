@@ -92,13 +92,25 @@ BodyFileMeta bodyFileMeta(const BodyState& s) {
   return meta;
 }
 
-std::vector<uint8_t> partsPerInputPoint(const BodyState& s) {
-  if (!s.labels) throw Error(ErrorKind::Internal, "no part labels to write", s.name);
+namespace {
+// One part per loaded point (the samples of a mesh scan), 255 for the removed ones.
+std::vector<uint8_t> partsPerLoadedPoint(const BodyState& s) {
   if (!s.cleaning) return s.labels->labels;
   std::vector<uint8_t> out(s.cleaning->cause.size(), kNotBodyPart);
   size_t body = 0;
   for (size_t i = 0; i < out.size(); ++i)
     if (s.cleaning->cause[i] == uint8_t(PointCause::Body)) out[i] = s.labels->labels.at(body++);
+  return out;
+}
+}  // namespace
+
+std::vector<uint8_t> partsPerInputPoint(const BodyState& s) {
+  if (!s.labels) throw Error(ErrorKind::Internal, "no part labels to write", s.name);
+  const std::vector<uint8_t> loaded = partsPerLoadedPoint(s);
+  if (s.sampleOfInputVertex.empty()) return loaded;
+  std::vector<uint8_t> out;  // a mesh scan: the part of the sample standing for each vertex
+  out.reserve(s.sampleOfInputVertex.size());
+  for (uint32_t sample : s.sampleOfInputVertex) out.push_back(loaded.at(sample));
   return out;
 }
 

@@ -12,7 +12,8 @@ struct BodyFileMeta;
 // the sizes taken on the scan); needs a measured body.
 BodyFileMeta bodyFileMeta(const BodyState& state);
 
-// One part per point of the loaded scan, kNotBodyPart for what clean removed.
+// One part per point of the scan file (per vertex of a mesh scan, from the
+// sample standing for it), kNotBodyPart for what clean removed.
 std::vector<uint8_t> partsPerInputPoint(const BodyState& state);
 
 // The report: landmarks and levels in the scan frame (mm), scan_to_body,
