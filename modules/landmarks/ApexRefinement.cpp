@@ -15,6 +15,7 @@ constexpr double kStripHalfWidth = 3.0;          // sagittal strip, mm
 constexpr double kBinMm = 3.0;                   // y bins of the vault's lower boundary
 constexpr double kWallMm = 25.0;                 // walls used for the parabola
 constexpr double kMaxDrop = 15.0;                // the vault fit may lower z at most this
+constexpr double kMaxDeepDrop = 25.0;            // ... and a deep hidden vault at most this
 
 struct Column { double x, lowZ; };
 
@@ -106,6 +107,19 @@ std::optional<double> wedgeApexX(const std::vector<Vec3>& near, double x, double
   return l[0] * zi + l[1];
 }
 
+// How far below the lowest visible point the apex lies, from how far below it
+// the walls' vertex lies (`depth`). The lowest visible point is the rim of
+// the scanner's hole; the deeper the hidden part of the vault, the less that
+// rim says and the more the walls do: beyond `deepVaultMm` the apex moves
+// on towards the walls' vertex (what remains above it, (1 - w) deepVaultMm
+// at the border, halves every 0.7 deepVaultMm).
+double vaultDrop(double depth, const ApexBlend& blend) {
+  const double w = blend.vaultWeight, d0 = blend.deepVaultMm;
+  if (d0 <= 0 || depth <= d0) return w * std::min(depth, kMaxDrop);
+  const double above = (1 - w) * d0 * std::exp(-(depth - d0) / d0);
+  return std::min(depth - above, kMaxDeepDrop);
+}
+
 }  // namespace
 
 ApexEstimate refineApex(const std::vector<Vec3>& pts, double x2d, double z2d,
@@ -133,7 +147,7 @@ ApexEstimate refineApex(const std::vector<Vec3>& pts, double x2d, double z2d,
   if (auto v = vaultVertex(strip, topZ)) {
     est.vaultFitted = true;
     y = (*v)[0];
-    z = blend.vaultWeight * std::max((*v)[1], topZ - kMaxDrop) + (1 - blend.vaultWeight) * topZ;
+    z = topZ - vaultDrop(topZ - (*v)[1], blend);
   } else {
     double minY = 1e30, maxY = -1e30;
     for (const Vec3& p : strip)

@@ -24,6 +24,10 @@ struct ApexEstimate {
 struct ApexBlend {
   double vaultWeight = 0.5;  // z: share of the vault vertex against the lowest visible point
   double wedgeWeight = 0.0;  // x: share of the wedge-line intersection (0 = not used)
+  // When the walls' vertex lies more than this below the lowest visible point
+  // (a vault hidden deep, e.g. arms close to the body), z follows the vertex
+  // beyond it one to one (0 = never; docs/landmarks.md, "Stances").
+  double deepVaultMm = 0.0;
 };
 
 ApexEstimate refineApex(const std::vector<Vec3>& bodyPoints, double x2d, double z2d,

@@ -84,6 +84,27 @@ Gap climbThroughPinches(const FrontalSilhouette& sil, Gap gap, double maxPinchMm
   return gap;
 }
 
+// Feet together (touching, or closer than the closing fills) close the gap
+// between the legs at the bottom: it is then a hole in the silhouette, not
+// a concavity of its outline. The crotch is the top of the highest such hole
+// (tall enough to be the legs' gap, not a sampling hole) in the crotch band.
+std::optional<Gap> crotchHole(const FrontalSilhouette& sil, double cx, double stature,
+                              const LandmarkOptions& opt) {
+  const double zLo = opt.crotchMin * stature, zHi = opt.crotchMax * stature;
+  std::optional<Gap> best;
+  for (const auto& hole : holes(sil.mask())) {
+    const cv::Rect box = cv::boundingRect(hole);
+    const double height = box.height * sil.pixelMm();
+    const cv::Point top = *std::min_element(hole.begin(), hole.end(),
+                                            [](const cv::Point& a, const cv::Point& b) { return a.y < b.y; });
+    const Gap g{sil.columnX(top.x), sil.rowZ(top.y), height};
+    if (height < opt.minGapDepthMm || g.z <= zLo || g.z >= zHi || std::abs(g.x - cx) >= 0.1 * stature)
+      continue;
+    if (!best || g.z > best->z) best = g;
+  }
+  return best;
+}
+
 double medianX(const std::vector<Vec3>& pts) {
   std::vector<float> xs(pts.size());
   for (size_t i = 0; i < pts.size(); ++i) xs[i] = pts[i].x();
@@ -150,9 +171,11 @@ Landmarks detectLandmarks(const std::vector<Vec3>& pts, double stature,
   auto inBand = [&](const Gap& g, double lo, double hi) {
     return g.z > lo * stature && g.z < hi * stature;
   };
-  const auto crotch = deepest(gaps, [&](const Gap& g) {
+  auto crotch = deepest(gaps, [&](const Gap& g) {
     return inBand(g, opt.crotchMin, opt.crotchMax) && std::abs(g.x - cx) < 0.1 * stature;
   });
+  if (!crotch)
+    crotch = crotchHole(sil, cx, stature, opt);
   const auto left = deepest(gaps, [&](const Gap& g) {
     return inBand(g, opt.armpitMin, opt.armpitMax) && g.x > cx;
   });

@@ -28,7 +28,7 @@ struct LandmarkOptions {
   // wedge sides below it. Weights chosen on the public population
   // (docs/landmarks.md); the vaults differ in shape, hence one blend each.
   ApexBlend crotchBlend{0.25, 0.0};
-  ApexBlend armpitBlend{0.5, 0.5};
+  ApexBlend armpitBlend{0.5, 0.5, 15.0};
 };
 
 // Body-frame points in, body-frame landmarks out. Throws sf::Error (BadInput)

@@ -203,33 +203,62 @@ PchipCurve profile(std::vector<double> u, std::vector<double> r, double scale) {
   return PchipCurve(std::move(u), std::move(r));
 }
 
-// Both legs: thighs touching at the crotch, spreading outward, feet forward (-Y).
-void addLegs(const Layout& l, const TorsoShape& torso, double spreadDeg,
-             std::vector<std::unique_ptr<Solid>>& solids, std::vector<Part>& parts) {
+// Where each leg's axis starts and how wide the feet are, for a spread angle:
+// the inner sides of the thighs stay a little apart at the crotch whatever the
+// spread (so the gap below the flat bowl bottom opens at once), and the leg
+// turns about the top of its thigh.
+struct LegLayout {
+  double rt, yLeg, innerGap, footHalfWidth, footHalfHeight;
+  double hipX(double b, const Layout& l) const {
+    return innerGap + 0.97 * rt / std::cos(b) - (l.legTop - l.crotch) * std::tan(b);
+  }
+  double ankleX(double b, const Layout& l) const {
+    return hipX(b, l) + (l.legTop - footHalfHeight) * std::tan(b);
+  }
+  // Gap between the inner edges of the two feet on the floor.
+  double feetGap(double b, const Layout& l) const { return 2 * (ankleX(b, l) - footHalfWidth); }
+};
+
+LegLayout legLayout(const Layout& l, const TorsoShape& torso) {
   const TorsoControl& top = torso.controls()[2];
-  // The thighs stay a little apart, so the gap below the flat bowl bottom opens at once.
-  const double rt = 0.48 * top.halfWidth, yLeg = 0.25 * (top.back - top.front);
-  const double innerGap = 0.006 * l.S;
-  const double b = radians(spreadDeg), zEnd = 0.025 * l.S, drop = l.legTop - zEnd;
+  return {0.48 * top.halfWidth, 0.25 * (top.back - top.front), 0.006 * l.S, 0.027 * l.S,
+          0.021 * l.S};
+}
+
+// The spread (radians) that puts the feet `gapMm` apart; the gap grows with
+// the spread over the whole admitted range, so bisection finds it.
+double spreadForStance(const LegLayout& g, const Layout& l, double gapMm) {
+  double lo = radians(-8), hi = radians(20);
+  if (gapMm < g.feetGap(lo, l) || gapMm > g.feetGap(hi, l))
+    throwBadUsage("phantom stance width " + std::to_string(int(gapMm)) +
+                  " mm cannot be reached with legs within -8..20 degrees of vertical");
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (g.feetGap(mid, l) < gapMm ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// Both legs: thighs touching at the crotch, spread by `b` radians, feet forward (-Y).
+void addLegs(const Layout& l, const LegLayout& g, double b,
+             std::vector<std::unique_ptr<Solid>>& solids, std::vector<Part>& parts) {
+  const double zEnd = 0.025 * l.S, drop = l.legTop - zEnd;
   const double length = drop / std::cos(b);
   std::vector<double> zs = {l.legTop, l.crotch, l.crotch - 0.06 * l.S, 0.34 * l.S, 0.285 * l.S,
                             0.235 * l.S, 0.15 * l.S, 0.07 * l.S, zEnd};
   const std::vector<double> r = {1.0, 0.97, 0.90, 0.72, 0.64, 0.67, 0.52, 0.40, 0.40};
   std::vector<double> u;
   for (double z : zs) u.push_back((l.legTop - z) / drop);
-  const double hj = innerGap + 0.97 * rt / std::cos(b) - (l.legTop - l.crotch) * std::tan(b);
   for (int side : {+1, -1}) {
     const Vec3d axis(side * std::sin(b), 0, -std::cos(b));
-    const Vec3d start(side * hj, yLeg, l.legTop);
-    solids.push_back(std::make_unique<TubeShape>(start, axis, length, profile(u, r, rt),
-                                                 profile(u, r, rt), false, kLimbStep * l.k,
+    const Vec3d start(side * g.hipX(b, l), g.yLeg, l.legTop);
+    solids.push_back(std::make_unique<TubeShape>(start, axis, length, profile(u, r, g.rt),
+                                                 profile(u, r, g.rt), false, kLimbStep * l.k,
                                                  kLegRays));
-    const double footHalfHeight = 0.021 * l.S;
-    const double ankleX = side * (hj + (l.legTop - footHalfHeight) * std::tan(b));
-    const Vec3d centre(ankleX, yLeg - 0.033 * l.S, footHalfHeight);  // sole exactly at z = 0
+    const Vec3d centre(side * g.ankleX(b, l), g.yLeg - 0.033 * l.S, g.footHalfHeight);  // sole at z = 0
     solids.push_back(std::make_unique<SuperEllipsoid>(
         centre, Vec3d::UnitX(), Vec3d::UnitZ(),
-        Vec3d(0.027 * l.S, footHalfHeight, 0.075 * l.S), 4.0, 33, 48));  // boxy: sides reach the floor
+        Vec3d(g.footHalfWidth, g.footHalfHeight, 0.075 * l.S), 4.0, 33, 48));  // boxy: sides reach the floor
     const Part part = side > 0 ? Part::LeftLeg : Part::RightLeg;
     parts.push_back(part);
     parts.push_back(part);
@@ -283,10 +312,12 @@ PhantomBody& PhantomBody::operator=(PhantomBody&&) noexcept = default;
 PhantomBody::PhantomBody(const PhantomSizes& sizes, const PhantomShape& shape)
     : requested_(sizes), shape_(shape) {
   validatePhantomSizes(sizes);
-  if (!(shape.armAbductionDeg >= 10 && shape.armAbductionDeg <= 45))
-    throwBadUsage("phantom arm abduction must be 10..45 degrees from vertical");
-  if (!(shape.legSpreadDeg >= 1 && shape.legSpreadDeg <= 12))
-    throwBadUsage("phantom leg spread must be 1..12 degrees from vertical");
+  if (!(shape.armAbductionDeg >= 10 && shape.armAbductionDeg <= 50))
+    throwBadUsage("phantom arm abduction must be 10..50 degrees from vertical");
+  if (!(shape.legSpreadDeg >= -5 && shape.legSpreadDeg <= 15))
+    throwBadUsage("phantom leg spread must be -5..15 degrees from vertical");
+  if (shape.stanceWidthMm && !(*shape.stanceWidthMm >= 0 && *shape.stanceWidthMm <= 400))
+    throwBadUsage("phantom stance width must be 0..400 mm between the feet");
   const Layout layout = makeLayout(sizes, shape.seed);
   underbustLevel_ = layout.underbust;
   waistDesignLevel_ = layout.waist;
@@ -301,8 +332,10 @@ PhantomBody::PhantomBody(const PhantomSizes& sizes, const PhantomShape& shape)
     solids.push_back(std::make_unique<TorsoShape>(makeTorso(layout, sizes, scales)));
     parts.push_back(Part::Torso);
     addHeadAndNeck(layout, solids, parts);
-    addLegs(layout, static_cast<const TorsoShape&>(*solids.front()), shape.legSpreadDeg, solids,
-            parts);
+    const LegLayout legs = legLayout(layout, static_cast<const TorsoShape&>(*solids.front()));
+    const double spread = shape.stanceWidthMm ? spreadForStance(legs, layout, *shape.stanceWidthMm)
+                                              : radians(shape.legSpreadDeg);
+    addLegs(layout, legs, spread, solids, parts);
     for (size_t i = 0; i < solids.size(); ++i) {
       auto surface = std::make_shared<const SolidSurface>(solids[i]->surface());
       fixedPieces.push_back({std::move(solids[i]), parts[i], std::move(surface)});

@@ -2,6 +2,7 @@
 // What a phantom body is asked to be: its sizes (mm, METHOD.md definitions) and
 // the shape options that do not change any size.
 #include <cstdint>
+#include <optional>
 
 namespace sf {
 
@@ -10,8 +11,13 @@ struct PhantomSizes {
 };
 
 struct PhantomShape {
-  double armAbductionDeg = 24.0;  // arms from vertical in the frontal plane (A-pose)
-  double legSpreadDeg = 4.0;      // each leg from vertical, outward
+  double armAbductionDeg = 24.0;  // arms from vertical in the frontal plane (A-pose), 10..50
+  double legSpreadDeg = 4.0;      // each leg from vertical, outward (-5..15; < 0: converging)
+  // The stance: the gap (mm) between the inner edges of the two feet on the
+  // floor, 0 (touching) .. 400. When set, the leg spread is solved for it (the
+  // legs turn about the top of the thigh, the feet stay flat on the floor) and
+  // legSpreadDeg is not used.
+  std::optional<double> stanceWidthMm;
   uint64_t seed = 0;              // 0 = the canonical proportions; else small jitter
 };
 

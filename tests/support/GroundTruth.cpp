@@ -18,6 +18,8 @@ double scanUnitToMm(const nlohmann::json& t) { return t["units"]["scan"] == "m" 
 
 std::string populationDir() { return std::string(SF_SHARED_DATA_DIR) + "/population"; }
 
+std::string stancesDir() { return std::string(SF_SHARED_DATA_DIR) + "/stances"; }
+
 std::vector<std::string> populationIds() {
   std::vector<std::string> ids;
   for (int i = 1; i <= 30; ++i) {
@@ -28,10 +30,10 @@ std::vector<std::string> populationIds() {
   return ids;
 }
 
-GroundTruth loadGroundTruth(const std::string& id) {
+GroundTruth loadGroundTruth(const std::string& id, const std::string& dir) {
   GroundTruth gt;
   gt.id = id;
-  const std::string base = populationDir() + "/" + id;
+  const std::string base = dir + "/" + id;
   gt.scan = sf::io::readScan(base + ".scan.ply");
   gt.parts = sf::io::readParts(base + ".scan.parts", gt.scan.size());
   std::ifstream in(base + ".truth.json");

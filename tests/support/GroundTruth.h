@@ -10,6 +10,7 @@
 namespace sf::test {
 
 std::string populationDir();                 // SF_SHARED_DATA_DIR/population
+std::string stancesDir();                    // SF_SHARED_DATA_DIR/stances (same formats)
 std::vector<std::string> populationIds();    // f001..f030 (those present)
 
 struct GroundTruth {
@@ -25,7 +26,7 @@ struct GroundTruth {
 };
 
 // Loads scan, parts and truth.json; the mesh only when asked (it is larger).
-GroundTruth loadGroundTruth(const std::string& id);
+GroundTruth loadGroundTruth(const std::string& id, const std::string& dir = populationDir());
 PointCloud loadGroundTruthMesh(const std::string& id);  // scan frame, mm, extra["part"]
 
 // canonical (= body frame convention) <-> scan mm

@@ -156,6 +156,33 @@ TEST(PhantomBody, ShapeOptionsChangeThePoseButNotTheSizes) {
   EXPECT_GT(maxXb, maxXa + 40);  // the hands swing out further
 }
 
+// The stance is the gap between the feet on the floor: the phantom puts its
+// feet that far apart (0 = touching) with the soles on the floor, whatever the arms do.
+TEST(PhantomBody, StanceWidthIsTheGapBetweenTheFeet) {
+  for (const double feet : {0.0, 150.0, 350.0}) {
+    sf::PhantomShape shape;
+    shape.stanceWidthMm = feet;
+    shape.armAbductionDeg = feet > 100 ? 50 : 10;
+    const sf::PhantomBody b(kCases[1].sizes, shape);
+    float leftInner = 1e9f, rightInner = -1e9f, lowest = 1e9f;
+    const sf::PhantomMesh& m = b.mesh();
+    for (size_t i = 0; i < m.vertices.size(); ++i) {
+      const sf::Vec3& v = m.vertices[i];
+      lowest = std::min(lowest, v.z());
+      if (v.z() > 60) continue;  // the feet (the ankles lie within them)
+      if (m.part[i] == uint8_t(sf::Part::LeftLeg)) leftInner = std::min(leftInner, v.x());
+      if (m.part[i] == uint8_t(sf::Part::RightLeg)) rightInner = std::max(rightInner, v.x());
+    }
+    EXPECT_NEAR(leftInner - rightInner, feet, 3.0) << feet;
+    EXPECT_NEAR(lowest, 0.f, 0.5f) << feet;
+    EXPECT_NEAR(b.measuredSizes().hip, 980, 9.8) << feet;  // the stance changes no size
+    EXPECT_GT(b.landmarks().crotch.position.z(), 0.4 * 1650) << feet;
+  }
+  sf::PhantomShape bad;
+  bad.stanceWidthMm = 900;
+  EXPECT_THROW(sf::PhantomBody(kCases[1].sizes, bad), sf::Error);
+}
+
 TEST(PhantomBody, InconsistentSizesAreRefused) {
   sf::PhantomSizes s;
   s.waist = 800;  // larger than the underbust: no waist can be the minimum
