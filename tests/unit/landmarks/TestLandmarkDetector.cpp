@@ -36,6 +36,20 @@ TEST(LandmarkDetector, FindsGapApexesOfPhantomsOfDifferentSizes) {
   }
 }
 
+// Feet together close the legs' gap at the bottom: the silhouette shows a hole,
+// not a concavity, and the crotch is the hole's top.
+TEST(LandmarkDetector, FeetTogetherCrotchIsTheTopOfTheHoleBetweenTheLegs) {
+  sf::ScanOptions o;
+  o.seed = 11;
+  o.shape.stanceWidthMm = 0.0;
+  const sf::PhantomScan s = sf::makePhantomScan(sf::PhantomSizes{}, o);
+  const sf::FrontalSilhouette sil(s.truth.bodyPoints, 2.0, 5);
+  const sf::Vec3 feet(0.f, 0.f, 35.f);  // between the touching feet, at their widest: closed
+  EXPECT_EQ(sil.mask().at<uint8_t>(sil.toPixel(feet.x(), feet.z())), 255);
+  const sf::Landmarks lm = sf::detectLandmarks(s.truth.bodyPoints, 1650);
+  EXPECT_LT(error(lm.crotch, s.truth.landmarksBody.crotch), 10.0);
+}
+
 TEST(LandmarkDetector, SilhouetteKeepsTheGapsOpen) {
   const sf::PhantomScan s = phantom(sf::PhantomSizes{});
   const sf::FrontalSilhouette sil(s.truth.bodyPoints, 2.0, 5);
