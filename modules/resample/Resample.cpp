@@ -103,33 +103,44 @@ struct WindowSums {
   bool before = false, after = false;
 };
 
-WindowSums gatherWindow(const SectorSurface& surface, int ray, int rays, const ResampleOptions& o) {
-  const float sector = 2.f * kPi / float(rays);
-  const float window = o.windowDeg * kPi / 180.f;
-  const float sigma = 0.5f * window;
+// Every ray's window sums in one pass over the points: each point adds to the
+// rays within the window of it. Its weight for ray k + j (k: its own sector) is
+// exp(-(a - j S)^2 / 2 sigma^2) with a its angle from its sector's ray and S
+// the sector: exp(-a^2 / 2 sigma^2) (exp(a S / sigma^2))^j exp(-j^2 S^2 / 2 sigma^2),
+// two exponentials per point instead of one per point and ray.
+std::vector<WindowSums> gatherWindows(const SectorSurface& surface, int rays, const ResampleOptions& o) {
+  const double sector = 2.0 * double(kPi) / double(rays);
+  const double window = double(o.windowDeg) * double(kPi) / 180.0;
+  const double sigma2 = 0.25 * window * window;  // sigma = half the window
   const int reach = int(std::ceil(window / sector));
-  const float theta = float(ray) * sector;
-  WindowSums ws;
-  for (int d = -reach; d <= reach; ++d) {
-    const int k = ((ray + d) % rays + rays) % rays;
+  std::vector<double> shiftWeight(size_t(2 * reach + 1));  // exp(-j^2 S^2 / 2 sigma^2)
+  for (int j = -reach; j <= reach; ++j)
+    shiftWeight[size_t(j + reach)] = std::exp(-0.5 * double(j * j) * sector * sector / sigma2);
+  std::vector<WindowSums> sums(static_cast<size_t>(rays));
+  for (int k = 0; k < rays; ++k) {
+    const double theta = double(k) * sector;
     for (const PolarPoint* it = surface.begin(k); it != surface.end(k); ++it) {
-      const PolarPoint& p = *it;
-      float dphi = p.angle - theta;
-      dphi -= 2.f * kPi * std::round(dphi / (2.f * kPi));
-      if (std::fabs(dphi) > window) continue;
-      ws.before |= dphi <= 0.5f * sector;
-      ws.after |= dphi >= -0.5f * sector;
-      const double w = std::exp(-0.5 * double(dphi * dphi) / double(sigma * sigma));
-      const double x = double(dphi) / double(window);
-      double xk = w;
-      for (int k = 0; k < 5; ++k, xk *= x) {
-        ws.s[k] += xk;
-        if (k < 3) ws.t[k] += xk * p.radius;
+      double a = double(it->angle) - theta;
+      a -= 2.0 * double(kPi) * std::round(a / (2.0 * double(kPi)));  // sector 0 holds angles near 2 pi
+      const double g = std::exp(a * sector / sigma2);
+      double w = std::exp(-0.5 * a * a / sigma2) * std::pow(g, -reach);
+      for (int j = -reach; j <= reach; ++j, w *= g) {
+        const double dphi = a - double(j) * sector;
+        if (std::fabs(dphi) > window) continue;
+        WindowSums& ws = sums[size_t(((k + j) % rays + rays) % rays)];
+        ws.before |= dphi <= 0.5 * sector;
+        ws.after |= dphi >= -0.5 * sector;
+        const double x = dphi / window;
+        double xk = w * shiftWeight[size_t(j + reach)];
+        for (int p = 0; p < 5; ++p, xk *= x) {
+          ws.s[p] += xk;
+          if (p < 3) ws.t[p] += xk * it->radius;
+        }
+        ++ws.count;
       }
-      ++ws.count;
     }
   }
-  return ws;
+  return sums;
 }
 
 // Weighted line r = a + b x: its intercept, or the weighted mean when the
@@ -160,8 +171,7 @@ double parabolaIntercept(const WindowSums& ws) {
 // removes the bias of a one-sided window on a slope; a parabola also removes
 // the bias of a window averaging over a curved section (it would flatten
 // convex peaks such as the breast apex, and every convex section a little).
-float rayRadius(const SectorSurface& s, int ray, int rays, const ResampleOptions& o) {
-  const WindowSums ws = gatherWindow(s, ray, rays, o);
+float rayRadius(const WindowSums& ws, const ResampleOptions& o) {
   // Data on one side only (the edge of a hole): filling from both sides of the
   // hole and from the neighbouring rings beats extrapolating.
   if (ws.count < o.minWindowPoints || ws.s[0] <= 0 || !ws.before || !ws.after) return NAN;
@@ -236,7 +246,8 @@ SlabRays raysOfSlab(const PlanarSlab& slab, const Vec2& centre, const ResampleOp
   const SectorSurface surface = outerLayers(polar, o.rays, o.starGapMm);
   SlabRays out;
   out.radii.resize(size_t(o.rays));
-  for (int k = 0; k < o.rays; ++k) out.valid += !std::isnan(out.radii[k] = rayRadius(surface, k, o.rays, o));
+  const std::vector<WindowSums> windows = gatherWindows(surface, o.rays, o);
+  for (int k = 0; k < o.rays; ++k) out.valid += !std::isnan(out.radii[k] = rayRadius(windows[size_t(k)], o));
   out.emptyRays = surface.emptyRays;
   out.multiHitRays = surface.multiHitRays;
   return out;
