@@ -123,7 +123,7 @@ std::vector<WindowSums> gatherWindows(const SectorSurface& surface, int rays, co
       double a = double(it->angle) - theta;
       a -= 2.0 * double(kPi) * std::round(a / (2.0 * double(kPi)));  // sector 0 holds angles near 2 pi
       const double g = std::exp(a * sector / sigma2);
-      double w = std::exp(-0.5 * a * a / sigma2) * std::pow(g, -reach);
+      double w = std::exp((-0.5 * a * a - double(reach) * a * sector) / sigma2);  // exp(-a^2/2s^2) g^-reach
       for (int j = -reach; j <= reach; ++j, w *= g) {
         const double dphi = a - double(j) * sector;
         if (std::fabs(dphi) > window) continue;
@@ -239,9 +239,7 @@ SlabRays raysOfSlab(const PlanarSlab& slab, const Vec2& centre, const ResampleOp
   polar.reserve(slab.uv.size());
   for (const Vec2& p : slab.uv) {
     const Vec2 d = p - centre;
-    float a = std::atan2(d.y(), d.x());
-    if (a < 0.f) a += 2.f * kPi;
-    polar.push_back({a, d.norm()});
+    polar.push_back({polarAngle(d.y(), d.x()), d.norm()});
   }
   const SectorSurface surface = outerLayers(polar, o.rays, o.starGapMm);
   SlabRays out;
@@ -309,6 +307,22 @@ PartRings resamplePart(const PartContours& pc, const std::vector<Vec3>& pts,
 }
 
 }  // namespace
+
+// The first octant's atan by an odd minimax polynomial, folded out: libm's
+// atanf was a sixth of the resampling time.
+float polarAngle(float y, float x) {
+  const float ax = std::fabs(x), ay = std::fabs(y);
+  const float hi = std::max(ax, ay), lo = std::min(ax, ay);
+  if (hi == 0.f) return 0.f;
+  const float t = lo / hi, t2 = t * t;
+  float a = t * (0.99999611f +
+                 t2 * (-0.33317369f +
+                       t2 * (0.19807818f + t2 * (-0.13233333f + t2 * (0.07962333f + t2 * (-0.03360383f + t2 * 0.00681165f))))));
+  if (ay > ax) a = 0.5f * kPi - a;
+  if (x < 0.f) a = kPi - a;
+  if (y < 0.f) a = 2.f * kPi - a;
+  return a;
+}
 
 RayFrame rayFrame(const Vec3& axis, const Vec3& reference) {
   RayFrame f;

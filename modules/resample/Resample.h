@@ -32,6 +32,11 @@ struct RayFrame {
 };
 RayFrame rayFrame(const Vec3& axis, const Vec3& reference);
 
+// atan2(y, x) in [0, 2 pi], within 1e-6 rad (four float steps near 2 pi; a
+// point just below the +x axis may give 2 pi, the same ray as 0, as atan2 +
+// 2 pi does); 0 for the origin.
+float polarAngle(float y, float x);
+
 // Throws BadUsage for fewer than 8 rays or a non-positive window; BadInput when
 // a slab names a point index outside `pts`.
 RingStack resample(const ContourStack& contours, const std::vector<Vec3>& pts,

@@ -182,3 +182,22 @@ TEST(Resample, RayFrameOfAnObliqueArmStartsAtTheFrontAndIsRightHanded) {
   EXPECT_NEAR(g.u.norm(), 1.f, 1e-5f);
   EXPECT_NEAR(g.u.dot(g.axis), 0.f, 1e-5f);
 }
+
+TEST(Resample, PolarAngleIsAtan2WithinAMicroradian) {
+  double worst = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double phi = 2.0 * M_PI * i / 200000.0;
+    for (float r : {0.01f, 1.f, 350.f}) {
+      const float x = r * float(std::cos(phi)), y = r * float(std::sin(phi));
+      double expected = std::atan2(double(y), double(x));
+      if (expected < 0) expected += 2.0 * M_PI;
+      double d = std::fabs(double(sf::polarAngle(y, x)) - expected);
+      worst = std::max(worst, std::min(d, 2.0 * M_PI - d));  // 0 and 2 pi are the same ray
+    }
+  }
+  EXPECT_LT(worst, 1e-6);  // 0.35 um at 350 mm
+  EXPECT_EQ(sf::polarAngle(0.f, 0.f), 0.f);
+  const float justBelowTheFront = sf::polarAngle(-1e-30f, 1.f);  // 2 pi: the same ray as 0, as atan2 + 2 pi gives
+  EXPECT_NEAR(std::min(double(justBelowTheFront), 2.0 * M_PI - justBelowTheFront), 0.0, 1e-6);
+  EXPECT_FLOAT_EQ(sf::polarAngle(1.f, -1.f), float(0.75 * M_PI));
+}
