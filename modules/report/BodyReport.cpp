@@ -83,9 +83,12 @@ BodyFileMeta bodyFileMeta(const BodyState& s) {
     throw Error(ErrorKind::Internal, "no measured body mesh to write", s.name);
   BodyFileMeta meta;
   meta.fileToBody = s.frame->scanToBody;
-  // The detected ones; the measured ones follow from them and the mesh.
-  for (size_t i = 0; i < Landmarks::kDetectedCount; ++i)
-    meta.landmarks[Landmarks::kNames[i]] = s.landmarks->at(i).position;
+  // The detected ones, and the measured ones the user placed by hand; the
+  // others follow from them and the mesh.
+  for (size_t i = 0; i < Landmarks::kCount; ++i) {
+    const Landmark& l = s.landmarks->at(i);
+    if (i < Landmarks::kDetectedCount || (l.manual && l.located)) meta.landmarks[Landmarks::kNames[i]] = l.position;
+  }
   meta.levels = s.measurements->levels;
   for (const std::string& name : s.measurements->fromScan) meta.fromScan[name] = s.measurements->values.at(name);
   meta.density = s.measurements->density;

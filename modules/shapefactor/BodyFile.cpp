@@ -13,6 +13,16 @@ Landmarks landmarksOf(const BodyFileMeta& meta, const std::string& file) {
     l.position = it->second;
     l.confidence = 1.0;
   }
+  // A measured landmark in the file was placed by hand: the sizes resting on
+  // it are taken there, as the Studio took them (placedLandmark).
+  for (const auto& [name, position] : meta.landmarks) {
+    const size_t i = Landmarks::indexOf(name);
+    if (i < Landmarks::kDetectedCount || i == Landmarks::kCount) continue;
+    Landmark& l = lm.at(i);
+    l.position = position;
+    l.confidence = 1.0;
+    l.manual = l.located = true;
+  }
   lm.valid = true;
   return lm;
 }

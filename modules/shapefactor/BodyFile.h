@@ -14,7 +14,8 @@
 namespace sf::shapefactor {
 
 // The model's landmarks (kLandmarkNames) from a body file's metadata; BadInput
-// naming `file` when one is missing.
+// naming `file` when one is missing. Measured landmarks in the file (the user
+// placed them by hand) come flagged manual and located.
 Landmarks landmarksOf(const BodyFileMeta& meta, const std::string& file);
 std::map<std::string, Vec3> landmarkMap(const Landmarks& landmarks);
 

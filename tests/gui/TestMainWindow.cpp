@@ -7,6 +7,7 @@
 #include "GuiTestSupport.h"
 #include "LandmarkDragger.h"
 #include "MainWindow.h"
+#include "MorphTab.h"
 #include "ParameterForm.h"
 #include "PipelineDock.h"
 #include "PipelineRunner.h"
@@ -15,6 +16,7 @@
 #include "StudioSession.h"
 #include "ViewTab.h"
 #include "VtkView.h"
+#include "shapefactor/BodyFile.h"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -228,6 +230,15 @@ TEST_F(StudioWindow, DraggingAnAcromionRemeasuresTheShoulders) {
   const ScanEntry& scan = window_->session().scan(0);
   EXPECT_TRUE(scan.state.landmarks->leftAcromion.manual);
   EXPECT_GT(*scan.state.measurements->get("shoulder_width"), shoulders + 5.0);
+  // The exported body carries the placed acromion: `measure` of it reads the Studio's numbers.
+  const QString exported = test::outputPath("placed_acromion.body.ply");
+  window_->showView(render::ViewKind::Morph);  // the tab follows the current scan once shown
+  window_->morphTab()->exportMesh(exported);
+  const std::optional<BodyFile> file = readBodyFile(exported.toStdString());
+  ASSERT_TRUE(file);
+  const Measurements remeasured = shapefactor::measureBodyFile(*file, exported.toStdString());
+  for (const auto& [name, value] : scan.state.measurements->values)
+    EXPECT_NEAR(*remeasured.get(name), value, 0.5) << name;
   EXPECT_TRUE(window_->logText().contains(": ran 1 step(s)")) << "the measure step alone: "
                                                             << window_->logText().toStdString();
   window_->undoStack().undo();
