@@ -75,12 +75,16 @@ struct MeasureOptions {
   // The neck base is where the girth, going down from the neck's smallest,
   // has grown by this fraction of it (the flare into the shoulders).
   double neckBaseFlare = 0.1;
-  // The acromion is where the shoulder's top outline, coming in from over
-  // the arm, gets flatter than this slope (dz/dx; 0.7 = 35 degrees: the
-  // shoulder's top slopes 15-25 degrees, an arm abducted 45 degrees or less
-  // 45 or more); the slope is taken over a chord this long, mm.
-  double acromionSlope = 0.7;
-  double acromionSlopeBase = 6.0;
+  // The acromion: the corner where the shoulder's top line meets the arm's
+  // top line on the frontal outline. The shoulder line is fitted between
+  // these fractions of the way from the midline out to the armpit (clear of
+  // the neck's side), the arm line between these fractions of stature
+  // beyond the armpit (over the arm, still above the armpit).
+  double acromionShoulderLine[2] = {0.6, 0.9};
+  double acromionArmLine[2] = {0.035, 0.055};
+  // The acromion's y: the middle of the shoulder's top ridge, the stretch of
+  // its vertical section within this of the top, mm.
+  double acromionRidgeBand = 2.0;
   // The navel level as a fraction of the way from the crotch to the armpits
   // (docs/measurements.md: the meshes have no pit at the navel).
   double navelShare = 0.495;

@@ -29,6 +29,28 @@ Vec3 extremeCrossing(const AxisSections& s, double t, const Vec3d& dir) {
   return best;
 }
 
+// The top of a vertical section (plane x = t): the highest z, with y at the
+// middle of the ridge, the stretch of the section within band of that z.
+// The shoulder's top is flat front to back, so the single highest point
+// wanders along it (10-17 mm between a body mesh and its truth mesh).
+Vec3 ridgeTop(const AxisSections& s, double t, double band) {
+  const Vec3 top = extremeCrossing(s, t, Vec3d::UnitZ());
+  const double floor = double(top.z()) - band;
+  double yLow = top.y(), yHigh = top.y();
+  s.forEachSegment(t, [&](const AxisSections::Segment& seg) {
+    const double za = seg.a.z(), zb = seg.b.z();
+    if (za < floor && zb < floor) return;
+    // The part of the segment at or above the band's floor.
+    auto at = [&](double w) { return double(seg.a.y()) + w * (double(seg.b.y()) - seg.a.y()); };
+    const double w = za == zb ? 0.0 : std::clamp((floor - za) / (zb - za), 0.0, 1.0);
+    for (const double y : {za >= floor ? double(seg.a.y()) : at(w), zb >= floor ? double(seg.b.y()) : at(w)}) {
+      yLow = std::min(yLow, y);
+      yHigh = std::max(yHigh, y);
+    }
+  });
+  return Vec3(top.x(), float(0.5 * (yLow + yHigh)), top.z());
+}
+
 // Length of the chain of the convex hull of (z, y) samples on their +y side
 // (a tape laid down a profile bridges its hollows), from the first sample to
 // the last; samples sorted by z.
@@ -143,15 +165,17 @@ std::vector<Triangle> MeshMeasurer::upperBodyFaces(double z) const {
   return out;
 }
 
-Vec3 MeshMeasurer::acromion(Part side, const Vec3& armpit, const std::vector<Triangle>& upperBody) const {
+Vec3 MeshMeasurer::acromion(Part side, const Vec3& armpit, double midX,
+                            const std::vector<Triangle>& upperBody) const {
   const double sign = isLeft(side) ? 1.0 : -1.0;
-  const double half = 0.5 * options_.acromionSlopeBase, step = 0.5, steep = -options_.acromionSlope;
-  const double from = armpit.x() + sign * 0.04 * stature_, to = 0.5 * armpit.x();
-  // The frontal outline's top z per x over the shoulder: vertical sections
-  // (planes x = const) of the triangles above the armpit. Only planes between
-  // from and to (and half a slope chord beyond) are cut: the triangles outside
-  // that strip are left out of the bins.
-  const double stripLow = std::min(from, to) - half - 1.0, stripHigh = std::max(from, to) + half + 1.0;
+  const double halfWidth = armpit.x() - midX;  // signed: + on the left
+  const double shoulderFrom = midX + options_.acromionShoulderLine[0] * halfWidth;
+  const double shoulderTo = midX + options_.acromionShoulderLine[1] * halfWidth;
+  const double armFrom = armpit.x() + sign * options_.acromionArmLine[0] * stature_;
+  const double armTo = armpit.x() + sign * options_.acromionArmLine[1] * stature_;
+  // The frontal outline's top z per x: vertical sections (planes x = const)
+  // of the triangles above the armpit in the strip the two lines span.
+  const double stripLow = std::min(shoulderFrom, armTo) - 1.0, stripHigh = std::max(shoulderFrom, armTo) + 1.0;
   std::vector<Triangle> tris;
   for (const Triangle& t : upperBody) {
     bool above = true, left = true, right = true;
@@ -164,27 +188,30 @@ Vec3 MeshMeasurer::acromion(Part side, const Vec3& armpit, const std::vector<Tri
     if (above && !left && !right) tris.push_back(t);
   }
   const AxisSections vertical(vertices_, tris, Vec3d::UnitX());
-  auto top = [&](double x) { return extremeCrossing(vertical, x, Vec3d::UnitZ()); };
-  // Walk inwards from over the arm until the outline is flatter than the
-  // threshold (the deltoid rounds into the shoulder's top): inwards, because
-  // the neck's side is steep too.
-  auto slopeAt = [&](double x) {  // dz per mm outwards
-    return (top(x + sign * half).z() - top(x - sign * half).z()) / (2 * half);
-  };
-  double prevX = from, prevSlope = slopeAt(from);
-  bool onArm = prevSlope < steep;
-  for (double x = from - sign * step; sign * (x - to) >= 0; x -= sign * step) {
-    const double slope = slopeAt(x);
-    if (slope < steep) onArm = true;
-    else if (onArm) {
-      // Linear interpolation of the threshold's crossing between the samples.
-      const double w = (prevSlope - steep) / (prevSlope - slope);
-      return top(prevX + w * (x - prevX));
+  // Least-squares line z = a + b x through the outline's tops every 1 mm.
+  auto fitLine = [&](double from, double to) {
+    double n = 0, sx = 0, sz = 0, sxx = 0, sxz = 0;
+    const double lo = std::min(from, to), hi = std::max(from, to);
+    for (double x = lo; x <= hi + 1e-9; x += 1.0) {
+      const Vec3 top = extremeCrossing(vertical, x, Vec3d::UnitZ());
+      if (!(top.z() > armpit.z())) continue;  // no triangle there
+      n += 1, sx += x, sz += top.z(), sxx += x * x, sxz += x * top.z();
     }
-    prevX = x;
-    prevSlope = slope;
-  }
-  notFound("acromion");
+    const double det = n * sxx - sx * sx;
+    if (n < 3 || !(std::abs(det) > 0)) notFound("acromion (no shoulder outline)");
+    const double b = (n * sxz - sx * sz) / det;
+    return Eigen::Vector2d((sz - b * sx) / n, b);  // (a, b)
+  };
+  // The shoulder's corner: where the shoulder's top line (sloping 15-25
+  // degrees) meets the arm's top line (the arm's abduction); both are fits
+  // over stretches clear of the deltoid's rounding, which a body mesh and
+  // its truth mesh round differently (a slope threshold on the outline
+  // itself moved 5-10 mm between them).
+  const Eigen::Vector2d shoulderLine = fitLine(shoulderFrom, shoulderTo), armLine = fitLine(armFrom, armTo);
+  if (!(std::abs(shoulderLine.y() - armLine.y()) > 1e-3)) notFound("acromion (shoulder and arm lines parallel)");
+  const double x = (armLine.x() - shoulderLine.x()) / (shoulderLine.y() - armLine.y());
+  if (!(sign * (x - shoulderTo) > 0 && sign * (armTo - x) > 0)) notFound("acromion (no shoulder corner)");
+  return ridgeTop(vertical, x, options_.acromionRidgeBand);
 }
 
 LimbGirth MeshMeasurer::neckBase(double armpitZ) const {
@@ -256,14 +283,14 @@ double MeshMeasurer::volumeLitres() const { return unionVolume(vertices_, faces_
 void MeshMeasurer::addTrunkSizes(const Vec3& leftArmpit, const Vec3& rightArmpit, Measurements& m) const {
   auto mean = [](double a, double b) { return 0.5 * (a + b); };
   const std::vector<Triangle> upperBody = upperBodyFaces(std::min(leftArmpit.z(), rightArmpit.z()));
-  const Vec3 left = acromion(Part::LeftArm, leftArmpit, upperBody);
-  const Vec3 right = acromion(Part::RightArm, rightArmpit, upperBody);
+  const double midX = mean(leftArmpit.x(), rightArmpit.x());
+  const Vec3 left = acromion(Part::LeftArm, leftArmpit, midX, upperBody);
+  const Vec3 right = acromion(Part::RightArm, rightArmpit, midX, upperBody);
   m.points["left_acromion"] = left;
   m.points["right_acromion"] = right;
 
   const LimbGirth neck = neckBase(mean(leftArmpit.z(), rightArmpit.z()));
   m.set("neck_base", neck.girth, neck.level);
-  const double midX = mean(leftArmpit.x(), rightArmpit.x());
   const auto backY = trunk_.backY(neck.level, midX);
   if (!backY) notFound("cervicale");
   const Vec3 cervicale(float(midX), float(*backY), float(neck.level));

@@ -48,10 +48,12 @@ public:
   // The neck's smallest girth, then down from it to where the girth reaches
   // (1 + neckBaseFlare) times that: the neck base level.
   LimbGirth neckBase(double armpitZ) const;
-  // Lateral end of the shoulder's top outline: coming in from over the arm,
-  // where the outline becomes flatter than options.acromionSlope.
+  // The shoulder's corner on the frontal top outline: where the line fitted
+  // to the shoulder's top meets the line fitted to the arm's top
+  // (options.acromionShoulderLine, acromionArmLine); y at the middle of the
+  // top ridge there. midX: the body's midline (the armpits' mean x).
   // upperBody: the faces reaching above the armpit (upperBodyFaces).
-  Vec3 acromion(Part side, const Vec3& armpit, const std::vector<Triangle>& upperBody) const;
+  Vec3 acromion(Part side, const Vec3& armpit, double midX, const std::vector<Triangle>& upperBody) const;
   // Tape from acromion to acromion over the back through the cervicale;
   // upperBody: the faces reaching above the acromions.
   double shoulderWidth(const Vec3& left, const Vec3& right, const Vec3& cervicale,

@@ -23,16 +23,20 @@ double frontDepth(double z) {
 }
 double backDepth(double z) { return 110 + 40 * std::exp(-std::pow((z - 850) / 60, 2)); }
 
-void addTube(Body& b, sf::Part part, double cx, double z0, double z1, int rings, int rays,
-             double width, bool shaped) {
+// A tube of rings between z0 and z1; centreX(z) and width(z) shape it (the
+// arms lean out, the torso narrows over the shoulders into the neck).
+template <class CentreX, class Width>
+void addTube(Body& b, sf::Part part, double z0, double z1, int rings, int rays, CentreX centreX,
+             Width width, bool shaped) {
   const int32_t base = int32_t(b.vertices.size());
   for (int r = 0; r < rings; ++r) {
     const double z = z0 + (z1 - z0) * r / (rings - 1);
+    const double w = width(z);
     for (int k = 0; k < rays; ++k) {
       const double t = 2 * M_PI * k / rays;
       const double s = std::sin(t);
-      const double depth = !shaped ? width : (s < 0 ? frontDepth(z) : backDepth(z));
-      b.vertices.emplace_back(float(cx + width * std::cos(t)), float(depth * s), float(z));
+      const double depth = !shaped ? w : std::min(w, s < 0 ? frontDepth(z) : backDepth(z));
+      b.vertices.emplace_back(float(centreX(z) + w * std::cos(t)), float(depth * s), float(z));
       b.part.push_back(uint8_t(part));
     }
   }
@@ -44,15 +48,28 @@ void addTube(Body& b, sf::Part part, double cx, double z0, double z1, int rings,
     }
 }
 
+// The torso's half width: 160 mm, widening to the deltoids (190 mm at 1320),
+// then the shoulders' top sloping up 18 degrees to the neck (70 mm at 1360).
+double torsoWidth(double z) {
+  if (z < 1300) return 160;
+  if (z < 1320) return 160 + 1.5 * (z - 1300);
+  if (z < 1360) return 190 - 3.0 * (z - 1320);
+  return 70;
+}
+
 Body makeBody() {
   Body b;
   const int rays = 72;  // 1940 rings x 72 rays = 140k vertices, ~1 mm ring spacing
-  addTube(b, sf::Part::Torso, 0, 760, 1400, 640, rays, 160, true);
-  addTube(b, sf::Part::Head, 0, 1400, 1650, 250, rays, 70, false);
-  addTube(b, sf::Part::LeftArm, 210, 700, 1350, 130, rays, 40, false);
-  addTube(b, sf::Part::RightArm, -210, 700, 1350, 130, rays, 40, false);
-  addTube(b, sf::Part::LeftLeg, 80, 0, 780, 395, rays, 70, false);
-  addTube(b, sf::Part::RightLeg, -80, 0, 780, 395, rays, 70, false);
+  auto at = [](double x) { return [x](double) { return x; }; };
+  auto radius = [](double r) { return [r](double) { return r; }; };
+  // The arms lean out 31 degrees from the shoulders (A-pose).
+  auto armX = [](double side) { return [side](double z) { return side * (200 + 0.6 * (1300 - z)); }; };
+  addTube(b, sf::Part::Torso, 760, 1400, 640, rays, at(0), torsoWidth, true);
+  addTube(b, sf::Part::Head, 1400, 1650, 250, rays, at(0), radius(70), false);
+  addTube(b, sf::Part::LeftArm, 700, 1300, 130, rays, armX(1), radius(40), false);
+  addTube(b, sf::Part::RightArm, 700, 1300, 130, rays, armX(-1), radius(40), false);
+  addTube(b, sf::Part::LeftLeg, 0, 780, 395, rays, at(80), radius(70), false);
+  addTube(b, sf::Part::RightLeg, 0, 780, 395, rays, at(-80), radius(70), false);
   b.landmarks.crotch.position = sf::Vec3(0, 0, 760);
   b.landmarks.leftArmpit.position = sf::Vec3(170, 0, 1250);
   b.landmarks.rightArmpit.position = sf::Vec3(-170, 0, 1250);

@@ -52,7 +52,9 @@ double mean(const std::vector<float>& v) {
 }
 
 // The clean truth mesh measured by the same code as the pipeline's body mesh,
-// with the truth's armpits and crotch, in the body frame.
+// with the truth's armpits and crotch, in the body frame, and the measure
+// step's mesh options (plugins/measure MeasureStep: buttock_plateau 0.2, the
+// front profile smoothed as on scan points): one definition on both meshes.
 sf::Measurements measureTruthMesh(const sf::test::GroundTruth& gt, const sf::BodyFrame& frame,
                                   const sf::PointCloud& truthMesh) {
   const std::vector<Vec3> vertices = sf::toBodyFrame(frame, truthMesh.points);
@@ -66,7 +68,10 @@ sf::Measurements measureTruthMesh(const sf::test::GroundTruth& gt, const sf::Bod
   lm.leftArmpit.position = landmark("armpit_left");
   lm.rightArmpit.position = landmark("armpit_right");
   lm.valid = true;
-  return sf::measureMesh(vertices, truthMesh.faces, parts, &lm);
+  sf::MeasureOptions options;
+  options.buttockPlateau = 0.2;
+  options.profileSmoothing = options.cloudProfileSmoothing;
+  return sf::measureMesh(vertices, truthMesh.faces, parts, &lm, options);
 }
 
 Body evaluate(const sf::test::PipelineRunner& runner, const std::string& id) {
@@ -257,17 +262,20 @@ TEST(ScanPipeline, EverySizeOnTheProcessedBodyMatchesTheSameCodeOnTheTruthMesh) 
     std::printf("| landmark %s | %.2f / %.2f mm (distance) | %s | - |\n", name.c_str(), f.mean(), f.max, f.worst.c_str());
 
   // The targets: girths <= 4 mm, lengths and heights <= 3 mm, volume
-  // 1 %. Not met yet (docs/measurements.md), guarded at what is reached:
-  // volume (+1.1 % on every body: the parts' joins), shoulder width and arm
-  // length (the acromion, 6 mm apart), hip height (the known hip level).
-  const std::map<std::string, double> notYet = {{"body_volume_l", 1.25}, {"shoulder_width", 4.2},
-                                                {"arm_length", 3.5}, {"hip_height", 3.3}};
+  // 1 %, all met (docs/measurements.md "Figures"). The rows that missed
+  // them before the two-line acromion and the same hip plateau on both
+  // meshes are guarded near what is reached, so that a step back shows.
+  const std::map<std::string, double> reached = {
+      {"shoulder_width", 2.3}, {"arm_length", 2.3}, {"hip_height", 2.8}, {"body_volume_l", 0.85}};
   for (const auto& [name, f] : vsMesh) {
     if (name == "underbust") continue;  // ill-posed (docs/measurements.md), reported only
-    if (notYet.count(name)) EXPECT_LE(f.mean(), notYet.at(name)) << name;
+    if (reached.count(name)) EXPECT_LE(f.mean(), reached.at(name)) << name;
     else if (name == "body_volume_l") EXPECT_LE(f.mean(), 1.0) << name;
     else if (name == "body_mass_kg") continue;  // volume x density
     else if (isGirth(name)) EXPECT_LE(f.mean(), 4.0) << name;
     else EXPECT_LE(f.mean(), 3.0) << name;
   }
+  // The acromions (shown and dragged in the Studio): 6 mm apart on the two
+  // meshes with the slope-threshold definition, under 2 mm now.
+  for (const char* name : {"left_acromion", "right_acromion"}) EXPECT_LE(landmark[name].mean(), 2.0) << name;
 }
