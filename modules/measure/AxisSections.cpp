@@ -8,52 +8,73 @@ namespace sf {
 
 AxisSections::AxisSections(const std::vector<Vec3>& vertices, const std::vector<Triangle>& triangles,
                            Vec3d axis)
-    : vertices_(&vertices), triangleCount_(triangles.size()), axis_(axis.normalized()) {
+    : vertices_(&vertices) {
+  setFrame(axis);
+  buildBins(triangles, nullptr);
+}
+
+AxisSections::AxisSections(const std::vector<Vec3>& vertices, const std::vector<Triangle>& triangles,
+                           const std::vector<uint8_t>& keep, Vec3d axis)
+    : vertices_(&vertices) {
+  setFrame(axis);
+  buildBins(triangles, &keep);
+}
+
+void AxisSections::setFrame(Vec3d axis) {
+  axis_ = axis.normalized();
   // u: the axis' frame; X projected off the axis (Y when the axis is along X).
   const Vec3d seed = std::abs(axis_.x()) < 0.9 ? Vec3d::UnitX() : Vec3d::UnitY();
   u_ = (seed - seed.dot(axis_) * axis_).normalized();
   v_ = axis_.cross(u_);
-  buildBins(triangles);
+  alongZ_ = axis_ == Vec3d::UnitZ() && u_ == Vec3d::UnitX() && v_ == Vec3d::UnitY();
 }
 
-void AxisSections::buildBins(const std::vector<Triangle>& triangles) {
-  if (triangles.empty()) return;
-  // Bin width ~ the mean triangle extent along the axis: each triangle lands
-  // in one or two bins and each bin holds about one ring of triangles.
+void AxisSections::buildBins(const std::vector<Triangle>& triangles, const std::vector<uint8_t>* keep) {
+  // The triangles' extents along the axis are computed in each of the three
+  // passes rather than stored: cheaper than a buffer of them (see keep).
   const std::vector<Vec3>& p = *vertices_;
-  std::vector<std::pair<double, double>> range(triangles.size());
-  double extentSum = 0;
-  tLow_ = std::numeric_limits<double>::infinity();
-  tHigh_ = -tLow_;
-  for (size_t k = 0; k < triangles.size(); ++k) {
-    const Triangle& tri = triangles[k];
+  auto kept = [&](size_t k) { return !keep || (*keep)[k] != 0; };
+  auto range = [&](const Triangle& tri) {
     const double a = coordinate(p[size_t(tri[0])]), b = coordinate(p[size_t(tri[1])]),
                  c = coordinate(p[size_t(tri[2])]);
-    range[k] = {std::min({a, b, c}), std::max({a, b, c})};
-    extentSum += range[k].second - range[k].first;
-    tLow_ = std::min(tLow_, range[k].first);
-    tHigh_ = std::max(tHigh_, range[k].second);
+    return std::pair<double, double>(std::min({a, b, c}), std::max({a, b, c}));
+  };
+  // Bin width ~ the mean triangle extent along the axis: each triangle lands
+  // in one or two bins and each bin holds about one ring of triangles.
+  double extentSum = 0, low = std::numeric_limits<double>::infinity(), high = -low;
+  size_t count = 0;
+  for (size_t k = 0; k < triangles.size(); ++k) {
+    if (!kept(k)) continue;
+    const auto [lo, hi] = range(triangles[k]);
+    extentSum += hi - lo;
+    low = std::min(low, lo);
+    high = std::max(high, hi);
+    ++count;
   }
+  triangleCount_ = count;
+  if (count == 0) return;
+  tLow_ = low;
+  tHigh_ = high;
   const double span = std::max(tHigh_ - tLow_, 1e-3);
-  binWidth_ = std::clamp(extentSum / double(triangles.size()), span / 100000.0, span / 16.0);
+  binWidth_ = std::clamp(extentSum / double(triangleCount_), span / 100000.0, span / 16.0);
   const size_t bins = size_t(span / binWidth_) + 2;
   auto binOf = [&](double t) {
     return std::min(bins - 1, size_t(std::max(0.0, (t - tLow_) / binWidth_)));
   };
   binStart_.assign(bins + 1, 0);
-  for (const auto& [lo, hi] : range)
+  for (size_t k = 0; k < triangles.size(); ++k) {
+    if (!kept(k)) continue;
+    const auto [lo, hi] = range(triangles[k]);
     for (size_t b = binOf(lo); b <= binOf(hi); ++b) ++binStart_[b + 1];
+  }
   for (size_t b = 0; b < bins; ++b) binStart_[b + 1] += binStart_[b];
   binTriangles_.resize(binStart_.back());
   std::vector<uint32_t> fill(binStart_.begin(), binStart_.end() - 1);
-  for (size_t k = 0; k < triangles.size(); ++k)
-    for (size_t b = binOf(range[k].first); b <= binOf(range[k].second); ++b)
-      binTriangles_[fill[b]++] = triangles[k];
-}
-
-Vec2 AxisSections::toPlane(const Vec3& p) const {
-  const Vec3d q = p.cast<double>();
-  return Vec2(float(q.dot(u_)), float(q.dot(v_)));
+  for (size_t k = 0; k < triangles.size(); ++k) {
+    if (!kept(k)) continue;
+    const auto [lo, hi] = range(triangles[k]);
+    for (size_t b = binOf(lo); b <= binOf(hi); ++b) binTriangles_[fill[b]++] = triangles[k];
+  }
 }
 
 std::vector<Vec2> AxisSections::section(double t) const {

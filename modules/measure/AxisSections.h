@@ -18,6 +18,11 @@ public:
   AxisSections() = default;
   // vertices are borrowed and must outlive this object; axis need not be unit.
   AxisSections(const std::vector<Vec3>& vertices, const std::vector<Triangle>& triangles, Vec3d axis);
+  // The triangles k with keep[k] != 0 only (keep.size() == triangles.size()):
+  // a byte per face instead of a copy of the kept faces (the trunk's are a few
+  // MB, and a large short-lived buffer costs its page faults on every call).
+  AxisSections(const std::vector<Vec3>& vertices, const std::vector<Triangle>& triangles,
+               const std::vector<uint8_t>& keep, Vec3d axis);
 
   // Calls visit(Segment) for every triangle crossing the plane at t (points in 3D).
   template <class Visit> void forEachSegment(double t, Visit&& visit) const;
@@ -36,7 +41,10 @@ public:
   static Vec3d centreOf(const std::vector<Vec3>& vertices, const std::vector<Triangle>& triangles,
                         const Vec3d& axis, double t);
 
-  double coordinate(const Vec3& p) const { return axis_.dot(p.cast<double>()); }
+  // Along Z (the horizontal sections, most of the measure step's work) the
+  // coordinate is z itself and the plane's (u, v) are (x, y): the same
+  // numbers as the dot products, bit for bit, without them.
+  double coordinate(const Vec3& p) const { return alongZ_ ? double(p.z()) : axis_.dot(p.cast<double>()); }
   double low() const { return tLow_; }
   double high() const { return tHigh_; }
   bool empty() const { return triangleCount_ == 0; }
@@ -45,12 +53,18 @@ public:
   const Vec3d& v() const { return v_; }
 
 private:
-  void buildBins(const std::vector<Triangle>& triangles);
-  Vec2 toPlane(const Vec3& p) const;
+  void setFrame(Vec3d axis);
+  void buildBins(const std::vector<Triangle>& triangles, const std::vector<uint8_t>* keep);
+  Vec2 toPlane(const Vec3& p) const {
+    if (alongZ_) return Vec2(p.x(), p.y());
+    const Vec3d q = p.cast<double>();
+    return Vec2(float(q.dot(u_)), float(q.dot(v_)));
+  }
   Vec3d centreOfPoints(const std::vector<Vec2>& points, double t) const;
 
   const std::vector<Vec3>* vertices_ = nullptr;
   size_t triangleCount_ = 0;
+  bool alongZ_ = false;
   Vec3d axis_ = Vec3d::UnitZ(), u_ = Vec3d::UnitX(), v_ = Vec3d::UnitY();
   double tLow_ = 0, tHigh_ = 0, binWidth_ = 1;
   // CSR: the triangles of bin b are binTriangles_[binStart_[b]..binStart_[b+1])

@@ -127,6 +127,8 @@ double BodyMeasurer::hipLevel(double low, double high) const {
 }
 
 Vec3 BodyMeasurer::navel(double crotchZ, double armpitZ, double xPlane) const {
+  if (const auto it = options_.givenLandmarks.find("navel"); it != options_.givenLandmarks.end())
+    return it->second;
   const double z = navelLevel(crotchZ, armpitZ, options_);
   const auto y = body_.frontY(z, xPlane);
   if (!y) levelNotFound("navel (nothing on the front midline)");

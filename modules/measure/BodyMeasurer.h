@@ -42,7 +42,7 @@ public:
   // Maximum girth between low and high.
   Level maxGirth(double low, double high) const;
   // The navel: on the front midline (x = xPlane) at options.navelShare of the
-  // way from the crotch to the armpits.
+  // way from the crotch to the armpits; options.givenLandmarks' if it has one.
   Vec3 navel(double crotchZ, double armpitZ, double xPlane) const;
 
 private:

@@ -3,15 +3,45 @@
 #include "measure/BodyMeasurer.h"
 #include "measure/CloudSections.h"
 #include "measure/MeshMeasurer.h"
+#include "core/Error.h"
+#include <algorithm>
+#include <limits>
+#include <optional>
 
 namespace sf {
+
+namespace {
+
+void checkGivenLandmarks(const MeasureOptions& options) {
+  const auto& names = givenLandmarkNames();
+  for (const auto& [name, position] : options.givenLandmarks)
+    if (std::find(names.begin(), names.end(), name) == names.end())
+      throw Error(ErrorKind::BadUsage, "measure: no landmark '" + name + "' to place by hand", {}, "measure",
+                  "the landmarks that can be given: left/right_acromion, cervicale, left/right_wrist, "
+                  "left/right_knee, left/right_ankle, navel");
+}
+
+// The lowest and highest z of the mesh (as BodySections finds them).
+std::pair<double, double> heightRange(const std::vector<Vec3>& vertices) {
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (const Vec3& p : vertices) {
+    low = std::min(low, double(p.z()));
+    high = std::max(high, double(p.z()));
+  }
+  return {low, high};
+}
+
+}  // namespace
 
 Measurements measureMesh(const std::vector<Vec3>& vertices, const std::vector<Triangle>& faces,
                          const std::vector<uint8_t>& vertexPart, const Landmarks* landmarks,
                          const MeasureOptions& options) {
-  const MeshSections body(vertices, faces, vertexPart, options.armRule);
-  const MeshMeasurer mesh(vertices, faces, vertexPart, body, options);
+  validateMeshInput(vertices, faces, vertexPart);  // before anything reads a face's parts
+  checkGivenLandmarks(options);
+  const auto [floorZ, topZ] = heightRange(vertices);
+  const MeshMeasurer mesh(vertices, faces, vertexPart, floorZ, topZ - floorZ, options);
   if (!landmarks || !landmarks->valid) {  // the limbs and shoulders need the armpits and crotch
+    const MeshSections body(vertices, faces, vertexPart, options.armRule, MeshSections::InputChecked{});
     Measurements m = BodyMeasurer(body, options).measure(landmarks);
     mesh.addVolume(mesh.volumeLitres(), m);
     return m;
@@ -19,25 +49,32 @@ Measurements measureMesh(const std::vector<Vec3>& vertices, const std::vector<Tr
   const Vec3& left = landmarks->leftArmpit.position;
   const Vec3& right = landmarks->rightArmpit.position;
   const double crotch = landmarks->crotch.position.z();
-  // Four independent tasks of about equal work, two per core on two cores
+  // Four independent tasks, task i on core i mod 2 of two: the trunk's
+  // sections (their bins are the largest build) and sizes, then the volume,
+  // on one; the legs, then the arms and acromions, on the other
   // (docs/measurements.md "Speed").
+  std::optional<MeshSections> trunk;
   Measurements m;
   LimbSizes limbs;
+  Shoulders shoulders;
   double litres = 0;
   parallelFor(4, [&](size_t task) {
     if (task == 0) {
-      m = BodyMeasurer(body, options).measure(landmarks);
-      mesh.addTrunkSizes(left, right, m);
+      trunk.emplace(vertices, faces, vertexPart, options.armRule, MeshSections::InputChecked{});
+      m = BodyMeasurer(*trunk, options).measure(landmarks);
+      mesh.addNeckAndBack(*trunk, left, right, m);
     } else if (task == 1) {
       limbs.leftLeg = mesh.leg(Part::LeftLeg, crotch);
       limbs.rightLeg = mesh.leg(Part::RightLeg, crotch);
     } else if (task == 2) {
+      litres = mesh.volumeLitres();
+      shoulders = mesh.shoulders(left, right);
+    } else {
       limbs.leftArm = mesh.arm(Part::LeftArm, left);
       limbs.rightArm = mesh.arm(Part::RightArm, right);
-    } else {
-      litres = mesh.volumeLitres();
     }
   });
+  mesh.addShoulders(shoulders, m);
   mesh.addLimbSizes(limbs, m);
   mesh.addVolume(litres, m);
   return m;

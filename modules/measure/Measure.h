@@ -93,14 +93,30 @@ struct MeasureOptions {
   // that depends on them (waist_height, hip_height, back_waist_length, the
   // hip_max search range) reads as it did when they were found.
   std::map<std::string, double> givenLevels;
+  // Landmarks placed by hand (the Studio's drag), used instead of the ones
+  // measureMesh finds: body frame, mm, by report.json's names
+  // (givenLandmarkNames()). The sizes that rest on one follow it: the
+  // acromions shoulder_width and arm_length; the cervicale shoulder_width
+  // and back_waist_length; a wrist, knee or ankle its girth (taken at the
+  // landmark's section) and arm_length, knee_height; the navel waist_navel.
+  std::map<std::string, Vec3> givenLandmarks;
   // body_mass_kg = body_volume_l * density (kg/L).
   double density = 1.04;
 };
 
+// The landmarks MeasureOptions::givenLandmarks may hold.
+inline const std::vector<std::string>& givenLandmarkNames() {
+  static const std::vector<std::string> names = {
+      "left_acromion", "right_acromion", "cervicale", "left_wrist", "right_wrist", "left_knee",
+      "right_knee", "left_ankle", "right_ankle", "navel"};
+  return names;
+}
+
 // Throws sf::Error(BadInput) on inconsistent input (sizes, indices), a body
 // without a torso, or levels that cannot be found. landmarks may be null (or
 // not valid): the crotch height then comes from the lowest torso point and the
-// armpit heights are not reported.
+// armpit heights are not reported. A given landmark of another name is
+// sf::Error(BadUsage).
 Measurements measureMesh(const std::vector<Vec3>& vertices, const std::vector<Triangle>& faces,
                          const std::vector<uint8_t>& vertexPart, const Landmarks* landmarks,
                          const MeasureOptions& options = {});

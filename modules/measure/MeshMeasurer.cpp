@@ -78,10 +78,10 @@ bool isLeft(Part p) { return p == Part::LeftArm || p == Part::LeftLeg; }
 }  // namespace
 
 MeshMeasurer::MeshMeasurer(const std::vector<Vec3>& vertices, const std::vector<Triangle>& faces,
-                           const std::vector<uint8_t>& vertexPart, const BodySections& trunk,
+                           const std::vector<uint8_t>& vertexPart, double floorZ, double stature,
                            const MeasureOptions& options)
-    : vertices_(vertices), faces_(faces), part_(vertexPart), trunk_(trunk), options_(options),
-      floor_(trunk.lowestZ()), stature_(trunk.highestZ() - trunk.lowestZ()) {
+    : vertices_(vertices), faces_(faces), part_(vertexPart), options_(options), floor_(floorZ),
+      stature_(stature) {
   // The limbs' faces in one pass (a face has two or more vertices in at most
   // one part): each limb's sections are binned from its own list.
   for (const Triangle& t : faces_) {
@@ -90,6 +90,11 @@ MeshMeasurer::MeshMeasurer(const std::vector<Vec3>& vertices, const std::vector<
     if (major < kPartCount && Part(major) != Part::Torso && Part(major) != Part::Head)
       partFaces_[major].push_back(t);
   }
+}
+
+const Vec3* MeshMeasurer::given(const char* name) const {
+  const auto it = options_.givenLandmarks.find(name);
+  return it == options_.givenLandmarks.end() ? nullptr : &it->second;
 }
 
 LegSizes MeshMeasurer::leg(Part side, double crotchZ) const {
@@ -101,22 +106,35 @@ LegSizes MeshMeasurer::leg(Part side, double crotchZ) const {
   auto at = [&](const PlateauLevel& p, const Vec3d& markDir) {
     return LimbGirth{p.t, p.value, extremeCrossing(s, p.t, markDir)};
   };
+  const std::string prefix = isLeft(side) ? "left_" : "right_";
+  // A hand-placed landmark: the girth at its height, the landmark itself.
+  auto atGiven = [&](const Vec3& p) { return LimbGirth{p.z(), g(p.z()), p}; };
   LegSizes out;
   // Ankle: the smallest girth above the foot; calf: the largest below the knee.
-  const PlateauLevel ankle = plateauExtreme(g, floor_ + 0.04 * S, floor_ + 0.2 * S, step, tol, true);
-  if (!(ankle.value > 0)) notFound("ankle");
-  out.ankle = at(ankle, lateral);
-  const PlateauLevel calf = plateauExtreme(g, ankle.t + 0.025 * S, floor_ + 0.26 * S, step, tol, false);
+  if (const Vec3* p = given((prefix + "ankle").c_str())) {
+    out.ankle = atGiven(*p);
+  } else {
+    const PlateauLevel ankle = plateauExtreme(g, floor_ + 0.04 * S, floor_ + 0.2 * S, step, tol, true);
+    if (!(ankle.value > 0)) notFound("ankle");
+    out.ankle = at(ankle, lateral);
+  }
+  if (!(out.ankle.girth > 0)) notFound("ankle (no leg section at the given ankle)");
+  const PlateauLevel calf = plateauExtreme(g, out.ankle.level + 0.025 * S, floor_ + 0.26 * S, step, tol, false);
   if (!(calf.value > 0)) notFound("calf");
   out.calf = at(calf, lateral);
   // Knee: the narrowest section in the knee's band of the crotch height (the
   // leg has a second, shallower dip above the knee on some bodies).
-  const double legLength = crotchZ - floor_;
-  const PlateauLevel knee =
-      plateauExtreme(g, floor_ + options_.kneeBand[0] * legLength,
-                     floor_ + options_.kneeBand[1] * legLength, step, options_.kneePlateau, true);
-  if (!(knee.value > 0)) notFound("knee");
-  out.knee = at(knee, front);
+  if (const Vec3* p = given((prefix + "knee").c_str())) {
+    out.knee = atGiven(*p);
+  } else {
+    const double legLength = crotchZ - floor_;
+    const PlateauLevel knee =
+        plateauExtreme(g, floor_ + options_.kneeBand[0] * legLength,
+                       floor_ + options_.kneeBand[1] * legLength, step, options_.kneePlateau, true);
+    if (!(knee.value > 0)) notFound("knee");
+    out.knee = at(knee, front);
+  }
+  if (!(out.knee.girth > 0)) notFound("knee (no leg section at the given knee)");
   // Thigh: the largest girth just below the crotch.
   const PlateauLevel thigh = plateauExtreme(g, crotchZ - options_.thighBelowCrotchMax,
                                             crotchZ - options_.thighBelowCrotchMin, 0.5 * step, tol, false);
@@ -150,7 +168,14 @@ ArmSizes MeshMeasurer::arm(Part side, const Vec3& armpit) const {
       plateauExtreme(g, tArmpit + options_.upperArmFrom * S, tArmpit + 0.12 * S, step, tol, false);
   if (!(upperArm.value > 0)) notFound("upper arm");
   out.upperArm = {level(upperArm.t), upperArm.value, extremeCrossing(s, upperArm.t, lateral)};
-  // Wrist: the narrowest section between the forearm and the palm.
+  // Wrist: the narrowest section between the forearm and the palm; a given
+  // wrist: the section through it.
+  if (const Vec3* p = given(isLeft(side) ? "left_wrist" : "right_wrist")) {
+    const double t = s.coordinate(*p);
+    out.wrist = {level(t), g(t), *p};
+    if (!(out.wrist.girth > 0)) notFound("wrist (no arm section at the given wrist)");
+    return out;
+  }
   const PlateauLevel wrist = plateauExtreme(g, tEnd - 0.2 * S, tEnd - 0.08 * S, step, tol, true);
   if (!(wrist.value > 0)) notFound("wrist");
   out.wrist = {level(wrist.t), wrist.value, extremeCrossing(s, wrist.t, lateral)};
@@ -214,9 +239,9 @@ Vec3 MeshMeasurer::acromion(Part side, const Vec3& armpit, double midX,
   return ridgeTop(vertical, x, options_.acromionRidgeBand);
 }
 
-LimbGirth MeshMeasurer::neckBase(double armpitZ) const {
+LimbGirth MeshMeasurer::neckBase(const BodySections& trunk, double armpitZ) const {
   const double S = stature_;
-  auto g = [&](double z) { return trunk_.girth(z); };
+  auto g = [&](double z) { return trunk.girth(z); };
   const PlateauLevel neck = plateauExtreme(g, armpitZ, floor_ + 0.9 * S, options_.limbSearchStep,
                                            options_.limbPlateau, true);
   if (!(neck.value > 0)) notFound("neck");
@@ -268,11 +293,11 @@ double MeshMeasurer::shoulderWidth(const Vec3& left, const Vec3& right, const Ve
   return convexHullPerimeter(points) - (b - a).norm();
 }
 
-double MeshMeasurer::backWaistLength(const Vec3& cervicale, double waistZ) const {
+double MeshMeasurer::backWaistLength(const BodySections& trunk, const Vec3& cervicale, double waistZ) const {
   std::vector<Vec2> zy;
   const double step = 1.0;
   for (double z = waistZ; z < cervicale.z(); z += step)
-    if (const auto y = trunk_.backY(z, cervicale.x())) zy.emplace_back(float(z), float(*y));
+    if (const auto y = trunk.backY(z, cervicale.x())) zy.emplace_back(float(z), float(*y));
   zy.emplace_back(cervicale.z(), cervicale.y());
   if (zy.size() < 2) notFound("back profile");
   return posteriorTapeLength(zy);
@@ -280,27 +305,44 @@ double MeshMeasurer::backWaistLength(const Vec3& cervicale, double waistZ) const
 
 double MeshMeasurer::volumeLitres() const { return unionVolume(vertices_, faces_, part_) * 1e-6; }
 
-void MeshMeasurer::addTrunkSizes(const Vec3& leftArmpit, const Vec3& rightArmpit, Measurements& m) const {
-  auto mean = [](double a, double b) { return 0.5 * (a + b); };
-  const std::vector<Triangle> upperBody = upperBodyFaces(std::min(leftArmpit.z(), rightArmpit.z()));
-  const double midX = mean(leftArmpit.x(), rightArmpit.x());
-  const Vec3 left = acromion(Part::LeftArm, leftArmpit, midX, upperBody);
-  const Vec3 right = acromion(Part::RightArm, rightArmpit, midX, upperBody);
-  m.points["left_acromion"] = left;
-  m.points["right_acromion"] = right;
+Shoulders MeshMeasurer::shoulders(const Vec3& leftArmpit, const Vec3& rightArmpit) const {
+  Shoulders out;
+  out.upperBody = upperBodyFaces(std::min(leftArmpit.z(), rightArmpit.z()));
+  const double midX = 0.5 * (double(leftArmpit.x()) + rightArmpit.x());
+  const Vec3* left = given("left_acromion");
+  const Vec3* right = given("right_acromion");
+  out.left = left ? *left : acromion(Part::LeftArm, leftArmpit, midX, out.upperBody);
+  out.right = right ? *right : acromion(Part::RightArm, rightArmpit, midX, out.upperBody);
+  return out;
+}
 
-  const LimbGirth neck = neckBase(mean(leftArmpit.z(), rightArmpit.z()));
+void MeshMeasurer::addNeckAndBack(const BodySections& trunk, const Vec3& leftArmpit, const Vec3& rightArmpit,
+                                  Measurements& m) const {
+  const LimbGirth neck = neckBase(trunk, 0.5 * (double(leftArmpit.z()) + rightArmpit.z()));
   m.set("neck_base", neck.girth, neck.level);
-  const auto backY = trunk_.backY(neck.level, midX);
-  if (!backY) notFound("cervicale");
-  const Vec3 cervicale(float(midX), float(*backY), float(neck.level));
+  Vec3 cervicale;
+  if (const Vec3* p = given("cervicale")) {
+    cervicale = *p;
+  } else {
+    const double midX = 0.5 * (double(leftArmpit.x()) + rightArmpit.x());
+    const auto backY = trunk.backY(neck.level, midX);
+    if (!backY) notFound("cervicale");
+    cervicale = Vec3(float(midX), float(*backY), float(neck.level));
+  }
   m.points["cervicale"] = cervicale;
-  m.set("shoulder_width", shoulderWidth(left, right, cervicale, upperBody), cervicale.z());
   const double waistZ = m.levels.at("waist");
-  m.set("back_waist_length", backWaistLength(cervicale, waistZ), waistZ);
+  m.set("back_waist_length", backWaistLength(trunk, cervicale, waistZ), waistZ);
   m.set("waist_height", waistZ - floor_, waistZ);
   const double hipZ = m.levels.at("hip");
   m.set("hip_height", hipZ - floor_, hipZ);
+}
+
+void MeshMeasurer::addShoulders(const Shoulders& shoulders, Measurements& m) const {
+  m.points["left_acromion"] = shoulders.left;
+  m.points["right_acromion"] = shoulders.right;
+  const Vec3 cervicale = m.points.at("cervicale");
+  m.set("shoulder_width", shoulderWidth(shoulders.left, shoulders.right, cervicale, shoulders.upperBody),
+        cervicale.z());
 }
 
 void MeshMeasurer::addVolume(double litres, Measurements& m) const {

@@ -25,20 +25,33 @@ struct LegSizes { LimbGirth thigh, knee, calf, ankle; };
 struct ArmSizes { LimbGirth upperArm, wrist; };
 struct LimbSizes { LegSizes leftLeg, rightLeg; ArmSizes leftArm, rightArm; };
 
+// The two acromions and the faces above the armpits their sizes look at.
+struct Shoulders {
+  Vec3 left = Vec3::Zero(), right = Vec3::Zero();
+  std::vector<Triangle> upperBody;  // the faces with a vertex above the lower armpit
+};
+
+// Every landmark below is found on the mesh unless options.givenLandmarks
+// holds it (a hand-placed position, report.json's name): then the given one
+// is used, and the sizes that rest on it follow (docs/measurements.md).
 class MeshMeasurer {
 public:
-  // vertices, faces, parts and trunk are borrowed (trunk: the same mesh's
-  // arms-excluded sections).
+  // vertices, faces and parts are borrowed; floorZ and stature: the mesh's
+  // lowest z and its height (the trunk's sections need not exist yet: the
+  // limbs are measured while they are built).
   MeshMeasurer(const std::vector<Vec3>& vertices, const std::vector<Triangle>& faces,
-               const std::vector<uint8_t>& vertexPart, const BodySections& trunk,
+               const std::vector<uint8_t>& vertexPart, double floorZ, double stature,
                const MeasureOptions& options);
 
-  // Adds the neck, shoulder and back sizes and landmarks to m, which must hold
-  // the trunk's sizes (waist, hip levels) already. Armpits: body frame, mm.
-  void addTrunkSizes(const Vec3& leftArmpit, const Vec3& rightArmpit, Measurements& m) const;
-  // Adds the limbs' sizes (leg(), arm(): independent of the trunk's, so
-  // measureMesh takes them on another core) and landmarks and the arm length
-  // (which needs the acromions addTrunkSizes put into m).
+  // Adds the neck base, cervicale, back waist length and the waist and hip
+  // heights to m, which must hold the trunk's sizes (waist, hip levels)
+  // already. trunk: the same mesh's arms-excluded sections.
+  void addNeckAndBack(const BodySections& trunk, const Vec3& leftArmpit, const Vec3& rightArmpit,
+                      Measurements& m) const;
+  // Adds the acromions and the shoulder width (needs the cervicale in m).
+  void addShoulders(const Shoulders& shoulders, Measurements& m) const;
+  // Adds the limbs' sizes and landmarks and the arm length (needs the
+  // acromions in m).
   void addLimbSizes(const LimbSizes& limbs, Measurements& m) const;
   // body_volume_l and body_mass_kg from volumeLitres().
   void addVolume(double litres, Measurements& m) const;
@@ -47,7 +60,10 @@ public:
   ArmSizes arm(Part side, const Vec3& armpit) const;
   // The neck's smallest girth, then down from it to where the girth reaches
   // (1 + neckBaseFlare) times that: the neck base level.
-  LimbGirth neckBase(double armpitZ) const;
+  LimbGirth neckBase(const BodySections& trunk, double armpitZ) const;
+  // Both acromions (given or found) and the upper body's faces. Armpits:
+  // body frame, mm.
+  Shoulders shoulders(const Vec3& leftArmpit, const Vec3& rightArmpit) const;
   // The shoulder's corner on the frontal top outline: where the line fitted
   // to the shoulder's top meets the line fitted to the arm's top
   // (options.acromionShoulderLine, acromionArmLine); y at the middle of the
@@ -59,17 +75,19 @@ public:
   double shoulderWidth(const Vec3& left, const Vec3& right, const Vec3& cervicale,
                        const std::vector<Triangle>& upperBody) const;
   // Tape down the back's midline profile from the cervicale to the waist level.
-  double backWaistLength(const Vec3& cervicale, double waistZ) const;
+  double backWaistLength(const BodySections& trunk, const Vec3& cervicale, double waistZ) const;
   // The union of the parts (unionVolume), litres.
   double volumeLitres() const;
   // The faces with a vertex above z: the shoulders' sizes only look there.
   std::vector<Triangle> upperBodyFaces(double z) const;
 
 private:
+  // The hand-placed position of a landmark, if options.givenLandmarks has it.
+  const Vec3* given(const char* name) const;
+
   const std::vector<Vec3>& vertices_;
   const std::vector<Triangle>& faces_;
   const std::vector<uint8_t>& part_;
-  const BodySections& trunk_;
   MeasureOptions options_;
   double floor_ = 0, stature_ = 0;
   // Per part (index = Part): the faces with two or more vertices in it.

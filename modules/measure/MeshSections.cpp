@@ -6,8 +6,14 @@
 namespace sf {
 namespace {
 
-void validate(const std::vector<Vec3>& vertices, const std::vector<Triangle>& faces,
-              const std::vector<uint8_t>& vertexPart) {
+bool inParts(uint8_t part, PartMask parts) {
+  return part < kPartCount && (parts & partBit(Part(part))) != 0;
+}
+
+}  // namespace
+
+void validateMeshInput(const std::vector<Vec3>& vertices, const std::vector<Triangle>& faces,
+                       const std::vector<uint8_t>& vertexPart) {
   if (vertexPart.size() != vertices.size())
     throwBadInput({}, "measure: " + std::to_string(vertexPart.size()) + " part labels for " +
                           std::to_string(vertices.size()) + " vertices");
@@ -18,12 +24,6 @@ void validate(const std::vector<Vec3>& vertices, const std::vector<Triangle>& fa
         throwBadInput({}, "measure: face index " + std::to_string(v) + " out of range (" +
                               std::to_string(n) + " vertices)");
 }
-
-bool inParts(uint8_t part, PartMask parts) {
-  return part < kPartCount && (parts & partBit(Part(part))) != 0;
-}
-
-}  // namespace
 
 std::vector<Triangle> trianglesOfParts(const std::vector<Triangle>& faces,
                                        const std::vector<uint8_t>& vertexPart, PartMask parts,
@@ -42,10 +42,29 @@ std::vector<Triangle> trianglesOfParts(const std::vector<Triangle>& faces,
 MeshSections::MeshSections(const std::vector<Vec3>& vertices, const std::vector<Triangle>& faces,
                            const std::vector<uint8_t>& vertexPart, ArmTriangleRule rule)
     : BodySections(vertices, vertexPart) {
-  validate(vertices, faces, vertexPart);
+  validateMeshInput(vertices, faces, vertexPart);
+  build(faces, vertexPart, rule);
+}
+
+MeshSections::MeshSections(const std::vector<Vec3>& vertices, const std::vector<Triangle>& faces,
+                           const std::vector<uint8_t>& vertexPart, ArmTriangleRule rule, InputChecked)
+    : BodySections(vertices, vertexPart) {
+  build(faces, vertexPart, rule);
+}
+
+void MeshSections::build(const std::vector<Triangle>& faces, const std::vector<uint8_t>& vertexPart,
+                         ArmTriangleRule rule) {
   const int maxArmVertices = rule == ArmTriangleRule::AnyArmVertex ? 0 : 1;
-  horizontal_ = AxisSections(vertices, trianglesOfParts(faces, vertexPart, kArmsMask, 0, maxArmVertices),
-                             Vec3d::UnitZ());
+  // The non-arm triangles, marked rather than copied (AxisSections' keep).
+  std::vector<uint8_t> keep(faces.size());
+  for (size_t k = 0; k < faces.size(); ++k) {
+    const Triangle& t = faces[k];
+    const int arm = int(inParts(vertexPart[size_t(t[0])], kArmsMask)) +
+                    int(inParts(vertexPart[size_t(t[1])], kArmsMask)) +
+                    int(inParts(vertexPart[size_t(t[2])], kArmsMask));
+    keep[k] = arm <= maxArmVertices;
+  }
+  horizontal_ = AxisSections(points_, faces, keep, Vec3d::UnitZ());
 }
 
 std::vector<Vec2> MeshSections::section(double h) const { return horizontal_.section(h); }

@@ -86,7 +86,7 @@ void BM_MeasureMesh(benchmark::State& state) {
   state.counters["vertices"] = double(body.vertices.size());
   state.counters["triangles"] = double(body.faces.size());
 }
-BENCHMARK(BM_MeasureMesh)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_MeasureMesh)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
 
 // Every size (trunk, neck, limb girths, lengths, volume, landmarks) of one
 // body-like mesh: the phantom (a real A-pose body shape). Target: <= 20 ms.
@@ -100,7 +100,7 @@ void BM_MeasureAllSizesPhantom(benchmark::State& state) {
   state.counters["vertices"] = double(mesh.vertices.size());
   state.counters["triangles"] = double(mesh.faces.size());
 }
-BENCHMARK(BM_MeasureAllSizesPhantom)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_MeasureAllSizesPhantom)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 

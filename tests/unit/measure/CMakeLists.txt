@@ -1,8 +1,8 @@
 sf_add_test(test_measure
   SOURCES TestConvexHull.cpp TestMeshSections.cpp TestFoldFinder.cpp TestMeasure.cpp TestBodyMeasurer.cpp
-          TestMeshMeasurer.cpp
+          TestMeshMeasurer.cpp TestGivenLandmarks.cpp
           SyntheticBodies.cpp
-  DEPS sf::measure LABELS unit)
+  DEPS sf::measure sf::phantom LABELS unit)
 
 find_package(nlohmann_json 3.11 REQUIRED)
 sf_add_test(test_measure_truth
