@@ -68,12 +68,13 @@ void AxisSections::buildBins(const std::vector<Triangle>& triangles, const std::
     for (size_t b = binOf(lo); b <= binOf(hi); ++b) ++binStart_[b + 1];
   }
   for (size_t b = 0; b < bins; ++b) binStart_[b + 1] += binStart_[b];
-  binTriangles_.resize(binStart_.back());
+  triangles_ = &triangles;
+  binFaces_.resize(binStart_.back());
   std::vector<uint32_t> fill(binStart_.begin(), binStart_.end() - 1);
   for (size_t k = 0; k < triangles.size(); ++k) {
     if (!kept(k)) continue;
     const auto [lo, hi] = range(triangles[k]);
-    for (size_t b = binOf(lo); b <= binOf(hi); ++b) binTriangles_[fill[b]++] = triangles[k];
+    for (size_t b = binOf(lo); b <= binOf(hi); ++b) binFaces_[fill[b]++] = uint32_t(k);
   }
 }
 
@@ -110,7 +111,9 @@ Vec3d AxisSections::centre(double t) const { return centreOfPoints(section(t), t
 
 Vec3d AxisSections::centreOf(const std::vector<Vec3>& vertices, const std::vector<Triangle>& triangles,
                              const Vec3d& axis, double t) {
-  const AxisSections frame(vertices, {}, axis);  // no bins: the axis' frame only
+  AxisSections frame;  // no bins: the axis' frame only
+  frame.vertices_ = &vertices;
+  frame.setFrame(axis);
   std::vector<Vec2> points;
   Segment segment;
   for (const Triangle& tri : triangles) {

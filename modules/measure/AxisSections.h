@@ -16,13 +16,17 @@ public:
   struct Segment { Vec3 a, b; };
 
   AxisSections() = default;
-  // vertices are borrowed and must outlive this object; axis need not be unit.
+  // vertices and triangles are borrowed and must outlive this object; axis
+  // need not be unit.
   AxisSections(const std::vector<Vec3>& vertices, const std::vector<Triangle>& triangles, Vec3d axis);
+  AxisSections(const std::vector<Vec3>& vertices, std::vector<Triangle>&& triangles, Vec3d axis) = delete;
   // The triangles k with keep[k] != 0 only (keep.size() == triangles.size()):
   // a byte per face instead of a copy of the kept faces (the trunk's are a few
   // MB, and a large short-lived buffer costs its page faults on every call).
   AxisSections(const std::vector<Vec3>& vertices, const std::vector<Triangle>& triangles,
                const std::vector<uint8_t>& keep, Vec3d axis);
+  AxisSections(const std::vector<Vec3>& vertices, std::vector<Triangle>&& triangles,
+               const std::vector<uint8_t>& keep, Vec3d axis) = delete;
 
   // Calls visit(Segment) for every triangle crossing the plane at t (points in 3D).
   template <class Visit> void forEachSegment(double t, Visit&& visit) const;
@@ -67,13 +71,16 @@ private:
   bool alongZ_ = false;
   Vec3d axis_ = Vec3d::UnitZ(), u_ = Vec3d::UnitX(), v_ = Vec3d::UnitY();
   double tLow_ = 0, tHigh_ = 0, binWidth_ = 1;
-  // CSR: the triangles of bin b are binTriangles_[binStart_[b]..binStart_[b+1])
-  // in their input order; a triangle spanning several bins is in each. The
+  // CSR: the triangles of bin b are (*triangles_)[binFaces_[k]] for k in
+  // [binStart_[b], binStart_[b+1]), in their input order; a triangle spanning
+  // several bins is in each. Indices, not copies: a third of the memory (the
+  // trunk's bins are the measure step's largest buffer). The
   // vertices' coordinates along the axis are computed where they are needed:
   // a per-vertex array would be cleared and filled for every one of the
   // measure step's eight sections sets (docs/measurements.md "Speed").
   std::vector<uint32_t> binStart_;
-  std::vector<Triangle> binTriangles_;
+  const std::vector<Triangle>* triangles_ = nullptr;
+  std::vector<uint32_t> binFaces_;
 };
 
 // The segment where the plane at t crosses triangle tri, whose vertices lie at
@@ -103,7 +110,7 @@ void AxisSections::forEachSegment(double t, Visit&& visit) const {
   const std::vector<Vec3>& p = *vertices_;
   Segment segment;
   for (uint32_t k = binStart_[b]; k < binStart_[b + 1]; ++k) {
-    const Triangle& tri = binTriangles_[k];
+    const Triangle& tri = (*triangles_)[binFaces_[k]];
     const double tv[3] = {coordinate(p[size_t(tri[0])]), coordinate(p[size_t(tri[1])]),
                           coordinate(p[size_t(tri[2])])};
     if (crossTriangle(p, tri, tv, t, segment)) visit(segment);

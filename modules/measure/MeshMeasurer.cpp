@@ -82,14 +82,21 @@ MeshMeasurer::MeshMeasurer(const std::vector<Vec3>& vertices, const std::vector<
                            const MeasureOptions& options)
     : vertices_(vertices), faces_(faces), part_(vertexPart), options_(options), floor_(floorZ),
       stature_(stature) {
-  // The limbs' faces in one pass (a face has two or more vertices in at most
-  // one part): each limb's sections are binned from its own list.
-  for (const Triangle& t : faces_) {
+  // The limbs' faces (a face has two or more vertices in at most one part):
+  // each limb's sections are binned from its own list. Counted first, so
+  // that each list is one allocation of its final size.
+  auto majorLimb = [&](const Triangle& t) {
     const uint8_t a = part_[size_t(t[0])], b = part_[size_t(t[1])], c = part_[size_t(t[2])];
     const uint8_t major = (a == b || a == c) ? a : (b == c ? b : uint8_t(kPartCount));
-    if (major < kPartCount && Part(major) != Part::Torso && Part(major) != Part::Head)
-      partFaces_[major].push_back(t);
-  }
+    const bool limb = major < kPartCount && Part(major) != Part::Torso && Part(major) != Part::Head;
+    return limb ? int(major) : -1;
+  };
+  std::array<size_t, kPartCount> counts{};
+  for (const Triangle& t : faces_)
+    if (const int p = majorLimb(t); p >= 0) ++counts[size_t(p)];
+  for (size_t p = 0; p < kPartCount; ++p) partFaces_[p].reserve(counts[p]);
+  for (const Triangle& t : faces_)
+    if (const int p = majorLimb(t); p >= 0) partFaces_[size_t(p)].push_back(t);
 }
 
 const Vec3* MeshMeasurer::given(const char* name) const {
