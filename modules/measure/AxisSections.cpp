@@ -57,9 +57,14 @@ void AxisSections::buildBins(const std::vector<Triangle>& triangles, const std::
   tHigh_ = high;
   const double span = std::max(tHigh_ - tLow_, 1e-3);
   binWidth_ = std::clamp(extentSum / double(triangleCount_), span / 100000.0, span / 16.0);
+  perBin_ = 1.0 / binWidth_;
   const size_t bins = size_t(span / binWidth_) + 2;
-  auto binOf = [&](double t) {
-    return std::min(bins - 1, size_t(std::max(0.0, (t - tLow_) / binWidth_)));
+  // The same bin function as forEachSegment's (a multiplication, not a
+  // division): a triangle is in every bin from its low end's to its high
+  // end's, so the bin of any t in its range holds it.
+  const double origin = low, perBin = perBin_;
+  auto binOf = [bins, origin, perBin](double t) {
+    return std::min(bins - 1, size_t(std::max(0.0, (t - origin) * perBin)));
   };
   binStart_.assign(bins + 1, 0);
   for (size_t k = 0; k < triangles.size(); ++k) {

@@ -70,7 +70,7 @@ private:
   size_t triangleCount_ = 0;
   bool alongZ_ = false;
   Vec3d axis_ = Vec3d::UnitZ(), u_ = Vec3d::UnitX(), v_ = Vec3d::UnitY();
-  double tLow_ = 0, tHigh_ = 0, binWidth_ = 1;
+  double tLow_ = 0, tHigh_ = 0, binWidth_ = 1, perBin_ = 1;  // perBin_ = 1 / binWidth_
   // CSR: the triangles of bin b are (*triangles_)[binFaces_[k]] for k in
   // [binStart_[b], binStart_[b+1]), in their input order; a triangle spanning
   // several bins is in each. Indices, not copies: a third of the memory (the
@@ -106,7 +106,7 @@ template <class Visit>
 void AxisSections::forEachSegment(double t, Visit&& visit) const {
   if (triangleCount_ == 0 || t < tLow_ || t > tHigh_) return;
   const size_t bins = binStart_.size() - 1;
-  const size_t b = std::min(bins - 1, size_t((t - tLow_) / binWidth_));
+  const size_t b = std::min(bins - 1, size_t(std::max(0.0, (t - tLow_) * perBin_)));
   const std::vector<Vec3>& p = *vertices_;
   Segment segment;
   for (uint32_t k = binStart_[b]; k < binStart_[b + 1]; ++k) {
