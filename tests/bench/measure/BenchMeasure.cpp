@@ -102,6 +102,21 @@ void BM_MeasureAllSizesPhantom(benchmark::State& state) {
 }
 BENCHMARK(BM_MeasureAllSizesPhantom)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
 
+// The two bodies above in turn, as a batch or a Studio session meets bodies of
+// different sizes: each call's buffers are then not the previous call's
+// (their page faults count; measuring one body over and over hides them).
+void BM_MeasureTwoBodiesInTurn(benchmark::State& state) {
+  const Body body = makeBody();
+  const sf::PhantomBody phantom(sf::PhantomSizes{});
+  const sf::PhantomMesh& mesh = phantom.mesh();
+  for (auto _ : state) {
+    const sf::Measurements a = sf::measureMesh(body.vertices, body.faces, body.part, &body.landmarks);
+    const sf::Measurements b = sf::measureMesh(mesh.vertices, mesh.faces, mesh.part, &phantom.landmarks());
+    benchmark::DoNotOptimize(a.values.size() + b.values.size());
+  }
+}
+BENCHMARK(BM_MeasureTwoBodiesInTurn)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
+
 }  // namespace
 
 BENCHMARK_MAIN();
