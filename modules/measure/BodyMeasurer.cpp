@@ -127,6 +127,8 @@ double BodyMeasurer::hipLevel(double low, double high) const {
 }
 
 Vec3 BodyMeasurer::navel(double crotchZ, double armpitZ, double xPlane) const {
+  if (const auto it = options_.givenLandmarks.find("navel"); it != options_.givenLandmarks.end())
+    return it->second;
   const double z = navelLevel(crotchZ, armpitZ, options_);
   const auto y = body_.frontY(z, xPlane);
   if (!y) levelNotFound("navel (nothing on the front midline)");
@@ -180,7 +182,7 @@ Measurements BodyMeasurer::measure(const Landmarks* landmarks) const {
   m.set("hip", body_.girth(hip), hip);
   const Level hipMax = maxGirth(hipLow, w.z);
   m.set("hip_max", hipMax.girth, hipMax.z);
-  const Vec3 navelPoint = placedLandmark(landmarks, "navel").value_or(navel(crotch, chestTop, midX));
+  const Vec3 navelPoint = navel(crotch, chestTop, midX);
   m.set("waist_navel", body_.girth(navelPoint.z()), navelPoint.z());
   m.points["navel"] = navelPoint;
   return m;

@@ -5,7 +5,6 @@
 // and the ground truth's README ("Measurements"); every girth is the
 // horizontal convex-hull perimeter of the arms-excluded section.
 #include "core/Landmarks.h"
-#include <optional>
 #include "core/Measurements.h"
 #include "core/Types.h"
 #include "measure/MeshSections.h"
@@ -76,12 +75,16 @@ struct MeasureOptions {
   // The neck base is where the girth, going down from the neck's smallest,
   // has grown by this fraction of it (the flare into the shoulders).
   double neckBaseFlare = 0.1;
-  // The acromion is where the shoulder's top outline, coming in from over
-  // the arm, gets flatter than this slope (dz/dx; 0.7 = 35 degrees: the
-  // shoulder's top slopes 15-25 degrees, an arm abducted 45 degrees or less
-  // 45 or more); the slope is taken over a chord this long, mm.
-  double acromionSlope = 0.7;
-  double acromionSlopeBase = 6.0;
+  // The acromion: the corner where the shoulder's top line meets the arm's
+  // top line on the frontal outline. The shoulder line is fitted between
+  // these fractions of the way from the midline out to the armpit (clear of
+  // the neck's side), the arm line between these fractions of stature
+  // beyond the armpit (over the arm, still above the armpit).
+  double acromionShoulderLine[2] = {0.6, 0.9};
+  double acromionArmLine[2] = {0.035, 0.055};
+  // The acromion's y: the middle of the shoulder's top ridge, the stretch of
+  // its vertical section within this of the top, mm.
+  double acromionRidgeBand = 2.0;
   // The navel level as a fraction of the way from the crotch to the armpits
   // (docs/measurements.md: the meshes have no pit at the navel).
   double navelShare = 0.495;
@@ -90,28 +93,34 @@ struct MeasureOptions {
   // that depends on them (waist_height, hip_height, back_waist_length, the
   // hip_max search range) reads as it did when they were found.
   std::map<std::string, double> givenLevels;
+  // Landmarks placed by hand (the Studio's drag), used instead of the ones
+  // measureMesh finds: body frame, mm, by report.json's names
+  // (givenLandmarkNames()). The sizes that rest on one follow it: the
+  // acromions shoulder_width and arm_length; the cervicale shoulder_width
+  // and back_waist_length; a wrist, knee or ankle its girth (taken at the
+  // landmark's section) and arm_length, knee_height; the navel waist_navel.
+  std::map<std::string, Vec3> givenLandmarks;
   // body_mass_kg = body_volume_l * density (kg/L).
   double density = 1.04;
 };
 
+// The landmarks MeasureOptions::givenLandmarks may hold.
+inline const std::vector<std::string>& givenLandmarkNames() {
+  static const std::vector<std::string> names = {
+      "left_acromion", "right_acromion", "cervicale", "left_wrist", "right_wrist", "left_knee",
+      "right_knee", "left_ankle", "right_ankle", "navel"};
+  return names;
+}
+
 // Throws sf::Error(BadInput) on inconsistent input (sizes, indices), a body
 // without a torso, or levels that cannot be found. landmarks may be null (or
 // not valid): the crotch height then comes from the lowest torso point and the
-// armpit heights are not reported.
+// armpit heights are not reported. A given landmark of another name is
+// sf::Error(BadUsage). Measured landmarks flagged manual and located in
+// `landmarks` (placed by hand: a Studio drag, a body file) join the given ones.
 Measurements measureMesh(const std::vector<Vec3>& vertices, const std::vector<Triangle>& faces,
                          const std::vector<uint8_t>& vertexPart, const Landmarks* landmarks,
                          const MeasureOptions& options = {});
-
-// The position the user placed landmark `name` (Landmarks::kNames) at by hand
-// (Studio drag, flagged manual), if any. The measure step then takes the sizes
-// that rest on it there instead of finding the landmark itself.
-inline std::optional<Vec3> placedLandmark(const Landmarks* landmarks, const char* name) {
-  if (!landmarks) return std::nullopt;
-  const size_t i = Landmarks::indexOf(name);
-  if (i == Landmarks::kCount || i < Landmarks::kDetectedCount) return std::nullopt;
-  const Landmark& l = landmarks->at(i);
-  return l.manual && l.located ? std::optional<Vec3>(l.position) : std::nullopt;
-}
 
 // The navel's height (waist_navel's level) from the crotch and the armpits'
 // mean height: options.navelShare of the way up (docs/measurements.md).

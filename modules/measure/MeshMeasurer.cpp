@@ -29,6 +29,28 @@ Vec3 extremeCrossing(const AxisSections& s, double t, const Vec3d& dir) {
   return best;
 }
 
+// The top of a vertical section (plane x = t): the highest z, with y at the
+// middle of the ridge, the stretch of the section within band of that z.
+// The shoulder's top is flat front to back, so the single highest point
+// wanders along it (10-17 mm between a body mesh and its truth mesh).
+Vec3 ridgeTop(const AxisSections& s, double t, double band) {
+  const Vec3 top = extremeCrossing(s, t, Vec3d::UnitZ());
+  const double floor = double(top.z()) - band;
+  double yLow = top.y(), yHigh = top.y();
+  s.forEachSegment(t, [&](const AxisSections::Segment& seg) {
+    const double za = seg.a.z(), zb = seg.b.z();
+    if (za < floor && zb < floor) return;
+    // The part of the segment at or above the band's floor.
+    auto at = [&](double w) { return double(seg.a.y()) + w * (double(seg.b.y()) - seg.a.y()); };
+    const double w = za == zb ? 0.0 : std::clamp((floor - za) / (zb - za), 0.0, 1.0);
+    for (const double y : {za >= floor ? double(seg.a.y()) : at(w), zb >= floor ? double(seg.b.y()) : at(w)}) {
+      yLow = std::min(yLow, y);
+      yHigh = std::max(yHigh, y);
+    }
+  });
+  return Vec3(top.x(), float(0.5 * (yLow + yHigh)), top.z());
+}
+
 // Length of the chain of the convex hull of (z, y) samples on their +y side
 // (a tape laid down a profile bridges its hollows), from the first sample to
 // the last; samples sorted by z.
@@ -56,21 +78,33 @@ bool isLeft(Part p) { return p == Part::LeftArm || p == Part::LeftLeg; }
 }  // namespace
 
 MeshMeasurer::MeshMeasurer(const std::vector<Vec3>& vertices, const std::vector<Triangle>& faces,
-                           const std::vector<uint8_t>& vertexPart, const BodySections& trunk,
+                           const std::vector<uint8_t>& vertexPart, double floorZ, double stature,
                            const MeasureOptions& options)
-    : vertices_(vertices), faces_(faces), part_(vertexPart), trunk_(trunk), options_(options),
-      floor_(trunk.lowestZ()), stature_(trunk.highestZ() - trunk.lowestZ()) {
-  // The limbs' faces in one pass (a face has two or more vertices in at most
-  // one part): each limb's sections are binned from its own list.
-  for (const Triangle& t : faces_) {
+    : vertices_(vertices), faces_(faces), part_(vertexPart), options_(options), floor_(floorZ),
+      stature_(stature) {
+  // The limbs' faces (a face has two or more vertices in at most one part):
+  // each limb's sections are binned from its own list. Counted first, so
+  // that each list is one allocation of its final size.
+  auto majorLimb = [&](const Triangle& t) {
     const uint8_t a = part_[size_t(t[0])], b = part_[size_t(t[1])], c = part_[size_t(t[2])];
     const uint8_t major = (a == b || a == c) ? a : (b == c ? b : uint8_t(kPartCount));
-    if (major < kPartCount && Part(major) != Part::Torso && Part(major) != Part::Head)
-      partFaces_[major].push_back(t);
-  }
+    const bool limb = major < kPartCount && Part(major) != Part::Torso && Part(major) != Part::Head;
+    return limb ? int(major) : -1;
+  };
+  std::array<size_t, kPartCount> counts{};
+  for (const Triangle& t : faces_)
+    if (const int p = majorLimb(t); p >= 0) ++counts[size_t(p)];
+  for (size_t p = 0; p < kPartCount; ++p) partFaces_[p].reserve(counts[p]);
+  for (const Triangle& t : faces_)
+    if (const int p = majorLimb(t); p >= 0) partFaces_[size_t(p)].push_back(t);
 }
 
-LegSizes MeshMeasurer::leg(Part side, double crotchZ, const Landmarks* placed) const {
+const Vec3* MeshMeasurer::given(const char* name) const {
+  const auto it = options_.givenLandmarks.find(name);
+  return it == options_.givenLandmarks.end() ? nullptr : &it->second;
+}
+
+LegSizes MeshMeasurer::leg(Part side, double crotchZ) const {
   const AxisSections s(vertices_, partFaces_[size_t(side)], Vec3d::UnitZ());
   if (s.empty()) notFound(std::string(partName(side)) + " (no triangles)");
   const double S = stature_, step = options_.limbSearchStep, tol = options_.limbPlateau;
@@ -79,33 +113,35 @@ LegSizes MeshMeasurer::leg(Part side, double crotchZ, const Landmarks* placed) c
   auto at = [&](const PlateauLevel& p, const Vec3d& markDir) {
     return LimbGirth{p.t, p.value, extremeCrossing(s, p.t, markDir)};
   };
-  const bool left = isLeft(side);
-  // A landmark the user placed is the level itself, the landmark where it is.
-  auto placedAt = [&](const char* name, PlateauLevel& level) -> std::optional<Vec3> {
-    const std::optional<Vec3> p = placedLandmark(placed, name);
-    if (p) level = {double(p->z()), g(p->z()), g(p->z())};
-    return p;
-  };
+  const std::string prefix = isLeft(side) ? "left_" : "right_";
+  // A hand-placed landmark: the girth at its height, the landmark itself.
+  auto atGiven = [&](const Vec3& p) { return LimbGirth{p.z(), g(p.z()), p}; };
   LegSizes out;
   // Ankle: the smallest girth above the foot; calf: the largest below the knee.
-  PlateauLevel ankle = plateauExtreme(g, floor_ + 0.04 * S, floor_ + 0.2 * S, step, tol, true);
-  const std::optional<Vec3> placedAnkle = placedAt(left ? "left_ankle" : "right_ankle", ankle);
-  if (!(ankle.value > 0)) notFound("ankle");
-  out.ankle = at(ankle, lateral);
-  if (placedAnkle) out.ankle.landmark = *placedAnkle;
-  const PlateauLevel calf = plateauExtreme(g, ankle.t + 0.025 * S, floor_ + 0.26 * S, step, tol, false);
+  if (const Vec3* p = given((prefix + "ankle").c_str())) {
+    out.ankle = atGiven(*p);
+  } else {
+    const PlateauLevel ankle = plateauExtreme(g, floor_ + 0.04 * S, floor_ + 0.2 * S, step, tol, true);
+    if (!(ankle.value > 0)) notFound("ankle");
+    out.ankle = at(ankle, lateral);
+  }
+  if (!(out.ankle.girth > 0)) notFound("ankle (no leg section at the given ankle)");
+  const PlateauLevel calf = plateauExtreme(g, out.ankle.level + 0.025 * S, floor_ + 0.26 * S, step, tol, false);
   if (!(calf.value > 0)) notFound("calf");
   out.calf = at(calf, lateral);
   // Knee: the narrowest section in the knee's band of the crotch height (the
   // leg has a second, shallower dip above the knee on some bodies).
-  const double legLength = crotchZ - floor_;
-  PlateauLevel knee =
-      plateauExtreme(g, floor_ + options_.kneeBand[0] * legLength,
-                     floor_ + options_.kneeBand[1] * legLength, step, options_.kneePlateau, true);
-  const std::optional<Vec3> placedKnee = placedAt(left ? "left_knee" : "right_knee", knee);
-  if (!(knee.value > 0)) notFound("knee");
-  out.knee = at(knee, front);
-  if (placedKnee) out.knee.landmark = *placedKnee;
+  if (const Vec3* p = given((prefix + "knee").c_str())) {
+    out.knee = atGiven(*p);
+  } else {
+    const double legLength = crotchZ - floor_;
+    const PlateauLevel knee =
+        plateauExtreme(g, floor_ + options_.kneeBand[0] * legLength,
+                       floor_ + options_.kneeBand[1] * legLength, step, options_.kneePlateau, true);
+    if (!(knee.value > 0)) notFound("knee");
+    out.knee = at(knee, front);
+  }
+  if (!(out.knee.girth > 0)) notFound("knee (no leg section at the given knee)");
   // Thigh: the largest girth just below the crotch.
   const PlateauLevel thigh = plateauExtreme(g, crotchZ - options_.thighBelowCrotchMax,
                                             crotchZ - options_.thighBelowCrotchMin, 0.5 * step, tol, false);
@@ -139,7 +175,14 @@ ArmSizes MeshMeasurer::arm(Part side, const Vec3& armpit) const {
       plateauExtreme(g, tArmpit + options_.upperArmFrom * S, tArmpit + 0.12 * S, step, tol, false);
   if (!(upperArm.value > 0)) notFound("upper arm");
   out.upperArm = {level(upperArm.t), upperArm.value, extremeCrossing(s, upperArm.t, lateral)};
-  // Wrist: the narrowest section between the forearm and the palm.
+  // Wrist: the narrowest section between the forearm and the palm; a given
+  // wrist: the section through it.
+  if (const Vec3* p = given(isLeft(side) ? "left_wrist" : "right_wrist")) {
+    const double t = s.coordinate(*p);
+    out.wrist = {level(t), g(t), *p};
+    if (!(out.wrist.girth > 0)) notFound("wrist (no arm section at the given wrist)");
+    return out;
+  }
   const PlateauLevel wrist = plateauExtreme(g, tEnd - 0.2 * S, tEnd - 0.08 * S, step, tol, true);
   if (!(wrist.value > 0)) notFound("wrist");
   out.wrist = {level(wrist.t), wrist.value, extremeCrossing(s, wrist.t, lateral)};
@@ -154,15 +197,17 @@ std::vector<Triangle> MeshMeasurer::upperBodyFaces(double z) const {
   return out;
 }
 
-Vec3 MeshMeasurer::acromion(Part side, const Vec3& armpit, const std::vector<Triangle>& upperBody) const {
+Vec3 MeshMeasurer::acromion(Part side, const Vec3& armpit, double midX,
+                            const std::vector<Triangle>& upperBody) const {
   const double sign = isLeft(side) ? 1.0 : -1.0;
-  const double half = 0.5 * options_.acromionSlopeBase, step = 0.5, steep = -options_.acromionSlope;
-  const double from = armpit.x() + sign * 0.04 * stature_, to = 0.5 * armpit.x();
-  // The frontal outline's top z per x over the shoulder: vertical sections
-  // (planes x = const) of the triangles above the armpit. Only planes between
-  // from and to (and half a slope chord beyond) are cut: the triangles outside
-  // that strip are left out of the bins.
-  const double stripLow = std::min(from, to) - half - 1.0, stripHigh = std::max(from, to) + half + 1.0;
+  const double halfWidth = armpit.x() - midX;  // signed: + on the left
+  const double shoulderFrom = midX + options_.acromionShoulderLine[0] * halfWidth;
+  const double shoulderTo = midX + options_.acromionShoulderLine[1] * halfWidth;
+  const double armFrom = armpit.x() + sign * options_.acromionArmLine[0] * stature_;
+  const double armTo = armpit.x() + sign * options_.acromionArmLine[1] * stature_;
+  // The frontal outline's top z per x: vertical sections (planes x = const)
+  // of the triangles above the armpit in the strip the two lines span.
+  const double stripLow = std::min(shoulderFrom, armTo) - 1.0, stripHigh = std::max(shoulderFrom, armTo) + 1.0;
   std::vector<Triangle> tris;
   for (const Triangle& t : upperBody) {
     bool above = true, left = true, right = true;
@@ -175,32 +220,35 @@ Vec3 MeshMeasurer::acromion(Part side, const Vec3& armpit, const std::vector<Tri
     if (above && !left && !right) tris.push_back(t);
   }
   const AxisSections vertical(vertices_, tris, Vec3d::UnitX());
-  auto top = [&](double x) { return extremeCrossing(vertical, x, Vec3d::UnitZ()); };
-  // Walk inwards from over the arm until the outline is flatter than the
-  // threshold (the deltoid rounds into the shoulder's top): inwards, because
-  // the neck's side is steep too.
-  auto slopeAt = [&](double x) {  // dz per mm outwards
-    return (top(x + sign * half).z() - top(x - sign * half).z()) / (2 * half);
-  };
-  double prevX = from, prevSlope = slopeAt(from);
-  bool onArm = prevSlope < steep;
-  for (double x = from - sign * step; sign * (x - to) >= 0; x -= sign * step) {
-    const double slope = slopeAt(x);
-    if (slope < steep) onArm = true;
-    else if (onArm) {
-      // Linear interpolation of the threshold's crossing between the samples.
-      const double w = (prevSlope - steep) / (prevSlope - slope);
-      return top(prevX + w * (x - prevX));
+  // Least-squares line z = a + b x through the outline's tops every 1 mm.
+  auto fitLine = [&](double from, double to) {
+    double n = 0, sx = 0, sz = 0, sxx = 0, sxz = 0;
+    const double lo = std::min(from, to), hi = std::max(from, to);
+    for (double x = lo; x <= hi + 1e-9; x += 1.0) {
+      const Vec3 top = extremeCrossing(vertical, x, Vec3d::UnitZ());
+      if (!(top.z() > armpit.z())) continue;  // no triangle there
+      n += 1, sx += x, sz += top.z(), sxx += x * x, sxz += x * top.z();
     }
-    prevX = x;
-    prevSlope = slope;
-  }
-  notFound("acromion");
+    const double det = n * sxx - sx * sx;
+    if (n < 3 || !(std::abs(det) > 0)) notFound("acromion (no shoulder outline)");
+    const double b = (n * sxz - sx * sz) / det;
+    return Eigen::Vector2d((sz - b * sx) / n, b);  // (a, b)
+  };
+  // The shoulder's corner: where the shoulder's top line (sloping 15-25
+  // degrees) meets the arm's top line (the arm's abduction); both are fits
+  // over stretches clear of the deltoid's rounding, which a body mesh and
+  // its truth mesh round differently (a slope threshold on the outline
+  // itself moved 5-10 mm between them).
+  const Eigen::Vector2d shoulderLine = fitLine(shoulderFrom, shoulderTo), armLine = fitLine(armFrom, armTo);
+  if (!(std::abs(shoulderLine.y() - armLine.y()) > 1e-3)) notFound("acromion (shoulder and arm lines parallel)");
+  const double x = (armLine.x() - shoulderLine.x()) / (shoulderLine.y() - armLine.y());
+  if (!(sign * (x - shoulderTo) > 0 && sign * (armTo - x) > 0)) notFound("acromion (no shoulder corner)");
+  return ridgeTop(vertical, x, options_.acromionRidgeBand);
 }
 
-LimbGirth MeshMeasurer::neckBase(double armpitZ) const {
+LimbGirth MeshMeasurer::neckBase(const BodySections& trunk, double armpitZ) const {
   const double S = stature_;
-  auto g = [&](double z) { return trunk_.girth(z); };
+  auto g = [&](double z) { return trunk.girth(z); };
   const PlateauLevel neck = plateauExtreme(g, armpitZ, floor_ + 0.9 * S, options_.limbSearchStep,
                                            options_.limbPlateau, true);
   if (!(neck.value > 0)) notFound("neck");
@@ -252,11 +300,11 @@ double MeshMeasurer::shoulderWidth(const Vec3& left, const Vec3& right, const Ve
   return convexHullPerimeter(points) - (b - a).norm();
 }
 
-double MeshMeasurer::backWaistLength(const Vec3& cervicale, double waistZ) const {
+double MeshMeasurer::backWaistLength(const BodySections& trunk, const Vec3& cervicale, double waistZ) const {
   std::vector<Vec2> zy;
   const double step = 1.0;
   for (double z = waistZ; z < cervicale.z(); z += step)
-    if (const auto y = trunk_.backY(z, cervicale.x())) zy.emplace_back(float(z), float(*y));
+    if (const auto y = trunk.backY(z, cervicale.x())) zy.emplace_back(float(z), float(*y));
   zy.emplace_back(cervicale.z(), cervicale.y());
   if (zy.size() < 2) notFound("back profile");
   return posteriorTapeLength(zy);
@@ -264,31 +312,44 @@ double MeshMeasurer::backWaistLength(const Vec3& cervicale, double waistZ) const
 
 double MeshMeasurer::volumeLitres() const { return unionVolume(vertices_, faces_, part_) * 1e-6; }
 
-void MeshMeasurer::addTrunkSizes(const Vec3& leftArmpit, const Vec3& rightArmpit, Measurements& m,
-                                 const Landmarks* placed) const {
-  auto mean = [](double a, double b) { return 0.5 * (a + b); };
-  const std::vector<Triangle> upperBody = upperBodyFaces(std::min(leftArmpit.z(), rightArmpit.z()));
-  const std::optional<Vec3> placedLeft = placedLandmark(placed, "left_acromion");
-  const std::optional<Vec3> placedRight = placedLandmark(placed, "right_acromion");
-  const Vec3 left = placedLeft ? *placedLeft : acromion(Part::LeftArm, leftArmpit, upperBody);
-  const Vec3 right = placedRight ? *placedRight : acromion(Part::RightArm, rightArmpit, upperBody);
-  m.points["left_acromion"] = left;
-  m.points["right_acromion"] = right;
+Shoulders MeshMeasurer::shoulders(const Vec3& leftArmpit, const Vec3& rightArmpit) const {
+  Shoulders out;
+  out.upperBody = upperBodyFaces(std::min(leftArmpit.z(), rightArmpit.z()));
+  const double midX = 0.5 * (double(leftArmpit.x()) + rightArmpit.x());
+  const Vec3* left = given("left_acromion");
+  const Vec3* right = given("right_acromion");
+  out.left = left ? *left : acromion(Part::LeftArm, leftArmpit, midX, out.upperBody);
+  out.right = right ? *right : acromion(Part::RightArm, rightArmpit, midX, out.upperBody);
+  return out;
+}
 
-  const LimbGirth neck = neckBase(mean(leftArmpit.z(), rightArmpit.z()));
+void MeshMeasurer::addNeckAndBack(const BodySections& trunk, const Vec3& leftArmpit, const Vec3& rightArmpit,
+                                  Measurements& m) const {
+  const LimbGirth neck = neckBase(trunk, 0.5 * (double(leftArmpit.z()) + rightArmpit.z()));
   m.set("neck_base", neck.girth, neck.level);
-  const double midX = mean(leftArmpit.x(), rightArmpit.x());
-  const auto backY = trunk_.backY(neck.level, midX);
-  if (!backY) notFound("cervicale");
-  const Vec3 cervicale =
-      placedLandmark(placed, "cervicale").value_or(Vec3(float(midX), float(*backY), float(neck.level)));
+  Vec3 cervicale;
+  if (const Vec3* p = given("cervicale")) {
+    cervicale = *p;
+  } else {
+    const double midX = 0.5 * (double(leftArmpit.x()) + rightArmpit.x());
+    const auto backY = trunk.backY(neck.level, midX);
+    if (!backY) notFound("cervicale");
+    cervicale = Vec3(float(midX), float(*backY), float(neck.level));
+  }
   m.points["cervicale"] = cervicale;
-  m.set("shoulder_width", shoulderWidth(left, right, cervicale, upperBody), cervicale.z());
   const double waistZ = m.levels.at("waist");
-  m.set("back_waist_length", backWaistLength(cervicale, waistZ), waistZ);
+  m.set("back_waist_length", backWaistLength(trunk, cervicale, waistZ), waistZ);
   m.set("waist_height", waistZ - floor_, waistZ);
   const double hipZ = m.levels.at("hip");
   m.set("hip_height", hipZ - floor_, hipZ);
+}
+
+void MeshMeasurer::addShoulders(const Shoulders& shoulders, Measurements& m) const {
+  m.points["left_acromion"] = shoulders.left;
+  m.points["right_acromion"] = shoulders.right;
+  const Vec3 cervicale = m.points.at("cervicale");
+  m.set("shoulder_width", shoulderWidth(shoulders.left, shoulders.right, cervicale, shoulders.upperBody),
+        cervicale.z());
 }
 
 void MeshMeasurer::addVolume(double litres, Measurements& m) const {
@@ -297,7 +358,7 @@ void MeshMeasurer::addVolume(double litres, Measurements& m) const {
   m.density = options_.density;
 }
 
-void MeshMeasurer::addLimbSizes(const LimbSizes& limbs, Measurements& m, const Landmarks* placed) const {
+void MeshMeasurer::addLimbSizes(const LimbSizes& limbs, Measurements& m) const {
   auto mean = [](double a, double b) { return 0.5 * (a + b); };
   auto setLimb = [&](const char* name, const LimbGirth& l, const LimbGirth& r) {
     m.set(name, mean(l.girth, r.girth), mean(l.level, r.level));
@@ -317,12 +378,10 @@ void MeshMeasurer::addLimbSizes(const LimbSizes& limbs, Measurements& m, const L
   const ArmSizes &armL = limbs.leftArm, &armR = limbs.rightArm;
   setLimb("upper_arm", armL.upperArm, armR.upperArm);
   setLimb("wrist", armL.wrist, armR.wrist);
-  const Vec3 wristL = placedLandmark(placed, "left_wrist").value_or(armL.wrist.landmark);
-  const Vec3 wristR = placedLandmark(placed, "right_wrist").value_or(armR.wrist.landmark);
-  m.points["left_wrist"] = wristL;
-  m.points["right_wrist"] = wristR;
+  m.points["left_wrist"] = armL.wrist.landmark;
+  m.points["right_wrist"] = armR.wrist.landmark;
   const Vec3 left = m.points.at("left_acromion"), right = m.points.at("right_acromion");
-  const double armLength = mean((left - wristL).norm(), (right - wristR).norm());
+  const double armLength = mean((left - armL.wrist.landmark).norm(), (right - armR.wrist.landmark).norm());
   m.set("arm_length", armLength, mean(left.z(), right.z()));
 }
 

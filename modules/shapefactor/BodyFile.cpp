@@ -14,7 +14,7 @@ Landmarks landmarksOf(const BodyFileMeta& meta, const std::string& file) {
     l.confidence = 1.0;
   }
   // A measured landmark in the file was placed by hand: the sizes resting on
-  // it are taken there, as the Studio took them (placedLandmark).
+  // it are taken there, as the Studio took them (measureMesh).
   for (const auto& [name, position] : meta.landmarks) {
     const size_t i = Landmarks::indexOf(name);
     if (i < Landmarks::kDetectedCount || i == Landmarks::kCount) continue;
