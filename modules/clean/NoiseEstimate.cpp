@@ -19,11 +19,7 @@ std::vector<uint32_t> spreadSample(const std::vector<Vec3>& points, const PointG
   return out;
 }
 
-struct LocalPlane {
-  Vec3d centre, normal;
-};
-
-LocalPlane fitLocalPlane(const std::vector<Vec3>& points, const std::vector<uint32_t>& near) {
+SurfacePlane fitLocalPlane(const std::vector<Vec3>& points, const std::vector<uint32_t>& near) {
   Vec3d mean = Vec3d::Zero();
   for (uint32_t j : near) mean += points[j].cast<double>();
   mean /= double(near.size());
@@ -33,7 +29,8 @@ LocalPlane fitLocalPlane(const std::vector<Vec3>& points, const std::vector<uint
     cov.noalias() += d * d.transpose();
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  return {mean, eig.eigenvectors().col(0)};
+  return {mean, eig.eigenvectors().col(0), std::sqrt(std::max(0.0, eig.eigenvalues()(0)) / double(near.size())),
+          near.size()};
 }
 
 std::vector<uint32_t> neighboursOf(const std::vector<Vec3>& points, const PointGrid& grid,
@@ -62,34 +59,25 @@ double medianSpacing(const std::vector<Vec3>& points, const PointGrid& grid, siz
   return median(std::move(nearest));
 }
 
-namespace {
-
-// The distance of point i to the plane of its neighbours (see estimateNoise)
-// and their number, or nothing when it has fewer than 6.
-std::optional<std::pair<double, size_t>> distanceToLocalPlane(
-    const std::vector<Vec3>& points, const PointGrid& grid, uint32_t i, float radiusMm,
-    const std::vector<uint8_t>& mask) {
+std::optional<SurfacePlane> surfacePlaneAt(const std::vector<Vec3>& points, const PointGrid& grid,
+                                           uint32_t i, float radiusMm, const std::vector<uint8_t>& mask) {
   std::vector<uint32_t> near = neighboursOf(points, grid, points[i], i, radiusMm, mask);
   if (near.size() < 6) return std::nullopt;
-  // Neighbours round the noisy point lean towards its side of the surface;
-  // round its foot on the surface they do not.
-  const LocalPlane first = fitLocalPlane(points, near);
+  const SurfacePlane first = fitLocalPlane(points, near);
   const Vec3d p = points[i].cast<double>();
   const Vec3 foot = (p - first.normal * first.normal.dot(p - first.centre)).cast<float>();
   near = neighboursOf(points, grid, foot, i, radiusMm, mask);
   if (near.size() < 6) return std::nullopt;
-  const LocalPlane plane = fitLocalPlane(points, near);
-  return std::make_pair(std::abs(plane.normal.dot(p - plane.centre)), near.size());
+  return fitLocalPlane(points, near);
 }
-
-}  // namespace
 
 double estimateNoise(const std::vector<Vec3>& points, const PointGrid& grid, float radiusMm,
                      const std::vector<uint8_t>& mask, size_t samples) {
   const std::vector<uint32_t> sample = spreadSample(points, grid, mask, samples);
   std::vector<std::optional<std::pair<double, size_t>>> found(sample.size());
   parallelFor(sample.size(), [&](size_t k) {
-    found[k] = distanceToLocalPlane(points, grid, sample[k], radiusMm, mask);
+    const auto plane = surfacePlaneAt(points, grid, sample[k], radiusMm, mask);
+    if (plane) found[k] = std::make_pair(std::abs(plane->distance(points[sample[k]])), plane->neighbours);
   });
   std::vector<double> dist;
   double neighbours = 0;

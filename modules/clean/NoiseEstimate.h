@@ -1,8 +1,24 @@
 #pragma once
 // Sampling and noise of a scan from its own points (docs/cleaning.md).
 #include "clean/PointGrid.h"
+#include <optional>
 
 namespace sf {
+
+// The plane of the surface under point i: fitted to its neighbours within
+// radiusMm round the point's foot on a first fit (neighbours round the noisy
+// point itself lean towards its side); the point itself left out. rms is the
+// neighbours' spread about the plane (noise plus what the plane cannot
+// follow: curvature, a second surface). Nothing with fewer than 6 neighbours.
+struct SurfacePlane {
+  Vec3d centre, normal;
+  double rms = 0;
+  size_t neighbours = 0;
+  double distance(const Vec3& p) const { return normal.dot(p.cast<double>() - centre); }
+};
+std::optional<SurfacePlane> surfacePlaneAt(const std::vector<Vec3>& points, const PointGrid& grid,
+                                           uint32_t i, float radiusMm,
+                                           const std::vector<uint8_t>& mask = {});
 
 // Median distance from a point to its nearest neighbour, over an evenly
 // spread sample of the grid's points; 0 when no sampled point has a

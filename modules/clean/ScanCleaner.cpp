@@ -204,7 +204,13 @@ ScanCleaning cleanScan(const std::vector<Vec3>& pts, const CleanOptions& opt) {
   markStrayPoints(pts, grid, grid.cellSize(), opt.minNeighbours, out.cause);
   if (opt.removeFloor) removeFloor(pts, opt, out);
   markObjects(pts, grid, out.floor, opt, out.cause);
-  out.noiseMm = estimateNoise(pts, grid, grid.cellSize(), isBody(out.cause));
+  const std::vector<uint8_t> body = isBody(out.cause);
+  out.noiseMm = estimateNoise(pts, grid, grid.cellSize(), body);
+  if (opt.denoise.targetNoiseMm > 0 && out.noiseMm > opt.denoise.targetNoiseMm) {
+    const std::vector<Vec3> moved = bringNoiseTo(pts, grid, grid.cellSize(), out.noiseMm, body, opt.denoise);
+    for (size_t i = 0; i < pts.size(); ++i)
+      if (body[i]) out.bodyOnSurface.push_back(moved[i]);
+  }
   for (size_t i = 0; i < pts.size(); ++i)
     if (out.cause[i] != kBody) out.removedPoints.push_back(pts[i]);
   return out;

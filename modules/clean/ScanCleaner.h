@@ -9,8 +9,10 @@
 //    largest one of human size. Components lying within platformHeightMm of
 //    the floor (a turntable's rim or side) count as floor, tiny ones as
 //    stray points, the others as objects.
-// Also measures the point spacing and the noise of the body's points.
+// Also measures the point spacing and the noise of the body's points, and
+// brings a noisier body to the reference noise (SurfaceDenoise).
 #include "clean/FloorFinder.h"
+#include "clean/SurfaceDenoise.h"
 #include "core/ScanCleaning.h"
 #include <vector>
 
@@ -29,6 +31,7 @@ struct CleanOptions {
   double minBodySizeMm = 900.0;     // a human's bounding-box diagonal, at least
   double maxBodySizeMm = 3000.0;    // ... and at most
   FloorOptions floor;
+  DenoiseOptions denoise;           // noisier scans: body points brought to the reference noise
 };
 
 // Never throws on odd data: when no component is of human size, nothing is

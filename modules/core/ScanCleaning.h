@@ -32,6 +32,12 @@ struct ScanCleaning {
   std::optional<FloorPlane> floor;      // the plane the feet stand on, if any
   double noiseMm = 0.0;                 // estimated scanner noise (sigma)
   double spacingMm = 0.0;               // median distance to the nearest point
+  // A scan noisier than the reference: the body's points brought to the
+  // reference noise (docs/cleaning.md), in the loaded order of body points;
+  // empty otherwise. The clean step puts them in the scan and keeps the
+  // loaded ones in loadedBodyPoints (to run again from the loaded scan).
+  std::vector<Vec3> bodyOnSurface;
+  std::vector<Vec3> loadedBodyPoints;
 
   size_t count(PointCause c) const {
     size_t n = 0;

@@ -38,6 +38,12 @@ const std::vector<Binding>& bindings() {
       bind({"platform_height_mm", ParameterType::Double, d.platformHeightMm, 0, 1000, "mm",
             "Separate parts no higher than this over the floor (a turntable's rim) are floor", {}},
            &CleanOptions::platformHeightMm),
+      {{"target_noise_mm", ParameterType::Double, d.denoise.targetNoiseMm, 0, 10, "mm",
+        "A noisier body is brought to this noise (each point's offset from its local surface "
+        "plane scaled down), the noise the sizes are calibrated at; 0 = keep the points", {}},
+       [](CleanOptions& o, const ParameterSet& p, const ParameterSchema& s) {
+         o.denoise.targetNoiseMm = p.getDouble(s, "target_noise_mm");
+       }},
       bind({"min_object_points", ParameterType::Int, d.minObjectPoints, 1, 1e9, "points",
             "Separate parts with fewer points are stray points, not objects", {}},
            &CleanOptions::minObjectPoints),
@@ -93,6 +99,7 @@ void restoreLoaded(BodyState& s) {
   const ScanCleaning& c = *s.cleaning;
   if (!s.scan.faces.empty())
     throwBadUsage("clean cannot run twice on a mesh scan", "run the pipeline from 'load'");
+  if (!c.loadedBodyPoints.empty()) s.scan.points = c.loadedBodyPoints;
   merge(s.scan.points, c.cause, c.removedPoints);
   if (!s.scan.normals.empty()) merge(s.scan.normals, c.cause, c.removedNormals);
   for (auto& [name, values] : s.scan.extra) merge(values, c.cause, c.removedExtra.at(name));
@@ -123,6 +130,10 @@ protected:
     for (const Binding& b : bindings()) b.apply(options, p, schema);
     ScanCleaning cleaning = cleanScan(s.scan.points, options);
     keepBody(s.scan, cleaning);
+    if (cleaning.bodyOnSurface.size() == s.scan.points.size()) {
+      cleaning.loadedBodyPoints.swap(s.scan.points);
+      s.scan.points.swap(cleaning.bodyOnSurface);
+    }
     s.cleaning = std::move(cleaning);
   }
 };

@@ -6,17 +6,6 @@
 namespace sf::plugins {
 namespace {
 
-// The hull of noisy points lies outside the surface by more the noisier the
-// scan. Calibrated on six public scans with noise added (tests/integration/
-// scan/TestCleaning.cpp): the growth over the public set's 0.7 mm is
-// 5.6 (sigma - 0.7)^2 mm (+1.7 mm at sigma 1.27, +9.4 mm at 2.0).
-double noiseGrowth(const BodyState& s) {
-  constexpr double kReferenceSigma = 0.7, kGrowthPerMm2 = 5.6;
-  if (!s.cleaning || s.cleaning->noiseMm <= kReferenceSigma) return 0.0;
-  const double excess = s.cleaning->noiseMm - kReferenceSigma;
-  return kGrowthPerMm2 * excess * excess;
-}
-
 // The bust girth is set by the two breast apexes, which the 72-ray rings
 // round off (about -6 mm on the public scans); the scan points keep them. The
 // level stays the mesh's (a noisy point profile finds worse levels).
@@ -26,7 +15,7 @@ void retakeBustOnPoints(const BodyState& s, Measurements& m) {
   const MeasureOptions defaults;
   const CloudSections points(s.bodyPoints, s.labels->labels, defaults.slabHalfWidth,
                              defaults.profileHalfWidth);
-  m.set("bust", points.girth(level->second) - noiseGrowth(s), level->second);
+  m.set("bust", points.girth(level->second), level->second);
   m.fromScan.insert("bust");
 }
 

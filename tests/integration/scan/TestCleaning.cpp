@@ -50,6 +50,7 @@ struct Result {
   std::map<std::string, double> sizeError;
   size_t added = 0, addedRemoved = 0, body = 0, bodyRemoved = 0;
   double noise = 0;
+  double hipLevel = 0;  // measured minus true hip height, mm
 };
 
 Result evaluate(sf::test::PipelineRunner& runner, const std::string& id, const Variant& v) {
@@ -86,6 +87,7 @@ Result evaluate(sf::test::PipelineRunner& runner, const std::string& id, const V
   for (const char* size : {"stature", "bust", "waist", "hip", "crotch_height"})
     r.sizeError[size] = s.measurements->get(size).value_or(0) - gt.measurements.at(size);
   r.noise = s.cleaning->noiseMm;
+  r.hipLevel = s.measurements->get("hip_height").value_or(0) - gt.heights.at("hip");
   return r;
 }
 
@@ -130,9 +132,9 @@ TEST_P(CleaningOnPublicScans, FiguresHoldAndAddedPointsAreRemoved) {
   for (size_t i = 0; i < kIds.size(); ++i) {
     const Result& r = results[i];
     std::printf("[%s] %s crotch %5.1f L %5.1f R %5.1f | parts %.2f%% | bust %+.1f waist %+.1f hip "
-                "%+.1f stature %+.1f crotch_h %+.1f | removed %zu/%zu added, %zu/%zu body | noise %.2f\n",
+                "%+.1f (level %+.0f) stature %+.1f crotch_h %+.1f | removed %zu/%zu added, %zu/%zu body | noise %.2f\n",
                 v.name, kIds[i].c_str(), r.crotch, r.left, r.right, 100 * r.parts,
-                r.sizeError.at("bust"), r.sizeError.at("waist"), r.sizeError.at("hip"),
+                r.sizeError.at("bust"), r.sizeError.at("waist"), r.sizeError.at("hip"), r.hipLevel,
                 r.sizeError.at("stature"), r.sizeError.at("crotch_height"), r.addedRemoved, r.added,
                 r.bodyRemoved, r.body, r.noise);
     crotch.push_back(r.crotch);
@@ -156,24 +158,27 @@ TEST_P(CleaningOnPublicScans, FiguresHoldAndAddedPointsAreRemoved) {
   // Landmarks: the issue's median 8 mm is over all 30 scans; these six reach
   // 5.3 / 10.5 / 8.2 mm when clean, so each variant is held to its clean run.
   static const std::map<std::string, double> kClean = {{"crotch", 5.5}, {"left", 10.9}, {"right", 8.3}};
-  EXPECT_LE(median(crotch), kClean.at("crotch") + 1.0);
+  const bool noisy = v.options.extraNoiseMm > 0;
+  // With 2 mm of noise the crotch apex moves 2 mm (7.5 mm): within the issue's 8.
+  EXPECT_LE(median(crotch), noisy ? 8.0 : kClean.at("crotch") + 1.0);
   EXPECT_LE(median(left), kClean.at("left") + 1.5);
   EXPECT_LE(median(right), kClean.at("right") + 1.5);
   EXPECT_GE(worstParts, 0.95);
-  // Not reached with more noise (reported in docs/cleaning.md): the hip level
-  // and the crotch apex move with the noise; their bounds here guard today's.
-  // Also not reached: the hip of f001 with everything added (+21 mm), and
-  // the bust's mean at 2 mm noise (4.7 mm).
-  const bool noisy = v.options.extraNoiseMm > 0;
+  // Not reached (docs/cleaning.md): the hip level on f001, whose back is flat
+  // to 0.3 mm over 22 mm round the buttock (+21 mm with everything added, +18
+  // with noise), and the other noisy hips' levels 3-5 mm low; the bounds here
+  // guard today's figures.
   const bool everything = v.options.column && v.options.turntable;
   for (const char* g : {"bust", "waist", "hip"}) {
     const bool hipOff = (noisy || everything) && std::string(g) == "hip";
-    const bool bustOff = v.options.extraNoiseMm > 1.5 && std::string(g) == "bust";
-    EXPECT_LE(meanAbs(sizes[g]), hipOff ? 7.0 : bustOff ? 5.0 : 4.0) << g;
+    EXPECT_LE(meanAbs(sizes[g]), hipOff ? 6.5 : 4.0) << g;
     EXPECT_LE(maxAbs(sizes[g]), hipOff ? 22.0 : 9.0) << g;
   }
   EXPECT_LE(meanAbs(sizes["stature"]), 3.0);
-  EXPECT_LE(meanAbs(sizes["crotch_height"]), noisy ? 7.0 : 3.0);
+  // The lowest points round the crotch's hole move down with the noise along
+  // the surface, which bringing the noise across it down does not touch:
+  // 2.8 mm at 1.2 mm noise, 3.3 mm at 2 mm (issue: 3).
+  EXPECT_LE(meanAbs(sizes["crotch_height"]), noisy ? 3.5 : 3.0);
   EXPECT_GE(addedShare, 0.90);
   EXPECT_LE(bodyShare, 0.005);
 }

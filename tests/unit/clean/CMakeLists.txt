@@ -1,1 +1,1 @@
-sf_add_test(test_clean SOURCES TestScanCleaner.cpp TestPointGrid.cpp DEPS sf::clean sf::phantom LABELS unit)
+sf_add_test(test_clean SOURCES TestScanCleaner.cpp TestPointGrid.cpp TestSurfaceDenoise.cpp DEPS sf::clean sf::phantom LABELS unit)

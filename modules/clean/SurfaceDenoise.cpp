@@ -1,0 +1,81 @@
+#include "clean/SurfaceDenoise.h"
+#include "clean/NoiseEstimate.h"
+#include "core/ParallelFor.h"
+#include <Eigen/Dense>
+#include <cmath>
+#include <optional>
+
+namespace sf {
+namespace {
+
+// The surface under a point as heights over its plane: h = quadratic(u, v)
+// in the plane's frame, so curved places (the crotch's vault, an arm's
+// roundness) are followed as well as flat ones.
+struct SurfacePatch {
+  double offset = 0;  // the point's height over the fitted surface
+  double rms = 0;     // the neighbours' spread about it
+};
+
+std::optional<SurfacePatch> fitPatch(const std::vector<Vec3>& points, const PointGrid& grid,
+                                     uint32_t i, float radiusMm, const std::vector<uint8_t>& mask,
+                                     const SurfacePlane& surface) {
+  const SurfacePlane* plane = &surface;
+  const Vec3d p = points[i].cast<double>();
+  const Vec3d foot = p - plane->distance(points[i]) * plane->normal;
+  const Vec3d u = plane->normal.unitOrthogonal(), v = plane->normal.cross(u);
+  Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero();
+  auto basis = [&](const Vec3d& q) {
+    const Vec3d d = q - foot;
+    const double a = d.dot(u), b = d.dot(v);
+    return Eigen::Matrix<double, 6, 1>(1.0, a, b, a * a, a * b, b * b);
+  };
+  std::vector<uint32_t> near = grid.within(foot.cast<float>(), radiusMm, mask);
+  size_t n = 0;
+  for (uint32_t j : near) {
+    if (j == i) continue;
+    const Vec3d q = points[j].cast<double>();
+    const Eigen::Matrix<double, 6, 1> x = basis(q);
+    ata.noalias() += x * x.transpose();
+    atb.noalias() += x * plane->normal.dot(q - foot);
+    ++n;
+  }
+  if (n < 12) return std::nullopt;
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> solver(ata);
+  if (solver.info() != Eigen::Success) return std::nullopt;
+  const Eigen::Matrix<double, 6, 1> c = solver.solve(atb);
+  double sum = 0;
+  for (uint32_t j : near) {
+    if (j == i) continue;
+    const Vec3d q = points[j].cast<double>();
+    const double r = plane->normal.dot(q - foot) - basis(q).dot(c);
+    sum += r * r;
+  }
+  // The point sits over the foot (u = v = 0): the surface's height there is c[0].
+  return SurfacePatch{plane->normal.dot(p - foot) - c[0], std::sqrt(sum / double(n))};
+}
+
+}  // namespace
+
+std::vector<Vec3> bringNoiseTo(const std::vector<Vec3>& points, const PointGrid& grid, float radiusMm,
+                               double noiseMm, const std::vector<uint8_t>& mask,
+                               const DenoiseOptions& options) {
+  std::vector<Vec3> out = points;
+  if (!(options.targetNoiseMm > 0) || !(noiseMm > options.targetNoiseMm)) return out;
+  // Offset d = noise (the patch takes the shape out); keeping target / sigma
+  // of it leaves noise of the target's size.
+  const double keep = options.targetNoiseMm / noiseMm;
+  const double maxSpread = options.maxPlaneSpreadSigmas * noiseMm;
+  // Every point's patch is fitted to the unmoved points (out is written, points read).
+  parallelFor(points.size(), [&](size_t i) {
+    if (!mask.empty() && !mask[i]) return;
+    const auto plane = surfacePlaneAt(points, grid, uint32_t(i), radiusMm, mask);
+    if (!plane) return;
+    const auto patch = fitPatch(points, grid, uint32_t(i), radiusMm, mask, *plane);
+    if (!patch || patch->rms > maxSpread) return;
+    out[i] = (points[i].cast<double>() - (1.0 - keep) * patch->offset * plane->normal).cast<float>();
+  });
+  return out;
+}
+
+}  // namespace sf
