@@ -22,6 +22,8 @@ const char* const kHelp =
     "  --camera front|side|back|iso   (default front; body frame, subject faces -Y)\n"
     "  --transparent           RGBA PNG, background alpha 0\n"
     "  --colour-by part|height|distance   cloud colouring (default part)\n"
+    "  --removed               cloud: also the points the clean step removed (floor,\n"
+    "                          stray points, objects), in grey\n"
     "  --field NAME            heatmap: a per-vertex property of the mesh or model file\n"
     "                          (e.g. resid_rms, r2, part), or 'height'; with --size-name:\n"
     "                          factor (|r|, default), factor_normal (signed), r2\n"

@@ -66,6 +66,7 @@ RenderRequest readRequest(ArgumentList& args) {
     r.figure.camera = *preset;
   }
   r.figure.transparent = args.flag("--transparent");
+  r.showRemoved = args.flag("--removed");
   if (auto by = args.option("--colour-by")) r.colourBy = parseColouring(*by);
   if (auto by = args.option("--color-by")) r.colourBy = parseColouring(*by);
   r.field = args.option("--field").value_or("");

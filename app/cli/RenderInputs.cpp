@@ -156,8 +156,14 @@ void RenderScene::addView(vtkRenderer* renderer) const {
       in.parts = state_.labels ? &state_.labels->labels : nullptr;
       in.distances = distances_.empty() ? nullptr : &distances_;
       in.landmarks = state_.landmarks ? &*state_.landmarks : nullptr;
+      std::vector<Vec3> removed;
+      if (state_.cleaning && request_.showRemoved) {
+        removed = render::removedPointsShown(*state_.cleaning, state_.frame ? &*state_.frame : nullptr);
+        in.removed = &removed;
+      }
       render::CloudViewOptions options;
       options.coloring = request_.colourBy;
+      options.showRemoved = request_.showRemoved;
       render::addCloudView(renderer, in, options);
       break;
     }

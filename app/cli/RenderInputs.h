@@ -24,6 +24,7 @@ struct RenderRequest {
   std::string sizeName;     // heatmap of a model file: the size (e.g. bust)
   std::string reportPath;   // body mesh: report with scan_to_body (default: sibling)
   std::optional<render::RingRef> highlight;
+  bool showRemoved = false;  // cloud: the clean step's removed points in grey
   int benchFrames = 0;      // > 0: print frames per second instead of only writing the PNG
 };
 

@@ -31,13 +31,20 @@ CloudTab::CloudTab(QWidget* parent) : ViewTab(render::ViewKind::Cloud, parent) {
   depthShading_->setObjectName("cloudDepthShading");
   depthShading_->setToolTip(tr("Eye-dome lighting: darkens points behind their neighbours so the "
                                "surface of a raw cloud shows. Off while the camera moves."));
+  removed_ = new QCheckBox(tr("Removed points"));
+  removed_->setObjectName("cloudRemoved");
+  removed_->setChecked(true);
+  removed_->setToolTip(tr("Show in grey what the clean step took out (floor, platform, stray "
+                          "points, other objects): check that only those went."));
   controls()->addWidget(names_);
+  controls()->addWidget(removed_);
   controls()->addWidget(depthShading_);
   controls()->addStretch(1);
 
   dragger_ = new LandmarkDragger(view(), [this] { return shownLandmarks(); }, this);
   connect(coloring_, &QComboBox::currentIndexChanged, this, &CloudTab::refresh);
   connect(names_, &QCheckBox::toggled, this, &CloudTab::refresh);
+  connect(removed_, &QCheckBox::toggled, this, &CloudTab::refresh);
   connect(depthShading_, &QCheckBox::toggled, this, &CloudTab::refresh);
   connect(editLandmarks_, &QCheckBox::toggled, dragger_, &LandmarkDragger::setEnabled);
   connect(dragger_, &LandmarkDragger::dragged, this, [this](std::string name, Vec3 position) {
@@ -76,7 +83,13 @@ void CloudTab::buildScene(vtkRenderer* renderer) const {
   const bool labelled = aligned && state.labels && state.labels->labels.size() == input.points->size();
   if (labelled) input.parts = &state.labels->labels;
   if (landmarks) input.landmarks = &*landmarks;
+  std::vector<Vec3> removed;
+  if (state.cleaning) {
+    removed = render::removedPointsShown(*state.cleaning, aligned && state.frame ? &*state.frame : nullptr);
+    input.removed = &removed;
+  }
   render::CloudViewOptions options;
+  options.showRemoved = removed_->isChecked();
   options.coloring = render::CloudColoring(coloring_->currentData().toInt());
   if (options.coloring == render::CloudColoring::Part && !labelled)
     options.coloring = render::CloudColoring::Height;

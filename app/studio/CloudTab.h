@@ -1,6 +1,7 @@
 #pragma once
 // The raw cloud in the body frame coloured by part or height, with landmark
-// glyphs that can be dragged to correct a landmark.
+// glyphs that can be dragged to correct a landmark, and (a toggle) the points
+// the clean step removed, in grey.
 #include "ViewTab.h"
 #include "core/Landmarks.h"
 #include <optional>
@@ -35,6 +36,7 @@ private:
   QCheckBox* editLandmarks_;
   QCheckBox* depthShading_ = nullptr;
   QCheckBox* names_;
+  QCheckBox* removed_;
   LandmarkDragger* dragger_;
   std::optional<std::pair<std::string, Vec3>> dragPreview_;
 };

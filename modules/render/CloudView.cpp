@@ -161,7 +161,28 @@ std::vector<T> permuted(const std::vector<T>& values, const std::vector<uint32_t
   return out;
 }
 
+// Unlit points of one colour, like the cloud's (no normals).
+void addRemovedPoints(vtkRenderer* renderer, const std::vector<Vec3>& removed, float pointSize) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(newVertexPolyData(removed));
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(kRemovedGrey[0] / 255.0, kRemovedGrey[1] / 255.0, kRemovedGrey[2] / 255.0);
+  actor->GetProperty()->SetPointSize(pointSize);
+  actor->GetProperty()->SetLighting(false);
+  renderer->AddActor(actor);
+}
+
 }  // namespace
+
+std::vector<Vec3> removedPointsShown(const ScanCleaning& cleaning, const BodyFrame* frame) {
+  if (!frame) return cleaning.removedPoints;
+  std::vector<Vec3> out;
+  out.reserve(cleaning.removedPoints.size());
+  for (const Vec3& p : cleaning.removedPoints) out.push_back(frame->toBody(p));
+  return out;
+}
 
 vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
                        const CloudViewOptions& options) {
@@ -204,6 +225,8 @@ vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
   // and skips the hidden side's points (~8% of a frame of the dense scan).
   actor->GetShaderProperty()->AddFragmentShaderReplacement("discard;", true, "", true);
   renderer->AddActor(actor);
+  if (options.showRemoved && input.removed && !input.removed->empty())
+    addRemovedPoints(renderer, *input.removed, options.pointSize);
   if (options.showLandmarks && input.landmarks && input.landmarks->valid) {
     const Landmarks& l = *input.landmarks;
     addLandmark(renderer, l.leftArmpit, "left armpit", options);

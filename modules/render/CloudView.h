@@ -1,8 +1,11 @@
 #pragma once
 // The scan as points in the body frame, coloured by part, height or distance
 // to the body mesh, with landmark spheres and their names.
+#include "core/BodyFrame.h"
 #include "core/Landmarks.h"
+#include "core/ScanCleaning.h"
 #include "core/Types.h"
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -19,6 +22,9 @@ struct CloudViewInput {
   const std::vector<float>* distances = nullptr;  // one per point, mm (for Distance colouring;
                                                   // see mesh/MeshDistance.h)
   const Landmarks* landmarks = nullptr;           // optional glyphs
+  // What the clean step removed (floor, stray points, objects), in the same
+  // frame as points (see removedPointsShown): drawn grey with showRemoved.
+  const std::vector<Vec3>* removed = nullptr;
 };
 
 struct CloudViewOptions {
@@ -30,9 +36,19 @@ struct CloudViewOptions {
   // Height/Distance colour range; unset: height min..max, distance 0..98th percentile.
   std::optional<std::array<double, 2>> range;
   bool showScalarBar = true;                   // for Height/Distance colouring
+  bool showRemoved = true;                     // input.removed in kRemovedGrey
 };
 
-// Adds fresh actors to `renderer`; returns the point actor (owned by the renderer).
+// The colour of removed points: a mid grey that neither part colour nor the
+// white background uses.
+constexpr std::array<unsigned char, 3> kRemovedGrey = {150, 150, 150};
+
+// The clean step's removed points in the frame the cloud is shown in: the
+// body frame when there is one (after align), else the scan's.
+std::vector<Vec3> removedPointsShown(const ScanCleaning& cleaning, const BodyFrame* frame);
+
+// Adds fresh actors to `renderer`; returns the point actor (owned by the renderer);
+// the removed points, when shown, are a second point actor.
 // Throws BadUsage if points are missing or the chosen colouring lacks its
 // per-point data (or its size differs from the points').
 vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
