@@ -15,6 +15,12 @@
 #include <cmath>
 #include <cstdlib>
 
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
+#include <vtkMapper.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
+
 namespace sf::studio::test {
 
 void ensureApplication() {
@@ -71,6 +77,19 @@ QRectF foregroundBox(const QImage& image, QColor background, int tolerance) {
     }
   }
   return x1 < 0 ? QRectF() : QRectF(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+}
+
+std::vector<long long> drawnPointCounts(vtkRenderer* renderer) {
+  std::vector<long long> counts;
+  vtkActorCollection* actors = renderer->GetActors();
+  actors->InitTraversal();
+  while (vtkActor* actor = actors->GetNextActor()) {
+    auto* data = actor->GetVisibility() && actor->GetMapper()
+                     ? vtkPolyData::SafeDownCast(actor->GetMapper()->GetInputAsDataSet())
+                     : nullptr;
+    if (data && data->GetNumberOfVerts() > 0) counts.push_back(data->GetNumberOfVerts());
+  }
+  return counts;
 }
 
 QString outputPath(const QString& fileName) {

@@ -6,8 +6,10 @@
 #include <QRectF>
 #include <QString>
 #include <memory>
+#include <vector>
 
 class QWidget;
+class vtkRenderer;
 
 namespace sf {
 struct BodyState;
@@ -24,6 +26,9 @@ bool showAndWait(QWidget* widget);
 double foregroundShare(const QImage& image, QColor background = Qt::white, int tolerance = 12);
 // Bounding box of the pixels differing from `background` (empty if none).
 QRectF foregroundBox(const QImage& image, QColor background = Qt::white, int tolerance = 12);
+// Vertex counts of the renderer's visible point actors (vertex cells only),
+// in actor order: what a view draws of a cloud.
+std::vector<long long> drawnPointCounts(vtkRenderer* renderer);
 // Where test images are written for a human to look at.
 QString outputPath(const QString& fileName);
 // The phantom or a population scan, whichever exists ("" if none).

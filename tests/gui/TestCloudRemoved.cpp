@@ -19,11 +19,8 @@
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
+#include <algorithm>
 #include <gtest/gtest.h>
-#include <vtkActor.h>
-#include <vtkActorCollection.h>
-#include <vtkMapper.h>
-#include <vtkPolyData.h>
 #include <vtkRenderer.h>
 
 using namespace sf;
@@ -45,16 +42,8 @@ long greyPixels(const QImage& image) {
 }
 
 // Vertex counts of the visible point actors, largest first.
-std::vector<vtkIdType> drawnPointActors(vtkRenderer* renderer) {
-  std::vector<vtkIdType> counts;
-  vtkActorCollection* actors = renderer->GetActors();
-  actors->InitTraversal();
-  while (vtkActor* actor = actors->GetNextActor()) {
-    auto* data = actor->GetVisibility() && actor->GetMapper()
-                     ? vtkPolyData::SafeDownCast(actor->GetMapper()->GetInputAsDataSet())
-                     : nullptr;
-    if (data && data->GetNumberOfVerts() > 0) counts.push_back(data->GetNumberOfVerts());
-  }
+std::vector<long long> drawnPointActors(vtkRenderer* renderer) {
+  std::vector<long long> counts = test::drawnPointCounts(renderer);
   std::sort(counts.rbegin(), counts.rend());
   return counts;
 }
@@ -99,7 +88,7 @@ TEST(CloudRemovedPoints, ShownInGreyWithAToggle) {
   QTest::qWait(300);
   const QImage shown = tab->view()->screenshot();
   shown.save(test::outputPath("cloud_removed_points.png"));
-  const std::vector<vtkIdType> withRemoved = drawnPointActors(tab->view()->renderer());
+  const std::vector<long long> withRemoved = drawnPointActors(tab->view()->renderer());
   ASSERT_EQ(withRemoved.size(), 2u) << "the body's points and the removed ones";
   EXPECT_EQ(size_t(withRemoved[0] + withRemoved[1]), degraded.cloud.size()) << "every point drawn";
   const long greyOn = greyPixels(shown);
@@ -108,7 +97,7 @@ TEST(CloudRemovedPoints, ShownInGreyWithAToggle) {
   QTest::qWait(300);
   const QImage hidden = tab->view()->screenshot();
   hidden.save(test::outputPath("cloud_removed_points_off.png"));
-  const std::vector<vtkIdType> withoutRemoved = drawnPointActors(tab->view()->renderer());
+  const std::vector<long long> withoutRemoved = drawnPointActors(tab->view()->renderer());
   ASSERT_EQ(withoutRemoved.size(), 1u);
   EXPECT_EQ(size_t(withoutRemoved[0]), degraded.cloud.size() - removed);
   const long greyOff = greyPixels(hidden);

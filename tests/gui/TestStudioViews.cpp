@@ -57,17 +57,10 @@ double differingShare(const QImage& a, const QImage& b) {
   return double(differing) / double(x.width() * x.height());
 }
 
-// Points of the visible point actors (vertex cells only): what the view draws of the cloud.
+// Points of the visible point actors: what the view draws of the cloud.
 vtkIdType drawnCloudPoints(vtkRenderer* renderer) {
   vtkIdType points = 0;
-  vtkActorCollection* actors = renderer->GetActors();
-  actors->InitTraversal();
-  while (vtkActor* actor = actors->GetNextActor()) {
-    auto* data = actor->GetVisibility() && actor->GetMapper()
-                     ? vtkPolyData::SafeDownCast(actor->GetMapper()->GetInputAsDataSet())
-                     : nullptr;
-    if (data && data->GetNumberOfVerts() > 0) points += data->GetNumberOfVerts();
-  }
+  for (long long n : test::drawnPointCounts(renderer)) points += vtkIdType(n);
   return points;
 }
 
