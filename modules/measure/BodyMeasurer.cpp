@@ -140,14 +140,15 @@ Measurements BodyMeasurer::measure(const Landmarks* landmarks) const {
   Measurements m;
   m.set("stature", body_.highestZ() - body_.lowestZ(), body_.highestZ());
 
+  const double floor = std::isfinite(options_.floorZ) ? options_.floorZ : body_.lowestZ();
   const double crotch = crotchHeight(landmarks);
-  m.set("crotch_height", crotch - body_.lowestZ(), crotch);
+  m.set("crotch_height", crotch - floor, crotch);
   double chestTop;
   if (landmarkUsable(landmarks)) {
     const double left = landmarks->leftArmpit.position.z();
     const double right = landmarks->rightArmpit.position.z();
-    m.set("armpit_left_height", left - body_.lowestZ(), left);
-    m.set("armpit_right_height", right - body_.lowestZ(), right);
+    m.set("armpit_left_height", left - floor, left);
+    m.set("armpit_right_height", right - floor, right);
     chestTop = 0.5 * (left + right);
   } else {
     // Without landmarks: armpits sit about 53% of the way from crotch to crown.

@@ -8,6 +8,7 @@
 #include "core/Measurements.h"
 #include "core/Types.h"
 #include "measure/MeshSections.h"
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -15,6 +16,12 @@
 namespace sf {
 
 struct MeasureOptions {
+  // Heights (crotch, armpits, waist, hip, knee) are taken from this z when it
+  // is finite: the floor the clean step found, which align puts at z = 0. The
+  // body's own lowest point is then no floor: the soles' lowest points lay in
+  // the floor's band (up to 7 mm on a 2 mm-noise floor) and went with it.
+  // NaN: from the body's lowest point.
+  double floorZ = std::numeric_limits<double>::quiet_NaN();
   // Mesh: which triangles are arm and left out of girths.
   ArmTriangleRule armRule = ArmTriangleRule::MajorityArm;
   // Cloud: half thickness of the slab of points taken as a section, mm.

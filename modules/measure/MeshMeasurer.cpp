@@ -59,7 +59,8 @@ MeshMeasurer::MeshMeasurer(const std::vector<Vec3>& vertices, const std::vector<
                            const std::vector<uint8_t>& vertexPart, const BodySections& trunk,
                            const MeasureOptions& options)
     : vertices_(vertices), faces_(faces), part_(vertexPart), trunk_(trunk), options_(options),
-      floor_(trunk.lowestZ()), stature_(trunk.highestZ() - trunk.lowestZ()) {
+      floor_(std::isfinite(options.floorZ) ? options.floorZ : trunk.lowestZ()),
+      stature_(trunk.highestZ() - trunk.lowestZ()) {
   // The limbs' faces in one pass (a face has two or more vertices in at most
   // one part): each limb's sections are binned from its own list.
   for (const Triangle& t : faces_) {

@@ -179,10 +179,8 @@ TEST_P(CleaningOnPublicScans, FiguresHoldAndAddedPointsAreRemoved) {
     EXPECT_LE(maxAbs(sizes[g]), hipOff ? 22.0 : 9.0) << g;
   }
   EXPECT_LE(meanAbs(sizes["stature"]), 3.0);
-  // The lowest points round the crotch's hole move down with the noise along
-  // the surface, which bringing the noise across it down does not touch:
-  // 2.8 mm at 1.2 mm noise, 2.9 at 1.6, 3.3 at 2 (issue: 3).
-  EXPECT_LE(meanAbs(sizes["crotch_height"]), noisy ? 3.5 : 3.0);
+  // Heights from the floor plane, not from the soles the floor's band took.
+  EXPECT_LE(meanAbs(sizes["crotch_height"]), 3.0);
   EXPECT_GE(addedShare, 0.90);
   EXPECT_LE(bodyShare, 0.005);
 }
