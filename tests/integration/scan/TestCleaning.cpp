@@ -4,6 +4,7 @@
 // must be the ones removed (docs/cleaning.md, issue figures).
 #include "GroundTruth.h"
 #include "PipelineRunner.h"
+#include "phantom/PhantomScan.h"
 #include "phantom/ScanDegrader.h"
 #include "report/BodyReport.h"
 #include <gtest/gtest.h>
@@ -192,3 +193,49 @@ INSTANTIATE_TEST_SUITE_P(Variants, CleaningOnPublicScans, ::testing::Range<size_
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;
                          });
+
+// The issue's noise range from 0.3 mm (below the public scans') to 2 mm, on
+// the phantom (its noise is a parameter) with a floor and 2 % flying pixels:
+// every girth within the issue's 9 mm, and no size drifting far from the
+// phantom's figure at the public scans' 0.7 mm. (Its crotch sits about 2 mm
+// high at every noise level: the phantom's vault, not the noise.)
+TEST(CleaningOnThePhantom, SizesHoldFromLowToHighNoise) {
+  sf::test::PipelineRunner runner;
+  const std::vector<const char*> sizes = {"bust", "waist", "hip", "stature", "crotch_height"};
+  std::map<double, std::map<std::string, double>> error;
+  std::printf("phantom noise | bust waist hip stature crotch_h (error, mm) | noise read\n");
+  for (double sigma : {0.3, 0.7, 1.2, 2.0}) {
+    sf::ScanOptions scan;
+    scan.noiseSigma = sigma;
+    scan.yawDeg = 20;
+    const sf::PhantomScan phantom = sf::makePhantomScan(sf::PhantomSizes{}, scan);
+    sf::DegradeOptions o;
+    o.floor = true;
+    o.outlierShare = 0.02;
+    o.addedNoiseMm = sigma;
+    const sf::DegradedScan degraded =
+        sf::degradeScan(phantom.cloud, phantom.truth.bodyToScan.topLeftCorner<3, 3>().col(2),
+                        phantom.truth.bodyToScan.topRightCorner<3, 1>(), o);
+    sf::BodyState s;
+    s.name = "phantom";
+    s.scan = degraded.cloud;
+    s.scan.sourcePath = "phantom (noise " + std::to_string(sigma) + ")";
+    runner.pipeline().run(s, "clean");
+    std::printf("%.1f mm |", sigma);
+    for (const char* size : sizes) {
+      error[sigma][size] =
+          s.measurements->get(size).value_or(0) - phantom.truth.measurements.get(size).value_or(0);
+      std::printf(" %+.1f", error[sigma][size]);
+    }
+    std::printf(" | %.2f\n", s.cleaning->noiseMm);
+  }
+  for (const auto& [sigma, e] : error)
+    for (const char* size : sizes) {
+      const bool height = std::string(size) == "stature" || std::string(size) == "crotch_height";
+      const double drift = e.at(size) - error.at(0.7).at(size);
+      if (!height) {
+        EXPECT_LE(std::abs(e.at(size)), 9.0) << size << " at noise " << sigma;
+      }
+      EXPECT_LE(std::abs(drift), height ? 1.5 : 4.0) << size << " at noise " << sigma << " vs 0.7";
+    }
+}
