@@ -67,7 +67,7 @@ private:
     const std::string target = out ? *out : *partial;
     for (const std::string& input : inputs) io::ensureNotSameFile(input, target);
 
-    const FitAccumulator sums = accumulate(ctx, inputs, work, parseSizeList(*sizesText), fit.reference);
+    const FitAccumulator sums = accumulate(ctx, inputs, work, parseSizeList(*sizesText), fit);
     if (partial) {
       FitShard(sums, fit).write(*partial);
       ctx.out() << "shard " << *partial << ": " << sums.count() << " bodies, " << sums.pointCount()
@@ -101,14 +101,19 @@ private:
     return 0;
   }
 
-  // The bodies streamed into the sums one at a time (memory: one body).
+  // The bodies streamed into the sums one at a time (memory: one body). The
+  // model takes the bodies' density (fit.measure).
   static FitAccumulator accumulate(CommandContext& ctx, const std::vector<std::string>& inputs,
                                    const std::string& work, const std::vector<std::string>& sizes,
-                                   const std::string& reference) {
+                                   FitOptions& fit) {
     std::optional<FitAccumulator> sums;
     for (const std::string& file : bodyFilesOf(ctx, inputs, work)) {
       const PopulationBody body = loadPopulationBody(file);
-      if (!sums) sums.emplace(sizes, body.mesh, reference);
+      if (!sums) {
+        sums.emplace(sizes, body.mesh, fit.reference);
+        fit.measure.density = body.density;
+      }
+      checkSameDensity(fit.measure.density, body, file);
       sums->add(body.name, fitPoints(body), sizesOf(body, sizes));
     }
     if (!sums) throwBadUsage("fit needs body meshes or scans");
@@ -120,7 +125,7 @@ private:
     out << "model " << path << " (+ " << modelSidecarPath(path) << "): " << fitModeName(d.mode)
         << " mode, " << d.population.count << " bodies, reference " << d.reference << ", "
         << model.vertexCount() << " vertices\n";
-    out << "size        g_ref     min      max     mean |r| mm/mm  mean R^2\n";
+    out << "size            g_ref     min      max     mean |r| mm/unit  mean R^2\n";
     out.setf(std::ios::fixed);
     out.precision(1);
     for (size_t k = 0; k < d.sizes.size(); ++k) {
@@ -128,10 +133,10 @@ private:
       const std::vector<float> r2 = model.r2(d.sizes[k]);
       double m = 0, r = 0;
       for (size_t v = 0; v < mag.size(); ++v) m += mag[v] / double(mag.size()), r += r2[v] / double(r2.size());
-      out << d.sizes[k] << std::string(10 - std::min<size_t>(9, d.sizes[k].size()), ' ') << d.gRef[k]
+      out << d.sizes[k] << std::string(14 - std::min<size_t>(13, d.sizes[k].size()), ' ') << d.gRef[k]
           << "  " << d.population.min[k] << "  " << d.population.max[k];
       out.precision(3);
-      out << "   " << m << "        " << r << "\n";
+      out << "   " << m << "          " << r << "\n";
       out.precision(1);
     }
     double rms = 0, r2 = 0;
