@@ -31,6 +31,15 @@ std::optional<SurfacePatch> fitPatch(const std::vector<Vec3>& points, const Poin
     return Eigen::Matrix<double, 6, 1>(1.0, a, b, a * a, a * b, b * b);
   };
   std::vector<uint32_t> near = grid.within(foot.cast<float>(), radiusMm, mask);
+  // Six coefficients need a few dozen neighbours, not thousands (a mesh's
+  // repeated vertices, a dense patch): an even subset bounds the cost.
+  constexpr size_t kMaxNeighbours = 96;
+  if (near.size() > kMaxNeighbours) {
+    const size_t stride = (near.size() + kMaxNeighbours - 1) / kMaxNeighbours;
+    size_t k = 0;
+    for (size_t j = 0; j < near.size(); j += stride) near[k++] = near[j];
+    near.resize(k);
+  }
   size_t n = 0;
   for (uint32_t j : near) {
     if (j == i) continue;

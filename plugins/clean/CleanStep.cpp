@@ -128,6 +128,9 @@ protected:
     const ParameterSchema schema = parameters();
     CleanOptions options;
     for (const Binding& b : bindings()) b.apply(options, p, schema);
+    // A mesh is a surface already (its noise reading is its faceting and its
+    // uneven vertices): its points stay where the faces put them.
+    if (!s.scan.faces.empty()) options.denoise.targetNoiseMm = 0.0;
     ScanCleaning cleaning = cleanScan(s.scan.points, options);
     keepBody(s.scan, cleaning);
     if (cleaning.bodyOnSurface.size() == s.scan.points.size()) {
