@@ -77,7 +77,7 @@ std::vector<Vec3> bringNoiseTo(const std::vector<Vec3>& points, const PointGrid&
   const double maxSpread = options.maxPlaneSpreadSigmas * noiseMm;
   // Every point's patch is fitted to the unmoved points (out is written, points read).
   parallelFor(points.size(), [&](size_t i) {
-    if (!mask.empty() && !mask[i]) return;
+    if ((!mask.empty() && !mask[i]) || grid.cellOf(i) < 0) return;  // not in the grid: not finite
     const auto plane = surfacePlaneAt(points, grid, uint32_t(i), radiusMm, mask);
     if (!plane) return;
     const auto patch = fitPatch(points, grid, uint32_t(i), radiusMm, mask, *plane);
