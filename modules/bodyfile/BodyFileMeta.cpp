@@ -57,6 +57,7 @@ std::string encodeBodyMeta(const BodyFileMeta& meta) {
                          {"landmarks", landmarks},    {"levels", numbersJson(meta.levels)},
                          {"from_scan", numbersJson(meta.fromScan)}};
   if (meta.density > 0) root["density_kg_per_l"] = meta.density;
+  if (meta.floorZ) root["floor_z"] = *meta.floorZ;
   return std::string(kBodyMetaMarker) + " " +
          QJsonDocument(root).toJson(QJsonDocument::Compact).toStdString();
 }
@@ -99,6 +100,7 @@ std::optional<BodyFileMeta> decodeBodyMeta(const std::string& line, const std::s
     if (meta.density < 0.5 || meta.density > 2.0)
       throwBadInput(file, "body metadata: density_kg_per_l outside 0.5..2 kg/L");
   }
+  if (root.contains("floor_z")) meta.floorZ = finiteNumber(root.value("floor_z"), "floor_z", file);
   return meta;
 }
 

@@ -21,6 +21,9 @@ struct BodyFileMeta {
   std::map<std::string, double> levels;    // girth -> height of its section, body frame, mm
   std::map<std::string, double> fromScan;  // sizes taken on the scan points, mm
   double density = 0;                      // kg/L of body_mass_kg; 0: the default
+  // Body-frame z of the floor plane the heights were taken from (the clean
+  // step found one; MeasureOptions::floorZ); none: the body's lowest point.
+  std::optional<double> floorZ;
 };
 
 constexpr const char* kBodyMetaMarker = "shapefactor-body";

@@ -5,6 +5,7 @@
 #include "measure/MeshMeasurer.h"
 #include "core/Error.h"
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 
@@ -51,8 +52,10 @@ Measurements measureMesh(const std::vector<Vec3>& vertices, const std::vector<Tr
   validateMeshInput(vertices, faces, vertexPart);  // before anything reads a face's parts
   const MeasureOptions options = withPlacedLandmarks(landmarks, requested);
   checkGivenLandmarks(options);
-  const auto [floorZ, topZ] = heightRange(vertices);
-  const MeshMeasurer mesh(vertices, faces, vertexPart, floorZ, topZ - floorZ, options);
+  const auto [lowestZ, topZ] = heightRange(vertices);
+  // Heights from the floor plane when the clean step found one (MeasureOptions::floorZ).
+  const double floorZ = std::isfinite(options.floorZ) ? options.floorZ : lowestZ;
+  const MeshMeasurer mesh(vertices, faces, vertexPart, floorZ, topZ - lowestZ, options);
   if (!landmarks || !landmarks->valid) {  // the limbs and shoulders need the armpits and crotch
     const MeshSections body(vertices, faces, vertexPart, options.armRule, MeshSections::InputChecked{});
     Measurements m = BodyMeasurer(body, options).measure(landmarks);

@@ -35,6 +35,7 @@ std::map<std::string, Vec3> landmarkMap(const Landmarks& landmarks) {
 
 Measurements measureBodyFile(const BodyFile& body, const std::string& file, MeasureOptions options) {
   if (body.meta.density > 0) options.density = body.meta.density;
+  if (body.meta.floorZ) options.floorZ = *body.meta.floorZ;
   const Landmarks landmarks = landmarksOf(body.meta, file);
   GirthLevels levels{};
   bool carried = true;

@@ -4,13 +4,18 @@
 // must be the ones removed (docs/cleaning.md, issue figures).
 #include "GroundTruth.h"
 #include "PipelineRunner.h"
+#include "phantom/PhantomScan.h"
 #include "phantom/ScanDegrader.h"
+#include "bodyfile/BodyFile.h"
 #include "report/BodyReport.h"
+#include "shapefactor/BodyFile.h"
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <unistd.h>
 #include <thread>
 
 namespace {
@@ -37,12 +42,16 @@ std::vector<Variant> variants() {
   sf::DegradeOptions noisy = floor;
   noisy.extraNoiseMm = 1.0;  // 0.7 on the scan: 1.22 in all
   noisy.addedNoiseMm = 1.22;
+  sf::DegradeOptions middle = turntable;
+  middle.outlierShare = 0.02;
+  middle.extraNoiseMm = 1.44;  // 1.6 in all
+  middle.addedNoiseMm = 1.6;
   sf::DegradeOptions noisiest = all;
   noisiest.extraNoiseMm = 1.87;  // 2.0 in all
   noisiest.addedNoiseMm = 2.0;
   return {{"none", {}},              {"floor", floor},         {"turntable", turntable}, {"outliers 2%", outliers},
           {"column+cluster", objects}, {"all", all},          {"floor, noise 1.2", noisy},
-          {"all, noise 2.0", noisiest}};
+          {"turntable, outliers, noise 1.6", middle}, {"all, noise 2.0", noisiest}};
 }
 
 struct Result {
@@ -50,7 +59,20 @@ struct Result {
   std::map<std::string, double> sizeError;
   size_t added = 0, addedRemoved = 0, body = 0, bodyRemoved = 0;
   double noise = 0;
+  double hipLevel = 0;  // measured minus true hip height, mm
+  double bodyFileGap = 0;  // largest |measure of the written body file - the report's size|
 };
+
+// One number per size (issue 11): the body file `process` writes measures
+// what the report says, floor-plane heights included.
+double bodyFileGap(const sf::BodyState& s, const std::string& path) {
+  sf::writeBodyFile(path, *s.mesh, sf::bodyFileMeta(s));
+  const sf::Measurements again = sf::shapefactor::measureBodyFile(*sf::readBodyFile(path), path);
+  std::filesystem::remove(path);
+  double gap = 0;
+  for (const auto& [name, value] : s.measurements->values) gap = std::max(gap, std::abs(*again.get(name) - value));
+  return gap;
+}
 
 Result evaluate(sf::test::PipelineRunner& runner, const std::string& id, const Variant& v) {
   const sf::test::GroundTruth gt = sf::test::loadGroundTruth(id);
@@ -86,6 +108,9 @@ Result evaluate(sf::test::PipelineRunner& runner, const std::string& id, const V
   for (const char* size : {"stature", "bust", "waist", "hip", "crotch_height"})
     r.sizeError[size] = s.measurements->get(size).value_or(0) - gt.measurements.at(size);
   r.noise = s.cleaning->noiseMm;
+  r.hipLevel = s.measurements->get("hip_height").value_or(0) - gt.heights.at("hip");
+  r.bodyFileGap = bodyFileGap(s, (std::filesystem::temp_directory_path() /
+                                  ("sf-cleaning-" + id + "-" + std::to_string(::getpid()) + ".body.ply")).string());
   return r;
 }
 
@@ -130,9 +155,9 @@ TEST_P(CleaningOnPublicScans, FiguresHoldAndAddedPointsAreRemoved) {
   for (size_t i = 0; i < kIds.size(); ++i) {
     const Result& r = results[i];
     std::printf("[%s] %s crotch %5.1f L %5.1f R %5.1f | parts %.2f%% | bust %+.1f waist %+.1f hip "
-                "%+.1f stature %+.1f crotch_h %+.1f | removed %zu/%zu added, %zu/%zu body | noise %.2f\n",
+                "%+.1f (level %+.0f) stature %+.1f crotch_h %+.1f | removed %zu/%zu added, %zu/%zu body | noise %.2f\n",
                 v.name, kIds[i].c_str(), r.crotch, r.left, r.right, 100 * r.parts,
-                r.sizeError.at("bust"), r.sizeError.at("waist"), r.sizeError.at("hip"),
+                r.sizeError.at("bust"), r.sizeError.at("waist"), r.sizeError.at("hip"), r.hipLevel,
                 r.sizeError.at("stature"), r.sizeError.at("crotch_height"), r.addedRemoved, r.added,
                 r.bodyRemoved, r.body, r.noise);
     crotch.push_back(r.crotch);
@@ -156,26 +181,28 @@ TEST_P(CleaningOnPublicScans, FiguresHoldAndAddedPointsAreRemoved) {
   // Landmarks: the issue's median 8 mm is over all 30 scans; these six reach
   // 5.3 / 10.5 / 8.2 mm when clean, so each variant is held to its clean run.
   static const std::map<std::string, double> kClean = {{"crotch", 5.5}, {"left", 10.9}, {"right", 8.3}};
-  EXPECT_LE(median(crotch), kClean.at("crotch") + 1.0);
+  const bool noisy = v.options.extraNoiseMm > 0;
+  // With 2 mm of noise the crotch apex moves 2 mm (7.5 mm): within the issue's 8.
+  EXPECT_LE(median(crotch), noisy ? 8.0 : kClean.at("crotch") + 1.0);
   EXPECT_LE(median(left), kClean.at("left") + 1.5);
   EXPECT_LE(median(right), kClean.at("right") + 1.5);
   EXPECT_GE(worstParts, 0.95);
-  // Not reached with more noise (reported in docs/cleaning.md): the hip level
-  // and the crotch apex move with the noise; their bounds here guard today's.
-  // Also not reached: the hip of f001 with everything added (+21 mm), and
-  // the bust's mean at 2 mm noise (4.7 mm).
-  const bool noisy = v.options.extraNoiseMm > 0;
+  // Not reached (docs/cleaning.md): the hip level on f001, whose back is flat
+  // to 0.3 mm over 22 mm round the buttock (+21 mm with everything added, +18
+  // with noise), and the other noisy hips' levels 3-5 mm low; the bounds here
+  // guard today's figures.
   const bool everything = v.options.column && v.options.turntable;
   for (const char* g : {"bust", "waist", "hip"}) {
     const bool hipOff = (noisy || everything) && std::string(g) == "hip";
-    const bool bustOff = v.options.extraNoiseMm > 1.5 && std::string(g) == "bust";
-    EXPECT_LE(meanAbs(sizes[g]), hipOff ? 7.0 : bustOff ? 5.0 : 4.0) << g;
+    EXPECT_LE(meanAbs(sizes[g]), hipOff ? 7.0 : 4.0) << g;
     EXPECT_LE(maxAbs(sizes[g]), hipOff ? 22.0 : 9.0) << g;
   }
   EXPECT_LE(meanAbs(sizes["stature"]), 3.0);
-  EXPECT_LE(meanAbs(sizes["crotch_height"]), noisy ? 7.0 : 3.0);
+  // Heights from the floor plane, not from the soles the floor's band took.
+  EXPECT_LE(meanAbs(sizes["crotch_height"]), 3.0);
   EXPECT_GE(addedShare, 0.90);
   EXPECT_LE(bodyShare, 0.005);
+  for (size_t i = 0; i < kIds.size(); ++i) EXPECT_LE(results[i].bodyFileGap, 0.5) << kIds[i];
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, CleaningOnPublicScans, ::testing::Range<size_t>(0, variants().size()),
@@ -185,3 +212,49 @@ INSTANTIATE_TEST_SUITE_P(Variants, CleaningOnPublicScans, ::testing::Range<size_
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;
                          });
+
+// The issue's noise range from 0.3 mm (below the public scans') to 2 mm, on
+// the phantom (its noise is a parameter) with a floor and 2 % flying pixels:
+// every girth within the issue's 9 mm, and no size drifting far from the
+// phantom's figure at the public scans' 0.7 mm. (Its crotch sits about 2 mm
+// high at every noise level: the phantom's vault, not the noise.)
+TEST(CleaningOnThePhantom, SizesHoldFromLowToHighNoise) {
+  sf::test::PipelineRunner runner;
+  const std::vector<const char*> sizes = {"bust", "waist", "hip", "stature", "crotch_height"};
+  std::map<double, std::map<std::string, double>> error;
+  std::printf("phantom noise | bust waist hip stature crotch_h (error, mm) | noise read\n");
+  for (double sigma : {0.3, 0.7, 1.2, 2.0}) {
+    sf::ScanOptions scan;
+    scan.noiseSigma = sigma;
+    scan.yawDeg = 20;
+    const sf::PhantomScan phantom = sf::makePhantomScan(sf::PhantomSizes{}, scan);
+    sf::DegradeOptions o;
+    o.floor = true;
+    o.outlierShare = 0.02;
+    o.addedNoiseMm = sigma;
+    const sf::DegradedScan degraded =
+        sf::degradeScan(phantom.cloud, phantom.truth.bodyToScan.topLeftCorner<3, 3>().col(2),
+                        phantom.truth.bodyToScan.topRightCorner<3, 1>(), o);
+    sf::BodyState s;
+    s.name = "phantom";
+    s.scan = degraded.cloud;
+    s.scan.sourcePath = "phantom (noise " + std::to_string(sigma) + ")";
+    runner.pipeline().run(s, "clean");
+    std::printf("%.1f mm |", sigma);
+    for (const char* size : sizes) {
+      error[sigma][size] =
+          s.measurements->get(size).value_or(0) - phantom.truth.measurements.get(size).value_or(0);
+      std::printf(" %+.1f", error[sigma][size]);
+    }
+    std::printf(" | %.2f\n", s.cleaning->noiseMm);
+  }
+  for (const auto& [sigma, e] : error)
+    for (const char* size : sizes) {
+      const bool height = std::string(size) == "stature" || std::string(size) == "crotch_height";
+      const double drift = e.at(size) - error.at(0.7).at(size);
+      if (!height) {
+        EXPECT_LE(std::abs(e.at(size)), 9.0) << size << " at noise " << sigma;
+      }
+      EXPECT_LE(std::abs(drift), height ? 1.5 : 4.0) << size << " at noise " << sigma << " vs 0.7";
+    }
+}

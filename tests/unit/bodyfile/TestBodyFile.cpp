@@ -39,6 +39,8 @@ BodyFileMeta someMeta() {
   meta.landmarks = {{"crotch", Vec3(1, 2, 780)}, {"left_armpit", Vec3(150, 0, 1250)}};
   meta.levels = {{"bust", 1201.25}, {"waist", 1040.5}};
   meta.fromScan = {{"stature", 1642.7}, {"bust", 931.4}};
+  meta.density = 1.07;
+  meta.floorZ = -0.25;
   return meta;
 }
 
@@ -64,6 +66,8 @@ TEST_P(BodyFileFormats, RoundTripKeepsTheBodyAndItsMetadata) {
   EXPECT_TRUE(read->meta.fileToBody.isApprox(meta.fileToBody, 1e-12));
   EXPECT_EQ(read->meta.levels, meta.levels);
   EXPECT_EQ(read->meta.fromScan, meta.fromScan);
+  EXPECT_EQ(read->meta.density, 1.07);
+  EXPECT_EQ(read->meta.floorZ, std::optional<double>(-0.25));
   ASSERT_EQ(read->meta.landmarks.size(), 2u);
   EXPECT_TRUE(read->meta.landmarks.at("crotch").isApprox(Vec3(1, 2, 780)));
 }
