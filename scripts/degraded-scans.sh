@@ -20,6 +20,6 @@ mkdir -p "$out"
 if [[ "${SF_FIGURE:-}" == 1 ]]; then
   run=()
   [[ -z "${DISPLAY:-}" ]] && run=(xvfb-run -a -s "-screen 0 1920x1080x24")
-  "${run[@]}" "$build/bin/shapefactor" render "$out/f001-all.scan.ply" --view cloud --removed \
+  "${run[@]}" "$build/bin/shapefactor" render "$out/f001-all.scan.ply" --view cloud --removed --no-names \
     --camera side --size 900x900 --png docs/images/cleaning-f001.png
 fi

@@ -24,6 +24,7 @@ const char* const kHelp =
     "  --colour-by part|height|distance   cloud colouring (default part)\n"
     "  --removed               cloud: also the points the clean step removed (floor,\n"
     "                          stray points, objects), in grey\n"
+    "  --no-names              cloud: landmark spheres without their captions\n"
     "  --field NAME            heatmap: a per-vertex property of the mesh or model file\n"
     "                          (e.g. resid_rms, r2, part), or 'height'; with --size-name:\n"
     "                          factor (|r|, default), factor_normal (signed), r2\n"

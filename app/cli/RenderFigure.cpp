@@ -67,6 +67,7 @@ RenderRequest readRequest(ArgumentList& args) {
   }
   r.figure.transparent = args.flag("--transparent");
   r.showRemoved = args.flag("--removed");
+  r.showLandmarkNames = !args.flag("--no-names");
   if (auto by = args.option("--colour-by")) r.colourBy = parseColouring(*by);
   if (auto by = args.option("--color-by")) r.colourBy = parseColouring(*by);
   r.field = args.option("--field").value_or("");

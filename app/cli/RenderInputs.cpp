@@ -165,6 +165,7 @@ void RenderScene::addView(vtkRenderer* renderer) const {
       render::CloudViewOptions options;
       options.coloring = request_.colourBy;
       options.showRemoved = request_.showRemoved;
+      options.showLandmarkNames = request_.showLandmarkNames;
       render::addCloudView(renderer, in, options);
       break;
     }

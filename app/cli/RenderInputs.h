@@ -25,6 +25,7 @@ struct RenderRequest {
   std::string reportPath;   // body mesh: report with scan_to_body (default: sibling)
   std::optional<render::RingRef> highlight;
   bool showRemoved = false;  // cloud: the clean step's removed points in grey
+  bool showLandmarkNames = true;  // cloud: each landmark's caption
   int benchFrames = 0;      // > 0: print frames per second instead of only writing the PNG
 };
 
