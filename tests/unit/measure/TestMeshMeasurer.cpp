@@ -4,6 +4,7 @@
 #include "SyntheticBodies.h"
 #include "measure/AxisSections.h"
 #include "measure/BodyVolume.h"
+#include "measure/MeshMeasurer.h"
 #include "measure/PlateauSearch.h"
 #include <gtest/gtest.h>
 #include <cmath>
@@ -134,4 +135,37 @@ TEST(AxisSections, TiltedTubeSectionsPerpendicularToItsAxisAreItsRings) {
   const AxisSections horizontal(tube.vertices, tube.faces, Vec3d::UnitZ());
   const double z = along.centre(200).z();
   EXPECT_NEAR(horizontal.girth(z), test::ellipsePerimeter(30 * std::sqrt(2.0), 30), 1.0);
+}
+
+// Limb girths and levels with a known answer: one leg and one arm as vertical
+// tubes whose radius profile has a flat ankle, calf, knee, thigh, upper arm and
+// wrist in the bands docs/measurements.md gives (stature 1600 mm, floor z = 0,
+// crotch at 750 mm, armpit at 1250 mm). Each girth must be its ring's
+// perimeter, taken at the centre of its flat stretch.
+TEST(MeshMeasurer, LimbGirthsOfTubesWithAKnownProfile) {
+  constexpr int kRays = 72;
+  test::PartMesh body;
+  // Leg (z, radius): ankle 33 at 100-160 (band 64-320), calf 55 at 250-300,
+  // knee 45 at 390-420 (band 0.48-0.6 x 750), thigh 75 at 690-710 (25-80 below the crotch).
+  test::addProfiledTube(body, 100, 0,
+                        {{0, 45}, {60, 40}, {100, 33}, {160, 33}, {200, 40}, {250, 55}, {300, 55}, {350, 50},
+                         {390, 45}, {420, 45}, {460, 50}, {600, 65}, {690, 75}, {710, 75}, {750, 73}},
+                        2.0, kRays, Part::LeftLeg);
+  // Arm, hand tip at 550: wrist 24 at 740-770 (band 0.08-0.2 x stature above
+  // the tip), upper arm 48 at 1110-1140 (band 0.06-0.12 x stature below the armpit).
+  test::addProfiledTube(body, 300, 0,
+                        {{550, 20}, {640, 34}, {710, 30}, {740, 24}, {770, 24}, {800, 30}, {900, 36},
+                         {1070, 44}, {1110, 48}, {1140, 48}, {1180, 44}, {1250, 42}},
+                        2.0, kRays, Part::LeftArm);
+  const MeasureOptions options;
+  const MeshMeasurer mesh(body.vertices, body.faces, body.part, 0.0, 1600.0, options);
+  const LegSizes leg = mesh.leg(Part::LeftLeg, 750.0);
+  const ArmSizes arm = mesh.arm(Part::LeftArm, Vec3(260, 0, 1250));
+  struct Expected { const char* name; const LimbGirth& found; double radius, level; };
+  for (const Expected& e : {Expected{"ankle", leg.ankle, 33, 130}, Expected{"calf", leg.calf, 55, 275},
+                            Expected{"knee", leg.knee, 45, 405}, Expected{"thigh", leg.thigh, 75, 700},
+                            Expected{"upper_arm", arm.upperArm, 48, 1125}, Expected{"wrist", arm.wrist, 24, 755}}) {
+    EXPECT_NEAR(e.found.girth, test::polygonPerimeter(e.radius, kRays), 0.05) << e.name;
+    EXPECT_NEAR(e.found.level, e.level, 2.0) << e.name;
+  }
 }
