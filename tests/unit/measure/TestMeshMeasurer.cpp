@@ -5,6 +5,7 @@
 #include "measure/AxisSections.h"
 #include "measure/BodyVolume.h"
 #include "measure/MeshMeasurer.h"
+#include "measure/MeshSections.h"
 #include "measure/PlateauSearch.h"
 #include <gtest/gtest.h>
 #include <cmath>
@@ -168,4 +169,22 @@ TEST(MeshMeasurer, LimbGirthsOfTubesWithAKnownProfile) {
     EXPECT_NEAR(e.found.girth, test::polygonPerimeter(e.radius, kRays), 0.05) << e.name;
     EXPECT_NEAR(e.found.level, e.level, 2.0) << e.name;
   }
+}
+
+// The neck base and the back waist length with a known answer: a round trunk
+// (radius 150 mm up to 1250) narrowing linearly into a neck of radius 50 from
+// 1350 up. The neck base is where the girth has grown 10 % over the neck's
+// (radius 55: z = 1345); the back of a straight trunk is a straight tape.
+TEST(MeshMeasurer, NeckBaseAndBackWaistLengthOfAKnownTrunk) {
+  constexpr int kRays = 72;
+  test::PartMesh body;
+  test::addProfiledTube(body, 0, 0, {{800, 150}, {1250, 150}, {1350, 50}, {1500, 50}}, 1.0, kRays, Part::Torso);
+  const MeasureOptions options;
+  const MeshSections trunk(body.vertices, body.faces, body.part, options.armRule);
+  const MeshMeasurer mesh(body.vertices, body.faces, body.part, 0.0, 1600.0, options);
+  const LimbGirth neck = mesh.neckBase(trunk, 1250.0);
+  EXPECT_NEAR(neck.level, 1345.0, 0.1);
+  // The level is bisected to 0.05 mm on a ramp of 2 pi mm of girth per mm.
+  EXPECT_NEAR(neck.girth, test::polygonPerimeter(55.0, kRays), 0.35);
+  EXPECT_NEAR(mesh.backWaistLength(trunk, Vec3(0, 150, 1240), 1000.0), 240.0, 0.01);
 }
