@@ -175,7 +175,7 @@ TEST(MeshMeasurer, LimbGirthsOfTubesWithAKnownProfile) {
 // (radius 150 mm up to 1250) narrowing linearly into a neck of radius 50 from
 // 1350 up. The neck base is where the girth has grown 10 % over the neck's
 // (radius 55: z = 1345); the back of a straight trunk is a straight tape.
-TEST(MeshMeasurer, NeckBaseAndBackWaistLengthOfAKnownTrunk) {
+TEST(MeshMeasurer, NeckBaseBackWaistLengthAndShoulderWidthOfAKnownTrunk) {
   constexpr int kRays = 72;
   test::PartMesh body;
   test::addProfiledTube(body, 0, 0, {{800, 150}, {1250, 150}, {1350, 50}, {1500, 50}}, 1.0, kRays, Part::Torso);
@@ -187,4 +187,9 @@ TEST(MeshMeasurer, NeckBaseAndBackWaistLengthOfAKnownTrunk) {
   // The level is bisected to 0.05 mm on a ramp of 2 pi mm of girth per mm.
   EXPECT_NEAR(neck.girth, test::polygonPerimeter(55.0, kRays), 0.35);
   EXPECT_NEAR(mesh.backWaistLength(trunk, Vec3(0, 150, 1240), 1000.0), 240.0, 0.01);
+  // Acromions at the sides and the cervicale at the back of one level: the
+  // tape over the back is half the ring.
+  const double z = 1100.5;
+  EXPECT_NEAR(mesh.shoulderWidth(Vec3(150, 0, z), Vec3(-150, 0, z), Vec3(0, 150, z), mesh.upperBodyFaces(1000)),
+              0.5 * test::polygonPerimeter(150.0, kRays), 0.05);
 }
