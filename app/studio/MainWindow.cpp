@@ -581,8 +581,9 @@ void MainWindow::onLandmarkEdited(int scanIndex, std::string name, Landmark befo
                                   Vec3 position) {
   if (scanIndex < 0 || scanIndex >= session_->scanCount()) return;
   const bool wasManual = session_->scan(scanIndex).manualLandmarks.count(name) > 0;
+  const std::string from = firstStepAfterMoving(name);  // the measure step's landmarks: measure alone
   undo_->push(new MoveLandmarkCommand(*session_, scanIndex, name, before, wasManual, position,
-                                      [this, name](int index) { rerunFrom(index, firstStepAfterMoving(name)); }));
+                                      [this, from](int index) { rerunFrom(index, from); }));
   log(tr("moved %1 to (%2, %3, %4) mm")
           .arg(QString::fromStdString(name))
           .arg(position.x(), 0, 'f', 1)
