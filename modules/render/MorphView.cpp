@@ -1,6 +1,7 @@
 #include "render/MorphView.h"
 
 #include "core/Error.h"
+#include "core/Measurements.h"
 #include "render/MeshNormals.h"
 #include "render/VtkData.h"
 
@@ -22,7 +23,11 @@ namespace {
 // Compact columns: the text is scaled to fit a corner box, so every
 // character saved makes it larger. Names longer than 10 characters are cut
 // with a final '.'.
-std::string shortName(const std::string& name) {
+std::string shortName(std::string name) {
+  // The unit column says it: "body_mass" for body_mass_kg, "body_volu." for body_volume_l.
+  for (const std::string& suffix : {std::string("_kg"), std::string("_l")})
+    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      name.resize(name.size() - suffix.size());
   return name.size() <= 10 ? name : name.substr(0, 9) + ".";
 }
 
@@ -30,12 +35,12 @@ std::string sizeText(const MorphViewInput& input) {
   std::string text = input.title;
   if (!input.sizes.empty()) {
     if (!text.empty()) text += "\n";
-    text += "size (mm)    req.   ach.";
+    text += "size         req.   ach.";
   }
   for (const SizeLine& s : input.sizes) {
     char line[160];
-    std::snprintf(line, sizeof line, "\n%-10s%7.1f%7.1f", shortName(s.name).c_str(), s.requested,
-                  s.achieved);
+    std::snprintf(line, sizeof line, "\n%-10s%7.1f%7.1f %s", shortName(s.name).c_str(), s.requested,
+                  s.achieved, unitOf(s.name));
     text += line;
   }
   return text;
