@@ -90,7 +90,12 @@ fs::path MemoryBound::dir_;
 }  // namespace
 
 TEST_F(MemoryBound, FiveMillionPointsAreProcessedUnderTwoGigabytes) {
-  const Measured m = runMeasured({"process", (dir_ / "dense.ply").string(), "--out", (dir_ / "out").string()}, 800);
+  // The scan repeats one body with 1 mm of jitter, so its noise (about 1 mm) would start the clean
+  // step's noise reduction on 5M points of a clamped 4 mm radius: minutes in release and over
+  // this test's limit under the sanitizers (docs/cleaning.md). Memory is what this test holds.
+  const Measured m = runMeasured({"process", (dir_ / "dense.ply").string(), "--out", (dir_ / "out").string(),
+                                  "--clean.target_noise_mm=0"},
+                                 800);
   std::cout << "[memory] 5M points: exit " << m.exitCode << ", peak RSS " << m.peakRssKb / 1024 << " MB\n"
             << m.err;
   ASSERT_TRUE(m.finished) << "killed or crashed\n" << m.err;
