@@ -23,13 +23,14 @@ void checkGivenLandmarks(const MeasureOptions& options) {
 }
 
 // The measured landmarks the user placed by hand (manual and located) among
-// the given ones.
-MeasureOptions withPlacedLandmarks(const Landmarks* landmarks, const MeasureOptions& options) {
-  MeasureOptions out = options;
-  if (!landmarks) return out;
-  for (size_t i = Landmarks::kDetectedCount; i < Landmarks::kCount; ++i) {
+// the given ones; nullopt when there are none (the options hold as they are).
+std::optional<MeasureOptions> withPlacedLandmarks(const Landmarks* landmarks, const MeasureOptions& options) {
+  std::optional<MeasureOptions> out;
+  for (size_t i = Landmarks::kDetectedCount; landmarks && i < Landmarks::kCount; ++i) {
     const Landmark& l = landmarks->at(i);
-    if (l.manual && l.located) out.givenLandmarks.emplace(Landmarks::kNames[i], l.position);
+    if (!l.manual || !l.located) continue;
+    if (!out) out = options;
+    out->givenLandmarks.emplace(Landmarks::kNames[i], l.position);
   }
   return out;
 }
@@ -50,7 +51,8 @@ Measurements measureMesh(const std::vector<Vec3>& vertices, const std::vector<Tr
                          const std::vector<uint8_t>& vertexPart, const Landmarks* landmarks,
                          const MeasureOptions& requested) {
   validateMeshInput(vertices, faces, vertexPart);  // before anything reads a face's parts
-  const MeasureOptions options = withPlacedLandmarks(landmarks, requested);
+  const std::optional<MeasureOptions> placed = withPlacedLandmarks(landmarks, requested);
+  const MeasureOptions& options = placed ? *placed : requested;
   checkGivenLandmarks(options);
   const auto [lowestZ, topZ] = heightRange(vertices);
   // Heights from the floor plane when the clean step found one (MeasureOptions::floorZ).

@@ -38,4 +38,10 @@ struct BodyState {
   std::map<std::string, double> timingsMs;  // step id -> wall time
 };
 
+// Body-frame z of the floor plane the clean step found (align puts it at
+// z = 0), which heights are taken from; none without a floor.
+inline std::optional<double> floorHeight(const BodyState& s) {
+  return s.cleaning && s.cleaning->floor ? std::optional<double>(0.0) : std::nullopt;
+}
+
 }  // namespace sf

@@ -92,7 +92,7 @@ BodyFileMeta bodyFileMeta(const BodyState& s) {
   meta.levels = s.measurements->levels;
   for (const std::string& name : s.measurements->fromScan) meta.fromScan[name] = s.measurements->values.at(name);
   meta.density = s.measurements->density;
-  if (s.cleaning && s.cleaning->floor) meta.floorZ = 0.0;  // align put the floor at z = 0
+  meta.floorZ = floorHeight(s);
   return meta;
 }
 

@@ -67,8 +67,7 @@ protected:
     // The rings carry the scan's noise (a few tenths of a mm from ring to
     // ring): the fold search smooths the front profile as on scan points.
     meshOptions.profileSmoothing = meshOptions.cloudProfileSmoothing;
-    // Align put the floor the clean step found at z = 0: heights from it.
-    if (s.cleaning && s.cleaning->floor) meshOptions.floorZ = 0.0;
+    if (const auto floor = floorHeight(s)) meshOptions.floorZ = *floor;  // heights from the floor plane
     Measurements m = useMesh
                          ? measureMesh(s.mesh->vertices, s.mesh->faces, s.mesh->part, lm, meshOptions)
                          : measureCloud(s.bodyPoints, s.labels->labels, lm);
