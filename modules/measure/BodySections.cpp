@@ -7,12 +7,15 @@
 
 namespace sf {
 
-BodySections::BodySections(const std::vector<Vec3>& points, const std::vector<uint8_t>& parts)
-    : points_(points), parts_(parts) {
-  // Before the loop below reads parts[i] (the subclasses' own checks come later).
+void checkPartCount(const std::vector<Vec3>& points, const std::vector<uint8_t>& parts) {
   if (parts.size() != points.size())
     throwBadInput({}, "measure: " + std::to_string(parts.size()) + " part labels for " +
                           std::to_string(points.size()) + " points");
+}
+
+BodySections::BodySections(const std::vector<Vec3>& points, const std::vector<uint8_t>& parts)
+    : points_(points), parts_(parts) {
+  checkPartCount(points, parts);  // before the loop below reads parts[i]
   zMin_ = std::numeric_limits<double>::infinity();
   zMax_ = -zMin_;
   for (size_t i = 0; i < points.size(); ++i) {

@@ -15,6 +15,9 @@ constexpr PartMask kArmsMask = partBit(Part::LeftArm) | partBit(Part::RightArm);
 constexpr PartMask kTrunkMask =
     partBit(Part::Torso) | partBit(Part::LeftLeg) | partBit(Part::RightLeg);
 
+// Throws sf::Error(BadInput) when there is not one part per point.
+void checkPartCount(const std::vector<Vec3>& points, const std::vector<uint8_t>& parts);
+
 class BodySections {
 public:
   // points and parts are borrowed and must outlive this object.

@@ -1,22 +1,24 @@
 #include "measure/CloudSections.h"
-#include "core/Error.h"
+#include "measure/ConvexHull.h"
 #include <algorithm>
 #include <numeric>
 
 namespace sf {
+namespace {
+
+// Sections exclude the arms and unlabelled points.
+bool inSection(uint8_t label) { return label < kPartCount && !(kArmsMask & partBit(Part(label))); }
+
+}  // namespace
 
 CloudSections::CloudSections(const std::vector<Vec3>& points, const std::vector<uint8_t>& labels,
                              double slabHalfWidth, double profileHalfWidth)
     : BodySections(points, labels), slabHalfWidth_(slabHalfWidth),
       profileHalfWidth_(profileHalfWidth) {
-  if (labels.size() != points.size())
-    throwBadInput({}, "measure: " + std::to_string(labels.size()) + " part labels for " +
-                          std::to_string(points.size()) + " points");
   std::vector<uint32_t> order;
   order.reserve(points.size());
   for (size_t i = 0; i < points.size(); ++i)
-    if (labels[i] < kPartCount && !(kArmsMask & partBit(Part(labels[i]))))
-      order.push_back(uint32_t(i));
+    if (inSection(labels[i])) order.push_back(uint32_t(i));
   std::sort(order.begin(), order.end(),
             [&](uint32_t a, uint32_t b) { return points[a].z() < points[b].z(); });
   sortedZ_.reserve(order.size());
@@ -55,6 +57,18 @@ std::optional<double> CloudSections::frontY(double h, double xPlane) const {
 
 std::optional<double> CloudSections::backY(double h, double xPlane) const {
   return extremeYInStrip(h, xPlane, +1);
+}
+
+double cloudGirthAt(const std::vector<Vec3>& points, const std::vector<uint8_t>& labels, double h,
+                    double slabHalfWidth) {
+  checkPartCount(points, labels);
+  // The same float bounds as CloudSections::slab, so both take the same points.
+  const float lo = float(h - slabHalfWidth), hi = float(h + slabHalfWidth);
+  std::vector<Vec2> section;
+  for (size_t i = 0; i < points.size(); ++i)
+    if (points[i].z() >= lo && points[i].z() <= hi && inSection(labels[i]))
+      section.emplace_back(points[i].x(), points[i].y());
+  return convexHullPerimeter(section);
 }
 
 }  // namespace sf

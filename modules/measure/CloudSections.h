@@ -27,4 +27,10 @@ private:
   std::vector<Vec2> sortedXY_;   // the same points' x, y
 };
 
+// The arms-excluded girth of a labelled cloud at one height, in one pass over
+// the points: what CloudSections(...).girth(h) gives, without its sort, for a
+// single query (the measure step's bust on the scan points).
+double cloudGirthAt(const std::vector<Vec3>& points, const std::vector<uint8_t>& labels, double h,
+                    double slabHalfWidth);
+
 }  // namespace sf

@@ -12,10 +12,9 @@ namespace {
 void retakeBustOnPoints(const BodyState& s, Measurements& m) {
   const auto level = m.levels.find("bust");
   if (level == m.levels.end()) return;
-  const MeasureOptions defaults;
-  const CloudSections points(s.bodyPoints, s.labels->labels, defaults.slabHalfWidth,
-                             defaults.profileHalfWidth);
-  m.set("bust", points.girth(level->second), level->second);
+  const double girth = cloudGirthAt(s.bodyPoints, s.labels->labels, level->second,
+                                    MeasureOptions{}.slabHalfWidth);
+  m.set("bust", girth, level->second);
   m.fromScan.insert("bust");
 }
 

@@ -2,6 +2,8 @@
 // population's own sizes and levels; the scans are measured too (holes, noise).
 #include "GroundTruthBody.h"
 #include "measure/Measure.h"
+#include "measure/CloudSections.h"
+#include "core/Error.h"
 #include <gtest/gtest.h>
 #include <cmath>
 #include <cstdio>
@@ -158,4 +160,19 @@ TEST_F(MeasureGroundTruth, PlacedLandmarksDriveTheSizesThatRestOnThem) {
   EXPECT_LT((placed.points.at("left_acromion") - b.landmarks.leftAcromion.position).norm(), 1e-4f);
   for (const char* unchanged : {"bust", "waist", "hip", "stature", "calf", "wrist", "back_waist_length"})
     EXPECT_DOUBLE_EQ(placed.values.at(unchanged), found.values.at(unchanged)) << unchanged;
+}
+
+TEST_F(MeasureGroundTruth, OnePassCloudGirthIsTheSectionsGirth) {
+  // The measure step's bust on the scan points takes the one-pass girth; it
+  // must be the sorted sections' girth exactly, arms and unlabelled points out.
+  const GroundTruthBody b = sf::test::loadGroundTruthBody(bodyId(1), true);
+  const sf::MeasureOptions o;
+  const sf::CloudSections sections(b.scanPoints, b.scanParts, o.slabHalfWidth, o.profileHalfWidth);
+  for (double h : {300.0, 800.0, b.heights.at("bust"), 1200.0, 1500.0}) {
+    const double girth = sf::cloudGirthAt(b.scanPoints, b.scanParts, h, o.slabHalfWidth);
+    EXPECT_GT(girth, 100.0) << h;
+    EXPECT_EQ(girth, sections.girth(h)) << h;
+  }
+  const std::vector<uint8_t> tooFew(b.scanParts.begin(), b.scanParts.end() - 1);
+  EXPECT_THROW(sf::cloudGirthAt(b.scanPoints, tooFew, 800.0, o.slabHalfWidth), sf::Error);
 }
