@@ -101,7 +101,7 @@ void HeatmapTab::fillFields() {
     field_->addItem(tr("model R²"), "r2fit");
     field_->addItem(tr("model residual RMS"), "residual");
   }
-  if (scan() && !scan()->vertexFitError.empty())
+  if (scan() && scan()->state.mesh && !scan()->state.bodyPoints.empty())
     field_->addItem(tr("current body: mesh fit error"), kFitError);
   const int i = field_->findData(previous);
   field_->setCurrentIndex(i >= 0 ? i : 0);
@@ -111,7 +111,7 @@ bool HeatmapTab::hasContent() const {
   const QString id = field_->currentData().toString();
   if (id == kFitError)
     return scan() && scan()->state.mesh &&
-           scan()->vertexFitError.size() == scan()->state.mesh->vertices.size();
+           scan()->vertexFitError().size() == scan()->state.mesh->vertices.size();
   return model_ && !id.isEmpty();
 }
 
@@ -152,7 +152,7 @@ void HeatmapTab::buildScene(vtkRenderer* renderer) const {
   const BodyMesh* mesh = nullptr;
   if (id == kFitError) {
     mesh = &*scan()->state.mesh;
-    values = scan()->vertexFitError;
+    values = scan()->vertexFitError();
   } else {
     mesh = &model_->referenceMesh();
     values = modelField(id, title, unit);

@@ -1,7 +1,6 @@
 #include "PipelineRunner.h"
 
 #include "StudioSession.h"
-#include "VertexFitError.h"
 #include "core/Error.h"
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -50,6 +49,7 @@ PipelineRunner::JobResult PipelineRunner::runJob(
     const Pipeline& pipeline, ScanEntry entry, const std::vector<std::string>& kinds,
     const std::function<bool(const std::string&, int, int)>& progress) {
   JobResult result;
+  entry.forgetVertexFitError();  // the steps below change what it was computed from
   result.error = prepareState(entry, kinds);
   if (result.error.isEmpty()) {
     const int total = int(kinds.size());
@@ -72,7 +72,6 @@ PipelineRunner::JobResult PipelineRunner::runJob(
       }
       // Manual corrections win over the detector on every rerun.
       if (kind == "landmarks") applyManualLandmarks(entry);
-      if (kind == "mesh") entry.vertexFitError = vertexFitError(entry.state);
       entry.doneKinds.push_back(kind);
       result.completed.push_back(kind);
     }

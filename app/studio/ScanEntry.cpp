@@ -1,4 +1,5 @@
 #include "ScanEntry.h"
+#include "VertexFitError.h"
 
 #include "pipeline/Step.h"
 
@@ -9,6 +10,11 @@ namespace sf::studio {
 
 bool ScanEntry::hasRun(const std::string& kind) const {
   return std::find(doneKinds.begin(), doneKinds.end(), kind) != doneKinds.end();
+}
+
+const std::vector<float>& ScanEntry::vertexFitError() const {
+  if (!fitError_) fitError_ = std::make_shared<const std::vector<float>>(sf::studio::vertexFitError(state));
+  return *fitError_;
 }
 
 QString ScanEntry::displayName() const { return QFileInfo(path).fileName(); }

@@ -4,6 +4,7 @@
 #include "pipeline/BodyState.h"
 #include <QString>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,11 +16,19 @@ struct ScanEntry {
   std::vector<std::string> doneKinds;       // pipeline kinds that ran successfully
   QString lastError;                        // empty when the last run succeeded
   std::map<std::string, Vec3> manualLandmarks;  // landmark name -> body-frame position
-  std::vector<float> vertexFitError;        // per mesh vertex: mean scan distance, mm
 
   bool hasRun(const std::string& kind) const;
+  // Per mesh vertex: the mean distance from the scan points nearest to it to
+  // the mesh, mm (VertexFitError.h); empty without a mesh. Computed when first
+  // asked for (the heatmap), not by every rerun: a landmark drag must not wait
+  // for it. Call forgetVertexFitError() whenever the state changes.
+  const std::vector<float>& vertexFitError() const;
+  void forgetVertexFitError() { fitError_.reset(); }
   QString displayName() const;
   QString statusText() const;
+
+private:
+  mutable std::shared_ptr<const std::vector<float>> fitError_;  // shared by copies until forgotten
 };
 
 // Every landmark's name (Landmarks::kNames): the landmark step's four, then

@@ -5,6 +5,7 @@
 #include "ContoursTab.h"
 #include "FigureSettings.h"
 #include "GuiTestSupport.h"
+#include "HeatmapTab.h"
 #include "LandmarkDragger.h"
 #include "MainWindow.h"
 #include "MorphTab.h"
@@ -30,6 +31,7 @@
 #include <QTest>
 #include <QUndoStack>
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <map>
 
 using namespace sf;
@@ -87,6 +89,27 @@ TEST_F(StudioWindow, RunAllFillsEveryStepOfTheScan) {
   EXPECT_TRUE(scan.state.mesh.has_value());
   EXPECT_TRUE(scan.state.measurements.has_value());
   EXPECT_TRUE(scan.lastError.isEmpty());
+}
+
+TEST_F(StudioWindow, TheFitErrorHeatmapShowsHowCloseTheMeshFollowsTheScan) {
+  // Computed when the heatmap first asks (not by each rerun): one value per
+  // mesh vertex, about the scan's noise (0.7 mm) where it has scan points.
+  window_->showView(render::ViewKind::Heatmap);
+  settle();
+  HeatmapTab* heatmap = window_->heatmapTab();
+  ASSERT_GE(heatmap->field()->findData("fit_error"), 0);
+  const ScanEntry& scan = window_->session().scan(0);
+  const std::vector<float>& error = scan.vertexFitError();
+  ASSERT_EQ(error.size(), scan.state.mesh->vertices.size());
+  std::vector<float> covered;
+  for (float e : error)
+    if (e > 0) covered.push_back(e);
+  // Every 4th scan point is used: about one vertex in five has points nearest to it.
+  ASSERT_GT(covered.size(), error.size() / 10);
+  std::nth_element(covered.begin(), covered.begin() + covered.size() / 2, covered.end());
+  const float median = covered[covered.size() / 2];
+  EXPECT_GT(median, 0.1f);
+  EXPECT_LT(median, 2.0f);
 }
 
 TEST_F(StudioWindow, EveryViewShowsItsScene) {
