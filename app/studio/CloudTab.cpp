@@ -96,7 +96,7 @@ void CloudTab::buildScene(vtkRenderer* renderer) const {
   options.showLandmarkNames = names_->isChecked();
   options.showLandmarks = landmarks.has_value();
   // Every point, still or moving (issue 13: no thinning while the camera moves).
-  render::addCloudView(renderer, input, options);
+  render::addCloudView(renderer, input, options, &pointCache_);
   // Depth shading in the view (still frames only) and in its figures.
   if (renderer == view()->renderer()) view()->setDepthShading(depthShading_->isChecked());
   else render::setEyeDomeLighting(renderer, depthShading_->isChecked());

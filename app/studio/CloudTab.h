@@ -4,6 +4,7 @@
 // the clean step removed, in grey.
 #include "ViewTab.h"
 #include "core/Landmarks.h"
+#include "render/CloudView.h"
 #include <optional>
 #include <string>
 
@@ -39,6 +40,8 @@ private:
   QCheckBox* removed_;
   LandmarkDragger* dragger_;
   std::optional<std::pair<std::string, Vec3>> dragPreview_;
+  // The points as last drawn: a drag's preview and rerun redraw only colours and glyphs.
+  mutable render::CloudPointCache pointCache_;
 };
 
 }  // namespace sf::studio

@@ -190,6 +190,15 @@ void addRemovedPoints(vtkRenderer* renderer, const std::vector<Vec3>& removed, f
   renderer->AddActor(actor);
 }
 
+// The cache's geometry for these positions, rebuilt only when they changed.
+const CloudPointCache& pointGeometry(const std::vector<Vec3>& points, CloudPointCache& cache) {
+  if (cache.geometry && cache.points == points) return cache;
+  cache.points = points;
+  cache.order = spatialOrder(points);
+  cache.geometry = newVertexPolyData(permuted(points, cache.order));
+  return cache;
+}
+
 }  // namespace
 
 std::vector<Vec3> removedPointsShown(const ScanCleaning& cleaning, const BodyFrame* frame) {
@@ -201,32 +210,37 @@ std::vector<Vec3> removedPointsShown(const ScanCleaning& cleaning, const BodyFra
 }
 
 vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
-                       const CloudViewOptions& options) {
+                       const CloudViewOptions& options, CloudPointCache* cache) {
   requireInput(renderer, "renderer");
   requireInput(input.points, "the point cloud");
   if (input.points->empty()) throwBadUsage("render: the point cloud is empty");
-  const std::vector<uint32_t> order = spatialOrder(*input.points);
-  const std::vector<Vec3> points = permuted(*input.points, order);
-  vtkSmartPointer<vtkPolyData> poly = newVertexPolyData(points);
+  CloudPointCache local;
+  const CloudPointCache& geometry = pointGeometry(*input.points, cache ? *cache : local);
+  const std::vector<uint32_t>& order = geometry.order;
+  const size_t count = order.size();
+  // The positions and cells are shared with the cache; the colours are this actor's.
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(geometry.geometry->GetPoints());
+  poly->SetVerts(geometry.geometry->GetVerts());
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputData(poly);
   switch (options.coloring) {
     case CloudColoring::Part:
-      requireSameCount(input.parts, input.parts ? input.parts->size() : 0, points.size(), "part");
+      requireSameCount(input.parts, input.parts ? input.parts->size() : 0, count, "part");
       poly->GetPointData()->SetScalars(partColorArray(permuted(*input.parts, order)));
       mapper->SetColorModeToDirectScalars();
       mapper->ScalarVisibilityOn();
       break;
     case CloudColoring::Height:
     {
-      const std::vector<float> z = heights(points);
+      const std::vector<float> z = heights(permuted(*input.points, order));
       colorByScalar(renderer, poly, mapper, z, "height (mm)",
                     options.range ? *options.range : finiteRange(z), options.showScalarBar);
       break;
     }
     case CloudColoring::Distance:
       requireSameCount(input.distances, input.distances ? input.distances->size() : 0,
-                       points.size(), "distance");
+                       count, "distance");
       colorByScalar(renderer, poly, mapper, permuted(*input.distances, order), "distance to mesh (mm)",
                     options.range ? *options.range : robustDistanceRange(*input.distances),
                     options.showScalarBar);

@@ -8,8 +8,10 @@
 #include <array>
 #include <optional>
 #include <vector>
+#include <vtkSmartPointer.h>
 
 class vtkActor;
+class vtkPolyData;
 class vtkRenderer;
 
 namespace sf::render {
@@ -47,11 +49,23 @@ constexpr std::array<unsigned char, 3> kRemovedGrey = {150, 150, 150};
 // body frame when there is one (after align), else the scan's.
 std::vector<Vec3> removedPointsShown(const ScanCleaning& cleaning, const BodyFrame* frame);
 
+// What addCloudView builds from the point positions alone (their drawing
+// order and VTK arrays). A view keeps one between scene rebuilds: after a
+// landmark drag or a rerun the points are the same, only their colours and the
+// glyphs change, and the points are not ordered and converted again.
+struct CloudPointCache {
+  std::vector<Vec3> points;               // the positions it was built from
+  std::vector<uint32_t> order;            // drawing order: points[order[k]] is drawn k-th
+  vtkSmartPointer<vtkPolyData> geometry;  // the ordered points and their vertex cells
+};
+
 // Adds fresh actors to `renderer`; returns the point actor (owned by the renderer);
-// the removed points, when shown, are a second point actor.
+// the removed points, when shown, are a second point actor. With a cache, the
+// points' geometry is reused when the positions equal the cached ones (and
+// cached otherwise).
 // Throws BadUsage if points are missing or the chosen colouring lacks its
 // per-point data (or its size differs from the points').
 vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
-                       const CloudViewOptions& options = {});
+                       const CloudViewOptions& options = {}, CloudPointCache* cache = nullptr);
 
 }  // namespace sf::render

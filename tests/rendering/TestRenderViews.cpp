@@ -10,6 +10,7 @@
 #include "render/HeatmapView.h"
 #include "render/ImageCompare.h"
 #include "render/MorphView.h"
+#include <vtkPolyData.h>
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <cstdio>
@@ -71,6 +72,40 @@ double foregroundBrightness(const RgbaImage& image) {
       ++count;
     }
   return count ? sum / double(count) : 0.0;
+}
+
+// The Studio keeps the cloud's geometry between redraws (a landmark drag):
+// a redraw from the cache must show what a fresh build shows, new part
+// colours included, and moved points must not be drawn where they were.
+TEST(RenderViews, CachedCloudDrawsWhatAFreshCloudDraws) {
+  const test::TruthBody& b = test::truthBody();
+  std::vector<uint8_t> relabelled = b.parts;
+  for (uint8_t& p : relabelled)
+    if (p == uint8_t(Part::LeftLeg)) p = uint8_t(Part::Head);  // as a rerun may relabel
+  CloudPointCache cache;
+  FigureOptions figure;
+  figure.width = test::kBaselineWidth / 2;
+  figure.height = test::kBaselineHeight / 2;
+  const auto draw = [&](const std::vector<Vec3>& points, const std::vector<uint8_t>& parts,
+                        CloudPointCache* c) {
+    return renderFigure([&](vtkRenderer* r) { addCloudView(r, {&points, &parts, nullptr, nullptr}, {}, c); },
+                        figure);
+  };
+  const RgbaImage first = draw(b.points, b.parts, &cache);
+  const vtkPolyData* built = cache.geometry;
+  ASSERT_NE(built, nullptr);
+  const RgbaImage cached = draw(b.points, relabelled, &cache);
+  EXPECT_EQ(cache.geometry.Get(), built) << "same points: the geometry is reused";
+  const RgbaImage fresh = draw(b.points, relabelled, nullptr);
+  EXPECT_EQ(compareImages(cached, fresh, 0).differingPixels, 0u);
+  EXPECT_GT(compareImages(cached, first, 32).differingShare, 0.01) << "the new colours show";
+
+  std::vector<Vec3> wider = b.points;
+  for (Vec3& p : wider) p.x() *= 1.3f;  // another body
+  const RgbaImage moved = draw(wider, b.parts, &cache);
+  EXPECT_NE(cache.geometry.Get(), built) << "other points: built again";
+  EXPECT_EQ(compareImages(moved, draw(wider, b.parts, nullptr), 0).differingPixels, 0u);
+  EXPECT_GT(compareImages(moved, first, 32).differingShare, 0.01) << "the other body shows";
 }
 
 TEST(RenderViews, EyeDomeLightingShadesTheCloudWithoutHidingIt) {
