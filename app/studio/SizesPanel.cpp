@@ -66,6 +66,10 @@ void SizesPanel::refresh() {
 }
 
 void SizesPanel::fill(const Measurements& m) {
+  // Columns sized once for the whole table: ResizeToContents measures every
+  // row again on each setItem (a tenth of a landmark drag's time).
+  QHeaderView* header = table_->horizontalHeader();
+  header->setSectionResizeMode(QHeaderView::Interactive);
   table_->setRowCount(int(m.values.size()));
   int row = 0;
   for (const auto& [name, value] : m.values) {
@@ -77,6 +81,7 @@ void SizesPanel::fill(const Measurements& m) {
     table_->setItem(row, SourceColumn, cell(m.fromScan.count(name) ? tr("points") : tr("mesh"), false));
     ++row;
   }
+  header->setSectionResizeMode(QHeaderView::ResizeToContents);
 }
 
 QString SizesPanel::tableText() const {
