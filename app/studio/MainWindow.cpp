@@ -583,7 +583,7 @@ void MainWindow::onLandmarkEdited(int scanIndex, std::string name, Landmark befo
   const bool wasManual = session_->scan(scanIndex).manualLandmarks.count(name) > 0;
   const std::string from = firstStepAfterMoving(name);  // the measure step's landmarks: measure alone
   undo_->push(new MoveLandmarkCommand(*session_, scanIndex, name, before, wasManual, position,
-                                      [this, from](int index) { rerunFrom(index, from); }));
+                                      [this, from](int index) { return rerunFrom(index, from); }));
   log(tr("moved %1 to (%2, %3, %4) mm")
           .arg(QString::fromStdString(name))
           .arg(position.x(), 0, 'f', 1)
@@ -591,14 +591,15 @@ void MainWindow::onLandmarkEdited(int scanIndex, std::string name, Landmark befo
           .arg(position.z(), 0, 'f', 1));
 }
 
-void MainWindow::rerunFrom(int scanIndex, const std::string& kind) {
-  if (!session_->scan(scanIndex).hasRun(kind)) return;  // nothing later to update
+bool MainWindow::rerunFrom(int scanIndex, const std::string& kind) {
+  if (!session_->scan(scanIndex).hasRun(kind)) return false;  // nothing later to update
   if (runner_->busy()) {
     pendingReruns_.emplace_back(scanIndex, kind);
-    return;
+    return true;
   }
   dock_->setRunning(true);
   runner_->start({scanIndex}, kind, {});
+  return true;
 }
 
 QStringList MainWindow::exportFigures(const FigureSettings& settings, const QString& pngPath) {

@@ -116,8 +116,9 @@ private:
   void onCurrentScanChanged(int index);
   void onScanUpdated(int index);
   void onLandmarkEdited(int scanIndex, std::string name, Landmark before, Vec3 position);
-  // Reruns the scan from pipeline kind `kind` to the end, after a landmark edit.
-  void rerunFrom(int scanIndex, const std::string& kind);
+  // Reruns the scan from pipeline kind `kind` to the end, after a landmark edit;
+  // whether the rerun starts or is queued (false: nothing ran that far yet).
+  bool rerunFrom(int scanIndex, const std::string& kind);
   void openScansDialog();
   void openProjectDialog();
   void saveProjectDialog();

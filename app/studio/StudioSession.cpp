@@ -75,7 +75,6 @@ void StudioSession::setManualLandmark(int scanIndex, const std::string& name,
   ScanEntry& entry = scan(scanIndex);
   entry.manualLandmarks[name] = position;
   applyManualLandmarks(entry);
-  emit scanUpdated(scanIndex);
 }
 
 void StudioSession::restoreLandmark(int scanIndex, const std::string& name,
@@ -85,7 +84,6 @@ void StudioSession::restoreLandmark(int scanIndex, const std::string& name,
   else entry.manualLandmarks.erase(name);
   if (entry.state.landmarks)
     if (Landmark* landmark = landmarkByName(*entry.state.landmarks, name)) *landmark = previous;
-  emit scanUpdated(scanIndex);
 }
 
 }  // namespace sf::studio

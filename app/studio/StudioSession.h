@@ -43,13 +43,15 @@ public:
   void setCurrentIndex(int index);
 
   // Records a manual landmark position for a scan (body frame) and applies it.
+  // Neither this nor restoreLandmark announces the change: the caller does
+  // (notifyScanUpdated), or the rerun it starts does when it ends.
   void setManualLandmark(int scanIndex, const std::string& name, const Vec3& position);
   // Puts back a landmark as it was before an edit (undo): `previous` is the
   // whole record; `wasManual` says whether it was a manual edit already.
   void restoreLandmark(int scanIndex, const std::string& name, const Landmark& previous,
                        bool wasManual);
 
-  // Called by the runner when a scan's state has been replaced.
+  // Called when a scan's state has changed (the runner: replaced).
   void notifyScanUpdated(int index) { emit scanUpdated(index); }
 
 signals:
