@@ -3,6 +3,7 @@
 #include "core/Error.h"
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 namespace sf {
@@ -14,6 +15,23 @@ namespace {
 }
 
 bool landmarkUsable(const Landmarks* landmarks) { return landmarks && landmarks->valid; }
+
+size_t largestFrom(const std::vector<double>& profile, size_t from) {
+  return size_t(std::max_element(profile.begin() + long(from), profile.end()) - profile.begin());
+}
+
+// The height share of the way up the contiguous run of samples round the
+// largest one from sample `from` on (profile[k] at low + k * step) that lie
+// within tolerance of it.
+double plateauLevel(const std::vector<double>& profile, double low, double step, double tolerance,
+                    double share, size_t from = 0) {
+  const size_t peak = largestFrom(profile, from);
+  const double floor = profile[peak] - tolerance;
+  size_t first = peak, last = peak;
+  while (first > from && profile[first - 1] >= floor) --first;
+  while (last + 1 < profile.size() && profile[last + 1] >= floor) ++last;
+  return low + (double(first) + share * double(last - first)) * step;
+}
 
 }  // namespace
 
@@ -27,7 +45,7 @@ double BodyMeasurer::crotchHeight(const Landmarks* landmarks) const {
   return lowest->z();
 }
 
-Vec3 BodyMeasurer::bustPoint(double chestLow, double chestHigh) const {
+Vec3 BodyMeasurer::bustPoint(double chestLow, double chestHigh, double* searchLow) const {
   // The breasts sit off the midline; a protruding belly peaks near it.
   auto p = body_.extremeY(partBit(Part::Torso), chestLow, chestHigh, -1, options_.bustMinAbsX);
   // The most anterior point on the area's lower edge is the trunk sloping
@@ -39,7 +57,43 @@ Vec3 BodyMeasurer::bustPoint(double chestLow, double chestHigh) const {
     p = body_.extremeY(partBit(Part::Torso), chestLow, chestHigh, -1, options_.bustMinAbsX);
   }
   if (!p) levelNotFound("bust point (no torso points in the chest)");
+  if (searchLow) *searchLow = chestLow;
   return *p;
+}
+
+double BodyMeasurer::bustLevel(const Vec3& bust, double low, double chestHigh) const {
+  if (!(options_.bustPlateau > 0)) return bust.z();
+  // Most anterior y (negated: largest = most anterior) of each section's
+  // points beside the midline, from the search's low edge up.
+  const double minAbsX = options_.bustMinAbsX;
+  const std::vector<double> front = profile(low, chestHigh, [minAbsX](const Vec2& p) {
+    return std::abs(p.x()) >= minAbsX ? -double(p.y()) : -std::numeric_limits<double>::infinity();
+  });
+  // As for the bust point: a most anterior sample on the low edge is a slope
+  // clipped by the area (the sections' points, not the vertices, decide here).
+  const double step = options_.plateauProfileStep;
+  const size_t margin = size_t(std::ceil(options_.bustEdgeMargin / step));
+  size_t from = 0;
+  for (size_t peak = largestFrom(front, from); peak < from + margin && from + margin < front.size();
+       peak = largestFrom(front, from))
+    from = peak + margin;
+  return plateauLevel(front, low, step, options_.bustPlateau, options_.bustPlateauShare, from);
+}
+
+std::vector<double> BodyMeasurer::profile(double low, double high,
+                                          const std::function<double(const Vec2&)>& value) const {
+  const double step = options_.plateauProfileStep;
+  if (!(step > 0))
+    throw Error(ErrorKind::BadUsage, "measure: plateauProfileStep must be > 0", {}, "measure");
+  std::vector<double> out;
+  for (double z = low; z <= high + 1e-9; z += step) {
+    double best = -std::numeric_limits<double>::infinity();
+    for (const Vec2& p : body_.section(z)) best = std::max(best, value(p));
+    out.push_back(best);
+  }
+  if (out.empty() || !std::isfinite(*std::max_element(out.begin(), out.end())))
+    levelNotFound("extreme point (empty sections)");
+  return out;
 }
 
 std::pair<std::vector<ProfileSample>, std::vector<ProfileSample>> BodyMeasurer::frontProfiles(
@@ -100,29 +154,15 @@ Vec3 BodyMeasurer::buttockPoint(double low, double high) const {
   return *p;
 }
 
-double BodyMeasurer::buttockPlateauCentre(double low, double high) const {
+double BodyMeasurer::buttockPlateauLevel(double low, double high) const {
   // Most posterior y of each section, sampled from low to high.
-  std::vector<double> backY;
-  const double step = options_.buttockProfileStep;
-  if (!(step > 0))
-    throw Error(ErrorKind::BadUsage, "measure: buttockProfileStep must be > 0", {}, "measure");
-  for (double z = low; z <= high + 1e-9; z += step) {
-    double y = -std::numeric_limits<double>::infinity();
-    for (const Vec2& p : body_.section(z)) y = std::max(y, double(p.y()));
-    backY.push_back(y);
-  }
-  if (backY.empty()) levelNotFound("buttock point (empty hip range)");
-  const size_t peak = size_t(std::max_element(backY.begin(), backY.end()) - backY.begin());
-  if (!std::isfinite(backY[peak])) levelNotFound("buttock point (empty sections)");
-  const double floor = backY[peak] - options_.buttockPlateau;
-  size_t first = peak, last = peak;
-  while (first > 0 && backY[first - 1] >= floor) --first;
-  while (last + 1 < backY.size() && backY[last + 1] >= floor) ++last;
-  return low + 0.5 * double(first + last) * step;
+  const std::vector<double> back = profile(low, high, [](const Vec2& p) { return double(p.y()); });
+  return plateauLevel(back, low, options_.plateauProfileStep, options_.buttockPlateau,
+                      options_.buttockPlateauShare);
 }
 
 double BodyMeasurer::hipLevel(double low, double high) const {
-  if (options_.buttockPlateau > 0) return buttockPlateauCentre(low, high);
+  if (options_.buttockPlateau > 0) return buttockPlateauLevel(low, high);
   return buttockPoint(low, high).z();
 }
 
@@ -165,10 +205,11 @@ Measurements BodyMeasurer::measure(const Landmarks* landmarks) const {
     const auto it = options_.givenLevels.find(name);
     return it == options_.givenLevels.end() ? std::nullopt : std::optional<double>(it->second);
   };
-  const Vec3 bust = given("bust") ? Vec3(0, 0, float(*given("bust")))
-                                  : bustPoint(chestTop - options_.breastAreaDepth * (chestTop - crotch), chestTop);
+  const double chestLow = chestTop - options_.breastAreaDepth * (chestTop - crotch);
+  double searchLow = chestLow;
+  const Vec3 bust = given("bust") ? Vec3(0, 0, float(*given("bust"))) : bustPoint(chestLow, chestTop, &searchLow);
   // A given level is kept in double: measureAtLevels takes the carried girths here.
-  const double bustZ = given("bust") ? *given("bust") : double(bust.z());
+  const double bustZ = given("bust") ? *given("bust") : bustLevel(bust, searchLow, chestTop);
   m.set("bust", body_.girth(bustZ), bustZ);
   const double midX = landmarkUsable(landmarks)
                           ? 0.5 * (landmarks->leftArmpit.position.x() + landmarks->rightArmpit.position.x())

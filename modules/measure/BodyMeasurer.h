@@ -6,6 +6,7 @@
 #include "measure/BodySections.h"
 #include "measure/FoldFinder.h"
 #include "measure/Measure.h"
+#include <functional>
 
 namespace sf {
 
@@ -23,8 +24,13 @@ public:
 
   // Crotch height: the landmark if valid, else the lowest torso point.
   double crotchHeight(const Landmarks* landmarks) const;
-  // Most anterior torso point of the breast area (between chestLow and chestHigh).
-  Vec3 bustPoint(double chestLow, double chestHigh) const;
+  // Most anterior torso point of the breast area (between chestLow and
+  // chestHigh); searchLow, when given, receives the search's final low edge.
+  Vec3 bustPoint(double chestLow, double chestHigh, double* searchLow = nullptr) const;
+  // Height of the bust girth: the bust point's, or its place on the breasts'
+  // front plateau between searchLow (bustPoint's) and chestHigh when
+  // options.bustPlateau > 0.
+  double bustLevel(const Vec3& bust, double searchLow, double chestHigh) const;
   // Front profile of the sagittal section x = bust.x, from the bust point down.
   // The front profiles below the bust point at x = bust.x and at its mirror
   // about x = midX (the other breast), sampled at the same heights.
@@ -36,8 +42,8 @@ public:
   Level waist(double low, double high) const;
   // Most posterior trunk point between low and high.
   Vec3 buttockPoint(double low, double high) const;
-  // Height of the hip girth: the buttock point's, or the centre of the back's
-  // plateau round it when options.buttockPlateau > 0.
+  // Height of the hip girth: the buttock point's, or its place on the back's
+  // plateau when options.buttockPlateau > 0.
   double hipLevel(double low, double high) const;
   // Maximum girth between low and high.
   Level maxGirth(double low, double high) const;
@@ -49,7 +55,9 @@ private:
   // Coarse-to-fine 1D search of the extreme girth in [low, high].
   Level searchGirth(double low, double high, bool smallest) const;
   Level levelAt(double z) const { return {z, body_.girth(z)}; }
-  double buttockPlateauCentre(double low, double high) const;
+  double buttockPlateauLevel(double low, double high) const;
+  // max over section(z)'s points of value, for z = low, low + step, ... high.
+  std::vector<double> profile(double low, double high, const std::function<double(const Vec2&)>& value) const;
 
   const BodySections& body_;
   MeasureOptions options_;

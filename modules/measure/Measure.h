@@ -53,14 +53,22 @@ struct MeasureOptions {
   // The hip region starts this far above the crotch, mm.
   double hipStartAboveCrotch = 20.0;
   // 0: the hip level is the most posterior trunk point (the definition, exact
-  // on a clean mesh). > 0, for smoothed meshes (the scan pipeline's body
-  // mesh): the back is flat to a fraction of a mm over 10-20 mm round the
-  // buttock and the smoothing shifts its single maximum (about 4 mm low on
-  // average); the level is then the centre of the contiguous run of heights
-  // whose most posterior point lies within this of the maximum, mm.
+  // on a clean mesh). > 0, for smoothed or noisy meshes (the scan pipeline's
+  // body mesh): the back is flat to a few tenths of a mm over 10-30 mm round
+  // the buttock, and noise or smoothing moves its single maximum from hump to
+  // hump along it; the level is then taken in the contiguous run of heights
+  // whose most posterior point lies within this of the maximum, mm, at
+  // buttockPlateauShare of the way up the run (0 its lower end, 1 its upper
+  // end: the back falls faster above the buttock than below, so the apex sits
+  // in the run's upper part; docs/measurements.md "Levels on flat profiles").
   double buttockPlateau = 0.0;
-  // Height step of the back profile searched for that plateau, mm.
-  double buttockProfileStep = 0.25;
+  double buttockPlateauShare = 0.5;
+  // The same for the bust level on the breasts' front (most anterior point of
+  // the breast area): 0 = the bust point's height.
+  double bustPlateau = 0.0;
+  double bustPlateauShare = 0.5;
+  // Height step of the back and front profiles searched for those plateaus, mm.
+  double plateauProfileStep = 0.25;
 
   // Limb and neck searches (docs/measurements.md): coarse step along the
   // limb, mm, and the plateau tolerance: the level is the centre of the run

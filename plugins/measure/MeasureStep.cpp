@@ -19,6 +19,19 @@ void retakeBustOnPoints(const BodyState& s, Measurements& m) {
   m.fromScan.insert("bust");
 }
 
+// The body mesh's rings round the breast apexes off (a parabola per ray over
+// 10 degrees): its bust girth reads a nearly constant amount short (5.6 mm
+// mean, sd 1.0 mm, at the true level on the 30 public scans), whatever the
+// noise, where the points' hull grows with it. The sum is carried like a
+// size taken on the scan: the mesh alone does not give it back.
+void addRingDeficitToBust(double deficit, Measurements& m) {
+  const auto bust = m.get("bust");
+  const auto level = m.levels.find("bust");
+  if (!bust || level == m.levels.end()) return;
+  m.set("bust", *bust + deficit, level->second);
+  m.fromScan.insert("bust");
+}
+
 // The landmarks the sizes were found at join the landmark step's (a
 // landmark the user placed by hand stays where it is).
 void keepMeasuredLandmarks(const Measurements& m, Landmarks& landmarks) {
@@ -43,13 +56,24 @@ public:
     return {{"source", ParameterType::Choice, std::string("mesh"), 0, 0, "",
              "Measure the body mesh (smooth, hole-free) or the labelled scan points",
              {"mesh", "cloud"}},
-            {"bust_from_points", ParameterType::Bool, true, 0, 0, "",
-             "Bust girth from the scan points at the mesh's bust level: the rings flatten the "
-             "breast apexes a tape touches (docs/measurements.md)"},
-            {"buttock_plateau", ParameterType::Double, 0.2, 0, 5, "mm",
-             "Body mesh: hip level at the centre of the back's plateau within this of the most "
-             "posterior point (smoothing shifts the single maximum down); 0 = that point itself "
-             "(docs/measurements.md)"},
+            {"bust_from_points", ParameterType::Bool, false, 0, 0, "",
+             "Bust girth from the scan points at the mesh's bust level instead of the mesh's "
+             "girth plus bust_ring_deficit (the points' hull grows with noise; "
+             "docs/measurements.md)"},
+            {"bust_ring_deficit", ParameterType::Double, 5.5, 0, 20, "mm",
+             "Added to the body mesh's bust girth: its rings round off the breast apexes a tape "
+             "touches (5.6 mm mean, sd 1.0, at the true level on the 30 public scans)"},
+            {"buttock_plateau", ParameterType::Double, 1.5, 0, 5, "mm",
+             "Body mesh: hip level in the run of heights whose back lies within this of the most "
+             "posterior point (noise moves the single maximum along the flat back); 0 = that "
+             "point itself (docs/measurements.md)"},
+            {"buttock_plateau_share", ParameterType::Double, 0.7, 0, 1, "",
+             "Where in that run the hip level is: 0 its lower end, 1 its upper end"},
+            {"bust_plateau", ParameterType::Double, 0.5, 0, 5, "mm",
+             "Body mesh: bust level in the run of heights whose breast front lies within this of "
+             "the most anterior point; 0 = that point itself (docs/measurements.md)"},
+            {"bust_plateau_share", ParameterType::Double, 0.7, 0, 1, "",
+             "Where in that run the bust level is: 0 its lower end, 1 its upper end"},
             {"density", ParameterType::Double, 1.04, 0.5, 2.0, "kg/L",
              "Body density for body_mass_kg = body_volume_l x density"}};
   }
@@ -63,6 +87,9 @@ protected:
     const Landmarks* lm = s.landmarks ? &*s.landmarks : nullptr;
     MeasureOptions meshOptions;
     meshOptions.buttockPlateau = p.getDouble(parameters(), "buttock_plateau");
+    meshOptions.buttockPlateauShare = p.getDouble(parameters(), "buttock_plateau_share");
+    meshOptions.bustPlateau = p.getDouble(parameters(), "bust_plateau");
+    meshOptions.bustPlateauShare = p.getDouble(parameters(), "bust_plateau_share");
     meshOptions.density = p.getDouble(parameters(), "density");
     // The rings carry the scan's noise (a few tenths of a mm from ring to
     // ring): the fold search smooths the front profile as on scan points.
@@ -71,7 +98,9 @@ protected:
     Measurements m = useMesh
                          ? measureMesh(s.mesh->vertices, s.mesh->faces, s.mesh->part, lm, meshOptions)
                          : measureCloud(s.bodyPoints, s.labels->labels, lm);
-    if (useMesh && s.labels && p.getBool(parameters(), "bust_from_points")) retakeBustOnPoints(s, m);
+    const bool bustFromPoints = p.getBool(parameters(), "bust_from_points");
+    if (useMesh && s.labels && bustFromPoints) retakeBustOnPoints(s, m);
+    if (useMesh && !bustFromPoints) addRingDeficitToBust(p.getDouble(parameters(), "bust_ring_deficit"), m);
     // The mesh's top cap sits below the crown the scanner missed; align restored it.
     if (s.frame && s.frame->stature > 0) {
       m.set("stature", s.frame->stature, s.frame->stature);

@@ -53,8 +53,9 @@ double mean(const std::vector<float>& v) {
 
 // The clean truth mesh measured by the same code as the pipeline's body mesh,
 // with the truth's armpits and crotch, in the body frame, and the measure
-// step's mesh options (plugins/measure MeasureStep: buttock_plateau 0.2, the
-// front profile smoothed as on scan points): one definition on both meshes.
+// step's mesh options (plugins/measure MeasureStep: the hip and bust levels
+// on their plateaus, the front profile smoothed as on scan points): one
+// definition on both meshes.
 sf::Measurements measureTruthMesh(const sf::test::GroundTruth& gt, const sf::BodyFrame& frame,
                                   const sf::PointCloud& truthMesh) {
   const std::vector<Vec3> vertices = sf::toBodyFrame(frame, truthMesh.points);
@@ -69,7 +70,10 @@ sf::Measurements measureTruthMesh(const sf::test::GroundTruth& gt, const sf::Bod
   lm.rightArmpit.position = landmark("armpit_right");
   lm.valid = true;
   sf::MeasureOptions options;
-  options.buttockPlateau = 0.2;
+  options.buttockPlateau = 1.5;
+  options.buttockPlateauShare = 0.7;
+  options.bustPlateau = 0.5;
+  options.bustPlateauShare = 0.7;
   options.profileSmoothing = options.cloudProfileSmoothing;
   return sf::measureMesh(vertices, truthMesh.faces, parts, &lm, options);
 }
@@ -192,12 +196,14 @@ TEST(ScanPipeline, PopulationFiguresTopologyCorrespondenceFidelitySizes) {
   EXPECT_LE(mean(scanP95), 5.0);
   EXPECT_LE(mean(truthMean), 3.0);
   // The target for every girth is mean <= 4 mm and max <= 9 mm (ISO
-  // 20685). Waist, bust and hip meet it; underbust does not yet (the fold
-  // under an overhanging breast and the plane through the nipple, which the
-  // mesh smooths away, docs/measurements.md): its bound guards what
-  // is reached today (10.6 / 52.6 mm).
+  // 20685). Waist, bust and hip meet it; bust and hip are guarded near what
+  // the plateau levels reach (1.92 / 4.98 and 1.98 / 6.99 mm, were 2.71 /
+  // 8.45 and 2.28 / 8.56), so that a step back shows. Underbust does not
+  // yet (the fold under an overhanging breast and the plane through the
+  // nipple, which the mesh smooths away, docs/measurements.md): its bound
+  // guards what is reached today (10.0 / 46.6 mm).
   struct Bound { const char* size; double mean, max; };
-  for (const Bound& b : {Bound{"waist", 4.0, 9.0}, Bound{"bust", 4.0, 9.0}, Bound{"hip", 4.0, 9.0},
+  for (const Bound& b : {Bound{"waist", 4.0, 9.0}, Bound{"bust", 2.3, 6.0}, Bound{"hip", 2.3, 7.5},
                          Bound{"underbust", 11.0, 53.0}}) {
     EXPECT_LE(meanAbs(errors[b.size]), b.mean) << b.size;
     EXPECT_LE(maxAbs(errors[b.size]), b.max) << b.size;
@@ -266,7 +272,7 @@ TEST(ScanPipeline, EverySizeOnTheProcessedBodyMatchesTheSameCodeOnTheTruthMesh) 
   // them before the two-line acromion and the same hip plateau on both
   // meshes are guarded near what is reached, so that a step back shows.
   const std::map<std::string, double> reached = {
-      {"shoulder_width", 2.3}, {"arm_length", 2.3}, {"hip_height", 2.8}, {"body_volume_l", 0.85}};
+      {"shoulder_width", 2.3}, {"arm_length", 2.3}, {"hip_height", 1.3}, {"body_volume_l", 0.85}};
   for (const auto& [name, f] : vsMesh) {
     if (name == "underbust") continue;  // ill-posed (docs/measurements.md), reported only
     if (reached.count(name)) EXPECT_LE(f.mean(), reached.at(name)) << name;

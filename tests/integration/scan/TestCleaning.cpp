@@ -187,15 +187,14 @@ TEST_P(CleaningOnPublicScans, FiguresHoldAndAddedPointsAreRemoved) {
   EXPECT_LE(median(left), kClean.at("left") + 1.5);
   EXPECT_LE(median(right), kClean.at("right") + 1.5);
   EXPECT_GE(worstParts, 0.95);
-  // Not reached (docs/cleaning.md): the hip level on f001, whose back is flat
-  // to 0.3 mm over 22 mm round the buttock (+21 mm with everything added, +18
-  // with noise), and the other noisy hips' levels 3-5 mm low; the bounds here
-  // guard today's figures.
-  const bool everything = v.options.column && v.options.turntable;
+  // The figures for every girth on every variant. The hip and bust
+  // levels on a flat back or breast front are taken on their plateaus (the
+  // single extreme jumped from hump to hump with noise: f001's hip read +21
+  // mm), the bust from the body mesh (the points' hull grew with noise;
+  // docs/measurements.md "Levels on flat profiles").
   for (const char* g : {"bust", "waist", "hip"}) {
-    const bool hipOff = (noisy || everything) && std::string(g) == "hip";
-    EXPECT_LE(meanAbs(sizes[g]), hipOff ? 7.0 : 4.0) << g;
-    EXPECT_LE(maxAbs(sizes[g]), hipOff ? 22.0 : 9.0) << g;
+    EXPECT_LE(meanAbs(sizes[g]), 4.0) << g;
+    EXPECT_LE(maxAbs(sizes[g]), 9.0) << g;
   }
   EXPECT_LE(meanAbs(sizes["stature"]), 3.0);
   // Heights from the floor plane, not from the soles the floor's band took.
@@ -215,9 +214,11 @@ INSTANTIATE_TEST_SUITE_P(Variants, CleaningOnPublicScans, ::testing::Range<size_
 
 // The noise range from 0.3 mm (below the public scans') to 2 mm, on
 // the phantom (its noise is a parameter) with a floor and 2 % flying pixels:
-// every girth within the 9 mm, and no size drifting far from the
-// phantom's figure at the public scans' 0.7 mm. (Its crotch sits about 2 mm
-// high at every noise level: the phantom's vault, not the noise.)
+// every girth within the 9 mm, and no size drifting from the
+// phantom's figure at the public scans' 0.7 mm by more than 1.5 mm: girths
+// must not grow with the noise (the points' hull made the bust +3.1 -> +6.7
+// mm from 0.7 to 2.0 mm; the body mesh's bust moves 0.5 mm). (Its crotch sits
+// about 2 mm high at every noise level: the phantom's vault, not the noise.)
 TEST(CleaningOnThePhantom, SizesHoldFromLowToHighNoise) {
   sf::test::PipelineRunner runner;
   const std::vector<const char*> sizes = {"bust", "waist", "hip", "stature", "crotch_height"};
@@ -255,6 +256,6 @@ TEST(CleaningOnThePhantom, SizesHoldFromLowToHighNoise) {
       if (!height) {
         EXPECT_LE(std::abs(e.at(size)), 9.0) << size << " at noise " << sigma;
       }
-      EXPECT_LE(std::abs(drift), height ? 1.5 : 4.0) << size << " at noise " << sigma << " vs 0.7";
+      EXPECT_LE(std::abs(drift), 1.5) << size << " at noise " << sigma << " vs 0.7";
     }
 }

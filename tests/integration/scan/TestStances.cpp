@@ -216,15 +216,9 @@ TEST(Stances, PublicStanceScans) {
       runAll(ids.size(), [&](size_t i) { return publicFigures(runner, ids[i]); },
              [&](size_t i) { return ids[i]; });
   // The public population's figure (docs/landmarks.md): 98.21 %, worst 97.85 %.
-  // Not reached here (docs/landmarks.md, "Stances"): the bust (mean 4.6, max
-  // 14.2 mm on s005) and the hip's max (11.0 mm on s002). Both are levels on a
-  // profile flat to 1 mm over 25-30 mm (the front of s005's breasts, the
-  // back of the buttocks) where the girth changes fast: with the legs apart
-  // the thighs widen the hip girth below the buttock point, and the body
-  // mesh's flat back puts the level 1.4-8.5 mm low (at the true level the hip
-  // is 1.6-3.6 mm small on every body). Their bounds guard what is reached.
-  GirthBounds girths = kIssueBounds;
-  girths["bust"] = {4.7, 14.5};
-  girths["hip"] = {4.0, 11.5};
+  // The bust (s005's breasts are flat to 1 mm over 20 mm) and the hip (s002)
+  // reach the issue's figures with their levels on the plateaus
+  // (docs/measurements.md "Levels on flat profiles").
+  const GirthBounds girths = kIssueBounds;
   checkFigures("stances", all, 0.978, 0.975, girths);
 }
