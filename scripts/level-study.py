@@ -1,14 +1,25 @@
 #!/usr/bin/env python3
-"""Evaluates hip / bust level rules on the profiles study_levels writes.
+"""Evaluates hip / bust level rules on the profiles study_levels writes
+(docs/measurements.md "Levels on flat profiles").
 
   build/release/bin/study_levels /tmp/levels-study
-  scripts/level-study.py /tmp/levels-study [hip|bust] [rule ...]
+  scripts/level-study.py /tmp/levels-study hip|bust [rule ...]
 
-Prints, per group of bodies (clean public scans, degraded ones, stance scans,
-phantoms), the mean and max |girth error| against the truth for each rule,
-and per body the level and girth errors of the rules named on the line.
+Prints the mean / max |girth error| against the truth per group of bodies
+(30 public scans, each degraded variant of six of them, the stance scans,
+the phantom over 0.3-2 mm noise) for a grid of rules, best first (ranked by
+the worst group mean over 4 mm, then the worst max), then the pipeline's own
+figures ("today": the M line study_levels wrote), and per body the level and
+girth errors of the rules named on the command line.
+
+A study file: "T hipZ hip bustZ bust" (truth, body frame), "M ..." (the
+pipeline's levels and girths, noise), "H z backY meshGirth pointsGirth"
+(hip range) and "B z frontY pointsGirth meshGirth" (breast area) every 0.25 mm.
 """
 import glob, math, os, sys
+
+EDGE_MM = 5.0          # MeasureOptions::bustEdgeMargin
+RING_DEFICIT_MM = 5.5  # measure step's bust_ring_deficit
 
 
 def load(path):
@@ -26,8 +37,9 @@ def load(path):
 
 
 def group(name):
+    """clean-fNNN -> "clean", n1.6-f001 -> "n1.6", stance-s002 -> "stance"."""
     kind = name.split("-")[0]
-    return {"clean": "clean", "stance": "stance", "phantom": "phantom"}.get(kind, "degraded")
+    return "stance" if kind == "stance" else "phantom" if kind == "phantom" else kind
 
 
 def interp(samples, z, col):
@@ -49,76 +61,99 @@ def smooth(values, half):
     return out
 
 
-def run_around(values, peak, floor):
+def prepared(samples, kind, smooth_mm):
+    """Heights, the profile oriented so that its extreme is a maximum (hip:
+    most posterior y, bust: most anterior), smoothed, and the first sample the
+    search may use (bust: past a most anterior sample on the area's low edge,
+    a clipped slope, as BodyMeasurer::bustLevel does)."""
+    zs = [s[0] for s in samples]
+    step = zs[1] - zs[0]
+    ys = smooth([(1 if kind == "hip" else -1) * s[1] for s in samples], int(round(smooth_mm / step)))
+    start = 0
+    if kind == "bust":
+        margin = int(math.ceil(EDGE_MM / step))
+        while True:
+            peak = max(range(start, len(ys)), key=lambda i: ys[i])
+            if not (peak < start + margin and start + margin < len(ys)): break
+            start = peak + margin
+    return zs, ys, start
+
+
+def run_around(values, peak, floor, start=0):
     first = last = peak
-    while first > 0 and values[first - 1] >= floor: first -= 1
+    while first > start and values[first - 1] >= floor: first -= 1
     while last + 1 < len(values) and values[last + 1] >= floor: last += 1
     return first, last
 
 
-def plateau_rule(tol, frac=0.5, smooth_mm=0.0, noise_k=0.0, contiguous=True, direction=+1):
-    """Level at `frac` of the way up the run of heights whose extreme y is within
-    tol (+ noise_k * noise) of the extreme, on a profile smoothed over smooth_mm."""
-    def rule(samples, noise):
-        zs = [s[0] for s in samples]
-        ys = [direction * s[1] for s in samples]
-        step = zs[1] - zs[0]
-        ys = smooth(ys, int(round(smooth_mm / step)))
-        peak = max(range(len(ys)), key=lambda i: ys[i])
-        floor = ys[peak] - (tol + noise_k * noise)
-        if contiguous:
-            first, last = run_around(ys, peak, floor)
-        else:
-            idx = [i for i in range(len(ys)) if ys[i] >= floor]
-            first, last = idx[0], idx[-1]
-        return zs[first] + frac * (zs[last] - zs[first])
+def plateau_rule(kind, tol, share=0.5, smooth_mm=0.0):
+    """Level at `share` of the way up the run of heights whose extreme y is
+    within tol of the extreme (tol 0: the single extreme)."""
+    def rule(samples):
+        zs, ys, start = prepared(samples, kind, smooth_mm)
+        peak = max(range(start, len(ys)), key=lambda i: ys[i])
+        first, last = run_around(ys, peak, ys[peak] - tol, start)
+        return zs[first] + share * (zs[last] - zs[first])
     return rule
 
 
-def centroid_rule(tol, smooth_mm=0.0, noise_k=0.0, direction=+1, power=1.0):
-    """Centroid of the profile's excess over (extreme - tol): every height the
-    back reaches within tol of its extreme votes by how close it comes."""
-    def rule(samples, noise):
-        zs = [s[0] for s in samples]
-        ys = [direction * s[1] for s in samples]
-        step = zs[1] - zs[0]
-        ys = smooth(ys, int(round(smooth_mm / step)))
-        top = max(ys)
-        floor = top - (tol + noise_k * noise)
-        w = [max(0.0, y - floor) ** power for y in ys]
+def centroid_rule(kind, tol, smooth_mm=0.0, power=1.0):
+    """Centroid of the profile's excess over (extreme - tol)."""
+    def rule(samples):
+        zs, ys, start = prepared(samples, kind, smooth_mm)
+        floor = max(ys[start:]) - tol
+        w = [max(0.0, y - floor) ** power if i >= start else 0.0 for i, y in enumerate(ys)]
         return sum(wi * z for wi, z in zip(w, zs)) / sum(w)
     return rule
 
 
-def upper_edge_extrapolated(tols, smooth_mm=0.0, direction=+1):
-    """The upper end of the run for several tolerances t, fitted as z0 + c sqrt(t)
+def upper_edge_extrapolated(kind, tols, smooth_mm=0.0):
+    """The run's upper end for several tolerances t, fitted as z0 + c sqrt(t)
     (a parabolic flank above the apex) and taken at t = 0."""
-    def rule(samples, noise):
-        zs = [s[0] for s in samples]
-        ys = [direction * s[1] for s in samples]
-        step = zs[1] - zs[0]
-        ys = smooth(ys, int(round(smooth_mm / step)))
-        peak = max(range(len(ys)), key=lambda i: ys[i])
-        xs, us = [], []
-        for t in tols:
-            first, last = run_around(ys, peak, ys[peak] - t)
-            xs.append(math.sqrt(t)); us.append(zs[last])
-        n = len(xs); mx = sum(xs) / n; mu = sum(us) / n
-        sxx = sum((x - mx) ** 2 for x in xs)
-        c = sum((x - mx) * (u - mu) for x, u in zip(xs, us)) / sxx
+    def rule(samples):
+        zs, ys, start = prepared(samples, kind, smooth_mm)
+        peak = max(range(start, len(ys)), key=lambda i: ys[i])
+        xs = [math.sqrt(t) for t in tols]
+        us = [zs[run_around(ys, peak, ys[peak] - t, start)[1]] for t in tols]
+        mx, mu = sum(xs) / len(xs), sum(us) / len(us)
+        c = sum((x - mx) * (u - mu) for x, u in zip(xs, us)) / sum((x - mx) ** 2 for x in xs)
         return mu - c * mx
     return rule
 
 
-def evaluate(recs, kind, rule):
-    col = 2 if kind == "hip" else 2  # hip: mesh girth (col 2); bust: points' girth (col 2)
-    key, zkey = (kind, kind + "Z")
+def girth_at(kind, estimator):
+    """hip: the body mesh's girth; bust: the points' hull ("points") or the
+    mesh's girth plus the ring deficit ("mesh")."""
+    if kind == "hip": return lambda samples, z: interp(samples, z, 2)
+    if estimator == "points": return lambda samples, z: interp(samples, z, 2)
+    return lambda samples, z: interp(samples, z, 3) + RING_DEFICIT_MM
+
+
+def rules_for(kind):
+    rules = {}
+    estimators = ("mesh", "points") if kind == "bust" else ("mesh",)
+    tols = (0.2, 0.3, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0)
+    for est in estimators:
+        rules[f"{est} extreme"] = (plateau_rule(kind, 0.0), est)
+        for tol in tols:
+            for share in (0.5, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 1.0):
+                for sm in (0.0, 2.0, 4.0):
+                    rules[f"{est} plateau t{tol} f{share} s{sm}"] = (plateau_rule(kind, tol, share, sm), est)
+        for tol in (0.5, 1.0, 2.0, 3.0):
+            for p in (1.0, 2.0):
+                rules[f"{est} centroid t{tol} p{p}"] = (centroid_rule(kind, tol, 0.0, p), est)
+        for ts in ((0.25, 0.5, 1.0), (0.5, 1.0, 2.0), (1.0, 2.0, 3.0)):
+            rules[f"{est} upper-extrap {ts}"] = (upper_edge_extrapolated(kind, ts), est)
+    return rules
+
+
+def evaluate(recs, kind, rule, est):
+    girth = girth_at(kind, est)
     out = []
     for r in recs:
         samples = r["H" if kind == "hip" else "B"]
-        z = rule(samples, r["noise"])
-        g = interp(samples, z, col)
-        out.append((r["name"], z - r["true"][zkey], g - r["true"][key]))
+        z = rule(samples)
+        out.append((r["name"], z - r["true"][kind + "Z"], girth(samples, z) - r["true"][kind]))
     return out
 
 
@@ -129,40 +164,24 @@ def summary(results):
     return {g: (sum(v) / len(v), max(v)) for g, v in groups.items()}
 
 
-def rules_for(kind):
-    d = +1 if kind == "hip" else -1
-    rules = {"max": plateau_rule(0.0, 0.5, direction=d)}
-    for tol in (0.2, 0.3, 0.5, 0.75, 1.0, 1.5):
-        for frac in (0.5, 0.6, 0.7, 0.8, 1.0):
-            for sm in (0.0, 2.0, 4.0):
-                rules[f"plateau t{tol} f{frac} s{sm}"] = plateau_rule(tol, frac, sm, direction=d)
-    for tol in (0.3, 0.5, 1.0, 1.5, 2.0, 3.0):
-        for sm in (0.0, 2.0, 4.0):
-            for p in (1.0, 2.0):
-                rules[f"centroid t{tol} s{sm} p{p}"] = centroid_rule(tol, sm, direction=d, power=p)
-    for tols in ((0.25, 0.5, 1.0), (0.5, 1.0, 2.0), (0.5, 1.0, 1.5, 2.0, 3.0), (1.0, 2.0, 3.0)):
-        for sm in (0.0, 2.0):
-            rules[f"upper-extrap {tols} s{sm}"] = upper_edge_extrapolated(tols, sm, direction=d)
-    return rules
-
-
 def main():
+    if len(sys.argv) < 3 or sys.argv[2] not in ("hip", "bust"):
+        sys.exit(__doc__)
     recs = [load(p) for p in sorted(glob.glob(os.path.join(sys.argv[1], "*.txt")))]
-    kind = sys.argv[2] if len(sys.argv) > 2 else "hip"
-    named = sys.argv[3:]
+    kind, named = sys.argv[2], sys.argv[3:]
     rules = rules_for(kind)
-    ours = [(r["name"], r["ours"][kind + "Z"] - r["true"][kind + "Z"], r["ours"][kind] - r["true"][kind]) for r in recs]
-    rows = [("pipeline today", summary(ours))]
-    for name, rule in rules.items():
-        rows.append((name, summary(evaluate(recs, kind, rule))))
-    order = ("clean", "degraded", "stance", "phantom")
-    def worst(s): return max(s[g][1] for g in order if g in s)
-    print("%-40s " % "rule" + " ".join("%14s" % g for g in order))
-    for name, s in sorted(rows, key=lambda r: worst(r[1]))[:40] + [rows[0]]:
-        print("%-40s " % name + " ".join("%6.2f / %5.2f" % s[g] if g in s else "%14s" % "-" for g in order))
+    today = [(r["name"], r["ours"][kind + "Z"] - r["true"][kind + "Z"], r["ours"][kind] - r["true"][kind])
+             for r in recs]
+    rows = [(name, summary(evaluate(recs, kind, rule, est))) for name, (rule, est) in rules.items()]
+    order = [g for g in ("clean", "floor", "all", "n1.2", "n1.6", "n2.0", "stance", "phantom")
+             if any(group(r["name"]) == g for r in recs)]
+    def rank(s): return (max(s[g][0] for g in order) > 4.0, max(s[g][1] for g in order))
+    print("%-36s" % "rule (mean / max |girth error|, mm)" + "".join("%13s" % g for g in order))
+    for name, s in sorted(rows, key=lambda r: rank(r[1]))[:30] + [("today", summary(today))]:
+        print("%-36s" % name + "".join(" %5.2f/%5.2f" % s[g] for g in order))
     for name in named:
         print("==", name)
-        res = evaluate(recs, kind, rules[name]) if name != "today" else ours
+        res = today if name == "today" else evaluate(recs, kind, *rules[name])
         for n, dz, dg in res:
             print("  %-16s level %+6.1f girth %+6.1f" % (n, dz, dg))
 

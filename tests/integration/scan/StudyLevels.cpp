@@ -8,11 +8,11 @@
 // evaluated on what is judged, the girth error, by scripts/level-study.py.
 //   build/release/bin/study_levels OUT_DIR [filter]
 #include "GroundTruth.h"
+#include "NoisyPhantom.h"
 #include "PipelineRunner.h"
 #include "measure/CloudSections.h"
 #include "measure/Measure.h"
 #include "measure/MeshSections.h"
-#include "phantom/PhantomScan.h"
 #include "phantom/ScanDegrader.h"
 #include <atomic>
 #include <cmath>
@@ -130,17 +130,7 @@ int main(int argc, char** argv) {
     char name[32];
     std::snprintf(name, sizeof name, "phantom-%.1f", sigma);
     jobs.push_back({name, [&, sigma](const std::string& path) {
-                      sf::ScanOptions scan;
-                      scan.noiseSigma = sigma;
-                      scan.yawDeg = 20;
-                      const sf::PhantomScan phantom = sf::makePhantomScan(sf::PhantomSizes{}, scan);
-                      sf::DegradeOptions o;
-                      o.floor = true;
-                      o.outlierShare = 0.02;
-                      o.addedNoiseMm = sigma;
-                      const auto degraded =
-                          sf::degradeScan(phantom.cloud, phantom.truth.bodyToScan.topLeftCorner<3, 3>().col(2),
-                                          phantom.truth.bodyToScan.topRightCorner<3, 1>(), o);
+                      const auto [phantom, degraded] = sf::test::noisyPhantomWithFloor(sigma);
                       sf::BodyState s;
                       s.name = "phantom";
                       s.scan = degraded.cloud;

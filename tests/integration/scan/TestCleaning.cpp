@@ -3,6 +3,7 @@
 // and sizes must stay within the clean-scan figures, and the added points
 // must be the ones removed (docs/cleaning.md, issue figures).
 #include "GroundTruth.h"
+#include "NoisyPhantom.h"
 #include "PipelineRunner.h"
 #include "phantom/PhantomScan.h"
 #include "phantom/ScanDegrader.h"
@@ -225,17 +226,7 @@ TEST(CleaningOnThePhantom, SizesHoldFromLowToHighNoise) {
   std::map<double, std::map<std::string, double>> error;
   std::printf("phantom noise | bust waist hip stature crotch_h (error, mm) | noise read\n");
   for (double sigma : {0.3, 0.7, 1.2, 2.0}) {
-    sf::ScanOptions scan;
-    scan.noiseSigma = sigma;
-    scan.yawDeg = 20;
-    const sf::PhantomScan phantom = sf::makePhantomScan(sf::PhantomSizes{}, scan);
-    sf::DegradeOptions o;
-    o.floor = true;
-    o.outlierShare = 0.02;
-    o.addedNoiseMm = sigma;
-    const sf::DegradedScan degraded =
-        sf::degradeScan(phantom.cloud, phantom.truth.bodyToScan.topLeftCorner<3, 3>().col(2),
-                        phantom.truth.bodyToScan.topRightCorner<3, 1>(), o);
+    const auto [phantom, degraded] = sf::test::noisyPhantomWithFloor(sigma);
     sf::BodyState s;
     s.name = "phantom";
     s.scan = degraded.cloud;
