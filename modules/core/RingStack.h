@@ -35,6 +35,9 @@ struct PartRings {
   // Levels of the part's first and last points along the axis (the data may
   // reach past the end rings, e.g. the top of the head); mesh caps reach them.
   float extentLo = 0.f, extentHi = 0.f;
+  // A digest of what these rings were made from (resample: the part's slabs,
+  // their points' positions, the frame and the options); 0 = unknown.
+  uint64_t sourceKey = 0;
 };
 
 struct RingStack {

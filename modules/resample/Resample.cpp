@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace sf {
@@ -338,12 +339,88 @@ RayFrame rayFrame(const Vec3& axis, const Vec3& reference) {
   return f;
 }
 
+namespace {
+
+// A 64-bit digest (multiply-xorshift over 64-bit words).
+class Digest {
+public:
+  void add(uint64_t word) {
+    h_ = (h_ ^ word) * 0x9E3779B97F4A7C15ull;
+    h_ ^= h_ >> 29;
+  }
+  void add(float a, float b = 0.f) { add(uint64_t(bits(a)) << 32 | bits(b)); }
+  void add(const Vec3& v) {
+    add(v.x(), v.y());
+    add(v.z());
+  }
+  uint64_t value() const { return h_ | 1u; }  // never 0 (= unknown)
+
+private:
+  static uint32_t bits(float v) {
+    uint32_t b;
+    std::memcpy(&b, &v, sizeof b);
+    return b;
+  }
+  uint64_t h_ = 0xcbf29ce484222325ull;
+};
+
+// Every position, in order: read once and in sequence (hashing each slab's
+// points where they lie in memory costs as much as resampling a part).
+uint64_t pointsDigest(const std::vector<Vec3>& pts) {
+  Digest d;
+  d.add(uint64_t(pts.size()));
+  const float* f = pts.empty() ? nullptr : pts.front().data();
+  const size_t n = 3 * pts.size();
+  for (size_t i = 0; i + 1 < n; i += 2) d.add(f[i], f[i + 1]);
+  if (n % 2) d.add(f[n - 1]);
+  return d.value();
+}
+
+// Everything a part's rings depend on: the positions (pointsDigest), the
+// options, the part's frame and per slab its level and point indices.
+uint64_t partSourceKey(const PartContours& pc, uint64_t positions, const ResampleOptions& o) {
+  Digest d;
+  d.add(positions);
+  // Every ResampleOptions field.
+  for (float v : {o.windowDeg, o.maxCurvatureCorrectionMm, o.starGapMm, o.outlierMm, o.minValidFraction,
+                  o.centreSigmaSlabs})
+    d.add(v);
+  for (int v : {o.rays, o.minWindowPoints, o.fitDegree, o.fillSearchRings, o.smoothIterations})
+    d.add(uint64_t(uint32_t(v)));
+  d.add(uint64_t(o.smoothAcrossAngle));
+  d.add(o.reference);
+  d.add(uint64_t(pc.part));
+  d.add(pc.axis);
+  d.add(pc.origin);
+  d.add(pc.step);
+  for (const Slab& slab : pc.slabs) {
+    d.add(slab.level);
+    d.add(uint64_t(slab.points.size()));
+    const size_t n = slab.points.size();
+    for (size_t j = 0; j + 1 < n; j += 2)
+      d.add(uint64_t(uint32_t(slab.points[j])) << 32 | uint32_t(slab.points[j + 1]));
+    if (n % 2) d.add(uint64_t(uint32_t(slab.points[n - 1])));
+  }
+  return d.value();
+}
+
+}  // namespace
+
 RingStack resample(const ContourStack& contours, const std::vector<Vec3>& pts,
-                   const ResampleOptions& options) {
+                   const ResampleOptions& options, const RingStack* previous) {
   checkOptions(options);
   RingStack stack;
   stack.rays = options.rays;
-  for (int p = 0; p < kPartCount; ++p) stack.parts[p] = resamplePart(contours.parts[p], pts, options);
+  const uint64_t positions = pointsDigest(pts);
+  for (int p = 0; p < kPartCount; ++p) {
+    const uint64_t key = partSourceKey(contours.parts[p], positions, options);
+    if (previous && previous->parts[p].sourceKey == key) {
+      stack.parts[p] = previous->parts[p];
+      continue;
+    }
+    stack.parts[p] = resamplePart(contours.parts[p], pts, options);
+    stack.parts[p].sourceKey = key;
+  }
   return stack;
 }
 

@@ -38,8 +38,11 @@ RayFrame rayFrame(const Vec3& axis, const Vec3& reference);
 float polarAngle(float y, float x);
 
 // Throws BadUsage for fewer than 8 rays or a non-positive window; BadInput when
-// a slab names a point index outside `pts`.
+// a slab names a point index outside `pts`. A part made from the same input as
+// its rings in `previous` (PartRings::sourceKey: the same slabs, point
+// positions, frame and options) takes those rings instead of being resampled:
+// a landmark drag's rerun changes two or three of the six parts.
 RingStack resample(const ContourStack& contours, const std::vector<Vec3>& pts,
-                   const ResampleOptions& options = {});
+                   const ResampleOptions& options = {}, const RingStack* previous = nullptr);
 
 }  // namespace sf

@@ -38,7 +38,8 @@ protected:
     o.starGapMm = float(p.getDouble(schema, "star_gap_mm"));
     o.outlierMm = float(p.getDouble(schema, "outlier_mm"));
     o.smoothIterations = p.getInt(schema, "smooth_iterations");
-    s.rings = resample(*s.contours, s.bodyPoints, o);
+    // A rerun (a landmark drag) keeps the rings of the parts it did not change.
+    s.rings = resample(*s.contours, s.bodyPoints, o, s.rings ? &*s.rings : nullptr);
   }
 };
 

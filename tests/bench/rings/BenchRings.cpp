@@ -53,15 +53,19 @@ void BM_Mesh(benchmark::State& s) {
 }
 
 // What the Studio reruns when a landmark is dropped (issue target: <= 100 ms
-// with the redraw): segment -> slice -> resample -> mesh -> measure on the
-// dense scan, from the aligned points and the edited landmarks.
+// with the redraw; bench_studio times the whole drop): segment -> slice ->
+// resample -> mesh -> measure on the dense scan, from the aligned points and
+// the edited landmarks, with the rings before the drag (the parts the crotch
+// does not change, arms and head, keep theirs).
 void BM_LandmarkDragRerunDense320k(benchmark::State& s) {
   const auto& b = denseBody();
+  const RingStack before = resample(slice(b.points, segmentBody(b.points, b.landmarks), b.landmarks), b.points);
   Landmarks edited = b.landmarks;
   edited.crotch.position.z() += 5.f;  // the crotch dragged 5 mm up
   for (auto _ : s) {
     const PartLabels labels = segmentBody(b.points, edited);
-    const BodyMesh mesh = buildMesh(resample(slice(b.points, labels, edited), b.points), edited);
+    const RingStack rings = resample(slice(b.points, labels, edited), b.points, {}, &before);
+    const BodyMesh mesh = buildMesh(rings, edited);
     benchmark::DoNotOptimize(measureMesh(mesh.vertices, mesh.faces, mesh.part, &edited));
   }
 }

@@ -201,3 +201,44 @@ TEST(Resample, PolarAngleIsAtan2WithinAMicroradian) {
   EXPECT_NEAR(std::min(double(justBelowTheFront), 2.0 * M_PI - justBelowTheFront), 0.0, 1e-6);
   EXPECT_FLOAT_EQ(sf::polarAngle(1.f, -1.f), float(0.75 * M_PI));
 }
+
+TEST(Resample, APartMadeFromTheSameInputKeepsItsPreviousRings) {
+  Tube tube;
+  tube.radiusAt = [](float th, float) { return ellipse(th, 70.f, 50.f); };
+  const std::vector<Vec3> pts = tube.points(20000);
+  // Two parts, as a dragged crotch leaves the head as it was: the lower half torso, the upper head.
+  PartLabels labels{std::vector<uint8_t>(pts.size())};
+  for (size_t i = 0; i < pts.size(); ++i)
+    labels.labels[i] = uint8_t(pts[i].z() < 50.f ? Part::Torso : Part::Head);
+  const ContourStack contours = slice(pts, labels, Landmarks{});
+  RingStack previous = resample(contours, pts);
+  const int head = int(Part::Head), body = int(Part::Torso);
+  ASSERT_FALSE(previous.parts[head].rings.empty());
+  ASSERT_FALSE(previous.parts[body].rings.empty());
+  // Marked: a part that is handed back keeps the mark.
+  constexpr float kMark = -999.f;
+  previous.parts[head].rings.front().level = kMark;
+  previous.parts[body].rings.front().level = kMark;
+
+  // As after a drag of the crotch: the torso loses points to another part,
+  // the head keeps its own.
+  PartLabels relabelled = labels;
+  for (size_t i = 0; i < pts.size(); ++i)
+    if (pts[i].z() < 10.f) relabelled.labels[i] = uint8_t(Part::LeftLeg);
+  const ContourStack changed = slice(pts, relabelled, Landmarks{});
+  const RingStack again = resample(changed, pts, {}, &previous);
+  EXPECT_EQ(again.parts[head].rings.front().level, kMark) << "the unchanged head is not resampled";
+  EXPECT_NE(again.parts[body].rings.front().level, kMark) << "the changed torso is";
+  const RingStack fresh = resample(changed, pts);
+  for (int p = 0; p < kPartCount; ++p) {
+    ASSERT_EQ(again.parts[p].rings.size(), fresh.parts[p].rings.size());
+    for (size_t r = p == head ? 1 : 0; r < fresh.parts[p].rings.size(); ++r)
+      EXPECT_EQ(again.parts[p].rings[r].samples, fresh.parts[p].rings[r].samples) << p << " ring " << r;
+  }
+  std::vector<Vec3> moved = pts;  // a rerun from align: the same indices, other positions
+  moved.back().x() += 1.f;
+  EXPECT_NE(resample(changed, moved, {}, &previous).parts[head].rings.front().level, kMark);
+  ResampleOptions other;
+  other.rays = 36;  // other options: every part again
+  EXPECT_NE(resample(contours, pts, other, &previous).parts[head].rings.front().level, kMark);
+}
