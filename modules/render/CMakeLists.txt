@@ -7,7 +7,7 @@ find_package(X11 REQUIRED)  # libx11-dev comes with libvtk9-dev
 sf_add_module(render
   SOURCES
     Camera.cpp CloudView.cpp ColorMap.cpp ContoursView.cpp EyeDomeLighting.cpp FigureExport.cpp HeatmapView.cpp
-    ImageCompare.cpp MeshNormals.cpp MorphView.cpp MovingMeshMapper.cpp RgbaImage.cpp SizeRunViews.cpp
+    ImageCompare.cpp MeshNormals.cpp MorphView.cpp MovingMeshMapper.cpp PointSplatMapper.cpp RgbaImage.cpp SizeRunViews.cpp
     ViewKind.cpp VtkData.cpp WindowSettings.cpp
   PUBLIC_DEPS sf::core ${VTK_LIBRARIES}
   PRIVATE_DEPS sf::io X11::X11)

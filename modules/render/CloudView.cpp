@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "render/ColorMap.h"
+#include "render/PointSplatMapper.h"
 #include "render/VtkData.h"
 
 #include <vtkActor.h>
@@ -13,7 +14,6 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkShaderProperty.h>
 #include <vtkSphereSource.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
@@ -179,7 +179,7 @@ std::vector<T> permuted(const std::vector<T>& values, const std::vector<uint32_t
 
 // Unlit points of one colour, like the cloud's (no normals).
 void addRemovedPoints(vtkRenderer* renderer, const std::vector<Vec3>& removed, float pointSize) {
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  auto mapper = vtkSmartPointer<PointSplatMapper>::New();
   mapper->SetInputData(newVertexPolyData(removed));
   mapper->ScalarVisibilityOff();
   auto actor = vtkSmartPointer<vtkActor>::New();
@@ -208,7 +208,8 @@ vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
   const std::vector<uint32_t> order = spatialOrder(*input.points);
   const std::vector<Vec3> points = permuted(*input.points, order);
   vtkSmartPointer<vtkPolyData> poly = newVertexPolyData(points);
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  // Drawn by the CPU, not as GL points: 320k GL points cost llvmpipe 35-80 ms a frame.
+  auto mapper = vtkSmartPointer<PointSplatMapper>::New();
   mapper->SetInputData(poly);
   switch (options.coloring) {
     case CloudColoring::Part:
@@ -236,10 +237,6 @@ vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
   actor->SetMapper(mapper);
   actor->GetProperty()->SetPointSize(options.pointSize);
   actor->GetProperty()->SetLighting(false);  // points have no normals: show the exact colours
-  // VTK's fragment shader drops fragments of alpha 0 (none here: the colours
-  // are opaque); without the `discard` llvmpipe tests depth before shading
-  // and skips the hidden side's points (~8% of a frame of the dense scan).
-  actor->GetShaderProperty()->AddFragmentShaderReplacement("discard;", true, "", true);
   renderer->AddActor(actor);
   if (options.showRemoved && input.removed && !input.removed->empty())
     addRemovedPoints(renderer, *input.removed, options.pointSize);

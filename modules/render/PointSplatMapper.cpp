@@ -1,0 +1,242 @@
+#include "render/PointSplatMapper.h"
+
+#include "core/ParallelFor.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkFloatArray.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLQuadHelper.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLShaderCache.h>
+#include <vtkOpenGLState.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkShaderProgram.h>
+#include <vtkTextureObject.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtk_glew.h>
+
+#include <algorithm>
+#include <array>
+#include <climits>
+#include <cmath>
+#include <cstring>
+
+namespace sf::render {
+
+namespace {
+
+// The quad covers the splatted rectangle (`rect`, normalized device
+// coordinates); texCoord runs 0..1 over it, one texel per pixel.
+const char* kVertexShader = R"(//VTK::System::Dec
+in vec4 ndCoordIn;
+in vec2 texCoordIn;
+out vec2 texCoord;
+uniform vec4 rect;
+void main() {
+  gl_Position = vec4(mix(rect.xy, rect.zw, ndCoordIn.xy * 0.5 + 0.5), 0.0, 1.0);
+  texCoord = texCoordIn;
+}
+)";
+
+// Depth 1 marks a pixel no point covers: the scene behind shows through.
+const char* kFragmentShader = R"(//VTK::System::Dec
+in vec2 texCoord;
+uniform sampler2D colours;
+uniform sampler2D depths;
+//VTK::Output::Dec
+void main() {
+  ivec2 texel = ivec2(texCoord * vec2(textureSize(depths, 0)));
+  float depth = texelFetch(depths, texel, 0).r;
+  if (depth >= 1.0) discard;
+  gl_FragData[0] = texelFetch(colours, texel, 0);
+  gl_FragDepth = depth;
+}
+)";
+
+uint32_t floatBits(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, sizeof u);
+  return u;
+}
+
+float bitsFloat(uint32_t u) {
+  float f;
+  std::memcpy(&f, &u, sizeof f);
+  return f;
+}
+
+// Keeps the smaller key: the nearer point (ties: the smaller colour, so the
+// image does not depend on which thread came first).
+void keepNearer(std::atomic<uint64_t>& pixel, uint64_t key) {
+  uint64_t current = pixel.load(std::memory_order_relaxed);
+  while (key < current && !pixel.compare_exchange_weak(current, key, std::memory_order_relaxed)) {
+  }
+}
+
+uint32_t packRgba(const double rgb[3], double opacity) {
+  const auto byte = [](double v) { return uint32_t(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5); };
+  return byte(rgb[0]) | byte(rgb[1]) << 8 | byte(rgb[2]) << 16 | byte(opacity) << 24;
+}
+
+}  // namespace
+
+void PointSplatter::splat(const float* xyz, size_t count, const uint32_t* rgba, uint32_t uniformRgba,
+                          const double worldToClip[16], int width, int height, int pointSize) {
+  if (width != width_ || height != height_) {
+    const size_t pixels = size_t(std::max(width, 0)) * size_t(std::max(height, 0));
+    pixels_ = std::make_unique<std::atomic<uint64_t>[]>(pixels);
+    for (size_t i = 0; i < pixels; ++i) pixels_[i].store(kEmpty, std::memory_order_relaxed);
+    width_ = width, height_ = height;
+  }
+  covered_ = {};
+  if (width <= 0 || height <= 0 || count == 0) return;
+  float m[16];
+  for (int k = 0; k < 16; ++k) m[k] = float(worldToClip[k]);
+  const int size = std::max(pointSize, 1);
+  const float corner = 0.5f - 0.5f * float(size);  // first covered pixel: floor(centre + corner)
+  constexpr size_t kChunks = 8;
+  std::array<Rect, kChunks> boxes;
+  parallelFor(kChunks, [&](size_t chunk) {
+    Rect box{width, height, 0, 0};
+    for (size_t i = count * chunk / kChunks, end = count * (chunk + 1) / kChunks; i < end; ++i) {
+      const float x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
+      const float cw = m[12] * x + m[13] * y + m[14] * z + m[15];
+      const float cx = m[0] * x + m[1] * y + m[2] * z + m[3];
+      const float cy = m[4] * x + m[5] * y + m[6] * z + m[7];
+      const float cz = m[8] * x + m[9] * y + m[10] * z + m[11];
+      // GL clips a point whose centre leaves the view volume (NaN fails too).
+      if (!(std::fabs(cx) <= cw && std::fabs(cy) <= cw && std::fabs(cz) <= cw)) continue;
+      const float inv = 1.f / cw;
+      const float sx = (cx * inv + 1.f) * 0.5f * float(width);
+      const float sy = (cy * inv + 1.f) * 0.5f * float(height);
+      const float depth = cz * inv * 0.5f + 0.5f;
+      const uint64_t key = uint64_t(floatBits(depth)) << 32 | (rgba ? rgba[i] : uniformRgba);
+      const int px = int(std::floor(sx + corner)), py = int(std::floor(sy + corner));
+      const int x0 = std::max(px, 0), x1 = std::min(px + size, width);
+      const int y0 = std::max(py, 0), y1 = std::min(py + size, height);
+      if (x0 >= x1 || y0 >= y1) continue;
+      for (int row = y0; row < y1; ++row)
+        for (int col = x0; col < x1; ++col) keepNearer(pixels_[size_t(row) * size_t(width) + size_t(col)], key);
+      box = {std::min(box.x0, x0), std::min(box.y0, y0), std::max(box.x1, x1), std::max(box.y1, y1)};
+    }
+    boxes[chunk] = box;
+  });
+  Rect all{width, height, 0, 0};
+  for (const Rect& b : boxes)
+    if (!b.empty())
+      all = {std::min(all.x0, b.x0), std::min(all.y0, b.y0), std::max(all.x1, b.x1), std::max(all.y1, b.y1)};
+  if (!all.empty()) covered_ = all;
+}
+
+void PointSplatter::takeCovered(std::vector<uint32_t>& rgba, std::vector<float>& depth) {
+  const Rect r = covered_;
+  rgba.resize(size_t(r.width()) * size_t(r.height()));
+  depth.resize(rgba.size());
+  parallelFor(size_t(r.height()), [&](size_t row) {
+    std::atomic<uint64_t>* in = &pixels_[(size_t(r.y0) + row) * size_t(width_) + size_t(r.x0)];
+    uint32_t* colourOut = &rgba[row * size_t(r.width())];
+    float* depthOut = &depth[row * size_t(r.width())];
+    for (int x = 0; x < r.width(); ++x) {
+      const uint64_t key = in[x].exchange(kEmpty, std::memory_order_relaxed);
+      colourOut[x] = uint32_t(key);
+      depthOut[x] = key == kEmpty ? 1.f : bitsFloat(uint32_t(key >> 32));
+    }
+  });
+  covered_ = {};
+}
+
+vtkStandardNewMacro(PointSplatMapper);
+
+PointSplatMapper::PointSplatMapper() = default;
+
+PointSplatMapper::~PointSplatMapper() = default;
+
+void PointSplatMapper::ReleaseGraphicsResources(vtkWindow* window) {
+  quad_.reset();
+  if (colourTexture_) colourTexture_->ReleaseGraphicsResources(window);
+  if (depthTexture_) depthTexture_->ReleaseGraphicsResources(window);
+  colourTexture_ = nullptr;
+  depthTexture_ = nullptr;
+  Superclass::ReleaseGraphicsResources(window);
+}
+
+// RGBA per point from the mapper's scalars (part colours, a lookup table), or
+// null and `uniform` set to the actor's colour when the scalars are off.
+const uint32_t* PointSplatMapper::pointColours(vtkActor* actor, uint32_t& uniform) {
+  vtkProperty* property = actor->GetProperty();
+  uniform = packRgba(property->GetColor(), property->GetOpacity());
+  vtkUnsignedCharArray* mapped = this->MapScalars(this->GetInput(), property->GetOpacity());
+  if (!mapped || mapped->GetNumberOfComponents() != 4 ||
+      mapped->GetNumberOfTuples() != this->GetInput()->GetNumberOfPoints())
+    return nullptr;
+  if (mapped->GetMTime() != coloursTime_ || colours_.size() != size_t(mapped->GetNumberOfTuples())) {
+    colours_.resize(size_t(mapped->GetNumberOfTuples()));
+    std::memcpy(colours_.data(), mapped->GetPointer(0), colours_.size() * sizeof(uint32_t));
+    coloursTime_ = mapped->GetMTime();
+  }
+  return colours_.data();
+}
+
+void PointSplatMapper::RenderPiece(vtkRenderer* renderer, vtkActor* actor) {
+  vtkPolyData* poly = this->GetInput();
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  auto* points = poly && poly->GetPoints() ? vtkFloatArray::SafeDownCast(poly->GetPoints()->GetData()) : nullptr;
+  // Picking renders ids, not colours: VTK's own points do that.
+  if (renderer->GetSelector() || !window || !points) return Superclass::RenderPiece(renderer, actor);
+  int viewport[4];
+  window->GetState()->vtkglGetIntegerv(GL_VIEWPORT, viewport);
+  vtkNew<vtkMatrix4x4> worldToClip;
+  vtkMatrix4x4* camera =
+      renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1);
+  if (actor->GetIsIdentity()) worldToClip->DeepCopy(camera);
+  else vtkMatrix4x4::Multiply4x4(camera, actor->GetMatrix(), worldToClip);
+  uint32_t uniform = 0;
+  const uint32_t* colours = pointColours(actor, uniform);
+  splatter_.splat(points->GetPointer(0), size_t(points->GetNumberOfTuples()), colours, uniform,
+                  worldToClip->GetData(), viewport[2], viewport[3],
+                  int(std::lround(actor->GetProperty()->GetPointSize())));
+  if (splatter_.covered().empty()) return;
+  drawCovered(renderer, viewport[2], viewport[3]);
+}
+
+void PointSplatMapper::drawCovered(vtkRenderer* renderer, int viewportWidth, int viewportHeight) {
+  auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
+  const PointSplatter::Rect r = splatter_.covered();
+  splatter_.takeCovered(rgba_, depth_);
+  for (vtkSmartPointer<vtkTextureObject>* texture : {&colourTexture_, &depthTexture_}) {
+    if (*texture) continue;
+    *texture = vtkSmartPointer<vtkTextureObject>::New();
+    (*texture)->SetContext(window);
+    (*texture)->SetMinificationFilter(vtkTextureObject::Nearest);
+    (*texture)->SetMagnificationFilter(vtkTextureObject::Nearest);
+    (*texture)->SetWrapS(vtkTextureObject::ClampToEdge);
+    (*texture)->SetWrapT(vtkTextureObject::ClampToEdge);
+  }
+  colourTexture_->Create2DFromRaw(unsigned(r.width()), unsigned(r.height()), 4, VTK_UNSIGNED_CHAR, rgba_.data());
+  depthTexture_->Create2DFromRaw(unsigned(r.width()), unsigned(r.height()), 1, VTK_FLOAT, depth_.data());
+  if (!quad_) quad_ = std::make_unique<vtkOpenGLQuadHelper>(window, kVertexShader, kFragmentShader, "");
+  else window->GetShaderCache()->ReadyShaderProgram(quad_->Program);
+  if (!quad_->Program || !quad_->Program->GetCompiled()) {
+    vtkErrorMacro("the point splat shaders did not compile");
+    return;
+  }
+  colourTexture_->Activate();
+  depthTexture_->Activate();
+  quad_->Program->SetUniformi("colours", colourTexture_->GetTextureUnit());
+  quad_->Program->SetUniformi("depths", depthTexture_->GetTextureUnit());
+  const auto ndc = [](int pixel, int size) { return 2.f * float(pixel) / float(size) - 1.f; };
+  const float rect[4] = {ndc(r.x0, viewportWidth), ndc(r.y0, viewportHeight), ndc(r.x1, viewportWidth),
+                         ndc(r.y1, viewportHeight)};
+  quad_->Program->SetUniform4f("rect", rect);
+  quad_->Render();
+  colourTexture_->Deactivate();
+  depthTexture_->Deactivate();
+}
+
+}  // namespace sf::render

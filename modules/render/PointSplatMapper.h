@@ -1,0 +1,82 @@
+#pragma once
+// The mapper of the cloud's points. Under Mesa llvmpipe (no GPU) a frame of
+// the 320k GL points of a dense scan costs 35-80 ms, most of it llvmpipe's
+// per-point setup and its rasterizer threads. This mapper projects and
+// depth-tests the points itself on the CPU's cores (a few ms) and hands GL one
+// rectangle textured with the resulting colour and depth: the fragment shader
+// writes gl_FragDepth, so landmark glyphs, other actors and the eye-dome
+// lighting compose with the points as with GL points. Every point of the
+// input is drawn (as a square of the actor's point size, unlit), in every
+// frame. Hardware selection (picking) falls back to VTK's GL points.
+#include <vtkOpenGLPolyDataMapper.h>
+#include <vtkSmartPointer.h>
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+class vtkOpenGLQuadHelper;
+class vtkTextureObject;
+
+namespace sf::render {
+
+// The CPU half: a depth-tested image of points, in the viewport's pixels.
+class PointSplatter {
+public:
+  // The nearest point per pixel: depth (0..1, as GL's window z) in the high
+  // 32 bits, RGBA in the low ones, so one atomic min keeps both together.
+  static constexpr uint64_t kEmpty = ~uint64_t(0);
+
+  struct Rect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // pixels [x0, x1) x [y0, y1)
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+    int width() const { return x1 - x0; }
+    int height() const { return y1 - y0; }
+  };
+
+  // Projects points (xyz, world) by `worldToClip` (row-major 4x4, clip = M p)
+  // into a width x height viewport; pointSize pixels a side. rgba: one per
+  // point, or null for `uniformRgba`. Points outside the view volume are
+  // dropped, as GL clips them.
+  void splat(const float* xyz, size_t count, const uint32_t* rgba, uint32_t uniformRgba,
+             const double worldToClip[16], int width, int height, int pointSize);
+
+  // The pixels the last splat covered (empty when no point is in view).
+  const Rect& covered() const { return covered_; }
+
+  // Copies the covered pixels out (row-major, covered().width() a row; depth
+  // 1 where no point) and clears them for the next splat.
+  void takeCovered(std::vector<uint32_t>& rgba, std::vector<float>& depth);
+
+private:
+  std::unique_ptr<std::atomic<uint64_t>[]> pixels_;
+  int width_ = 0, height_ = 0;
+  Rect covered_;
+};
+
+class PointSplatMapper : public vtkOpenGLPolyDataMapper {
+public:
+  static PointSplatMapper* New();
+  vtkTypeMacro(PointSplatMapper, vtkOpenGLPolyDataMapper);
+  void RenderPiece(vtkRenderer* renderer, vtkActor* actor) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  PointSplatMapper();
+  ~PointSplatMapper() override;
+
+private:
+  const uint32_t* pointColours(vtkActor* actor, uint32_t& uniform);
+  void drawCovered(vtkRenderer* renderer, int viewportWidth, int viewportHeight);
+
+  PointSplatter splatter_;
+  std::vector<uint32_t> rgba_;
+  std::vector<float> depth_;
+  std::vector<uint32_t> colours_;  // per point, from the mapper's scalars
+  vtkMTimeType coloursTime_ = 0;
+  std::unique_ptr<vtkOpenGLQuadHelper> quad_;
+  vtkSmartPointer<vtkTextureObject> colourTexture_, depthTexture_;
+};
+
+}  // namespace sf::render
