@@ -20,6 +20,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <memory>
+#include <mutex>
 #include <limits>
 #include <string>
 #include <utility>
@@ -137,37 +140,56 @@ void addLandmark(vtkRenderer* renderer, const Landmark& landmark, size_t index,
   renderer->AddActor2D(caption);
 }
 
-// Interleaves the low 21 bits of x with two zero bits after each.
-uint64_t spreadBits(uint64_t x) {
-  uint64_t r = 0;
-  for (int b = 0; b < 21; ++b) r |= ((x >> b) & 1u) << (3 * b);
-  return r;
+// Interleaves the low 10 bits of x with two zero bits after each.
+uint32_t spreadBits(uint32_t x) {
+  x &= 0x3ffu;
+  x = (x | x << 16) & 0x030000ffu;
+  x = (x | x << 8) & 0x0300f00fu;
+  x = (x | x << 4) & 0x030c30c3u;
+  x = (x | x << 2) & 0x09249249u;
+  return x;
 }
 
-// The points in Z order (Morton code of 2 mm cells). Drawn in this order,
-// points that follow each other land in the same screen tiles, and llvmpipe
-// draws the dense scan in about half the CPU time of the scanner's own order
-// (its binning and rasterizer threads stay in one tile's memory;
-// docs/performance.md). The image is the same: the depth test decides.
+// Point indices in ascending key order, equal keys in index order (a stable
+// LSD radix sort of 3 x 11 bits: about a tenth of std::sort's time on the
+// dense scan, which the Studio rebuilds after every landmark drag).
+std::vector<uint32_t> sortedByKey(const std::vector<uint32_t>& keys) {
+  constexpr int kBits = 11;
+  constexpr uint32_t kBuckets = 1u << kBits;
+  std::vector<uint32_t> order(keys.size()), next(keys.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = uint32_t(i);
+  for (int shift = 0; shift < 32; shift += kBits) {
+    std::vector<uint32_t> start(kBuckets + 1, 0);
+    for (uint32_t key : keys) ++start[((key >> shift) & (kBuckets - 1)) + 1];
+    for (uint32_t b = 0; b < kBuckets; ++b) start[b + 1] += start[b];
+    for (uint32_t i : order) next[start[(keys[i] >> shift) & (kBuckets - 1)]++] = i;
+    order.swap(next);
+  }
+  return order;
+}
+
+// The points in Z order (Morton code of cells of at least 2 mm, 1024 a
+// side). Drawn in this order, points that follow each other land next to
+// each other on the screen: the splatter's depth buffer stays in the cache
+// (and llvmpipe, with GL points, stays in one tile's memory; about half its
+// time: docs/performance.md). The image is the same: the depth test decides.
 std::vector<uint32_t> spatialOrder(const std::vector<Vec3>& points) {
   Vec3 lo = Vec3::Constant(std::numeric_limits<float>::max());
+  Vec3 hi = Vec3::Constant(std::numeric_limits<float>::lowest());
   for (const Vec3& p : points)
-    if (p.allFinite()) lo = lo.cwiseMin(p);
-  constexpr float kCellMm = 2.f;
-  constexpr float kMaxCell = float((1 << 21) - 1);
-  std::vector<std::pair<uint64_t, uint32_t>> keyed(points.size());
+    if (p.allFinite()) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  constexpr float kMaxCell = 1023.f;
+  const float cellMm = std::max(2.f, (hi - lo).maxCoeff() / kMaxCell);
+  std::vector<uint32_t> keys(points.size());
   for (size_t i = 0; i < points.size(); ++i) {
-    uint64_t key = ~uint64_t(0);  // non-finite points last
+    uint32_t key = ~uint32_t(0);  // non-finite points last
     if (points[i].allFinite()) {
-      const Vec3 g = ((points[i] - lo) / kCellMm).cwiseMin(kMaxCell);
-      key = spreadBits(uint64_t(g.x())) | spreadBits(uint64_t(g.y())) << 1 | spreadBits(uint64_t(g.z())) << 2;
+      const Vec3 g = ((points[i] - lo) / cellMm).cwiseMin(kMaxCell);
+      key = spreadBits(uint32_t(g.x())) | spreadBits(uint32_t(g.y())) << 1 | spreadBits(uint32_t(g.z())) << 2;
     }
-    keyed[i] = {key, uint32_t(i)};
+    keys[i] = key;
   }
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<uint32_t> order(points.size());
-  for (size_t k = 0; k < keyed.size(); ++k) order[k] = keyed[k].second;
-  return order;
+  return sortedByKey(keys);
 }
 
 template <class T>
@@ -175,6 +197,35 @@ std::vector<T> permuted(const std::vector<T>& values, const std::vector<uint32_t
   std::vector<T> out(order.size());
   for (size_t k = 0; k < order.size(); ++k) out[k] = values[order[k]];
   return out;
+}
+
+// The cloud's points in Z order, as drawn, and their VTK points and vertices.
+struct SortedCloud {
+  std::vector<Vec3> source;  // the points as given
+  std::vector<uint32_t> order;
+  std::vector<Vec3> points;  // source in `order`
+  vtkSmartPointer<vtkPolyData> shape;
+};
+
+// The Studio rebuilds the cloud view from scratch after every landmark drag
+// (its rerun leaves the points as they were) and on each move of the drag's
+// preview: the last cloud's order and VTK arrays are kept and reused while
+// the points are the same (a compare of their bytes, a fraction of a
+// millisecond, against several for the sort and copies).
+std::shared_ptr<const SortedCloud> sortedCloud(const std::vector<Vec3>& points) {
+  static std::mutex mutex;
+  static std::shared_ptr<const SortedCloud> last;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (last && last->source.size() == points.size() &&
+      std::memcmp(last->source.data(), points.data(), points.size() * sizeof(Vec3)) == 0)
+    return last;
+  auto cloud = std::make_shared<SortedCloud>();
+  cloud->source = points;
+  cloud->order = spatialOrder(points);
+  cloud->points = permuted(points, cloud->order);
+  cloud->shape = newVertexPolyData(cloud->points);
+  last = cloud;
+  return last;
 }
 
 // Unlit points of one colour, like the cloud's (no normals).
@@ -205,9 +256,12 @@ vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
   requireInput(renderer, "renderer");
   requireInput(input.points, "the point cloud");
   if (input.points->empty()) throwBadUsage("render: the point cloud is empty");
-  const std::vector<uint32_t> order = spatialOrder(*input.points);
-  const std::vector<Vec3> points = permuted(*input.points, order);
-  vtkSmartPointer<vtkPolyData> poly = newVertexPolyData(points);
+  const std::shared_ptr<const SortedCloud> sorted = sortedCloud(*input.points);
+  const std::vector<uint32_t>& order = sorted->order;
+  const std::vector<Vec3>& points = sorted->points;
+  auto poly = vtkSmartPointer<vtkPolyData>::New();  // its own scalars, shared points
+  poly->SetPoints(sorted->shape->GetPoints());
+  poly->SetVerts(sorted->shape->GetVerts());
   // Drawn by the CPU, not as GL points: 320k GL points cost llvmpipe 35-80 ms a frame.
   auto mapper = vtkSmartPointer<PointSplatMapper>::New();
   mapper->SetInputData(poly);

@@ -26,13 +26,14 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <thread>
 
 namespace sf::render {
 
 namespace {
 
 // The quad covers the splatted rectangle (`rect`, normalized device
-// coordinates); texCoord runs 0..1 over it, one texel per pixel.
+// coordinates); the textures are the viewport's size, one texel a pixel.
 const char* kVertexShader = R"(//VTK::System::Dec
 in vec4 ndCoordIn;
 in vec2 texCoordIn;
@@ -49,9 +50,10 @@ const char* kFragmentShader = R"(//VTK::System::Dec
 in vec2 texCoord;
 uniform sampler2D colours;
 uniform sampler2D depths;
+uniform vec4 texels;  // the rectangle's first texel and its size
 //VTK::Output::Dec
 void main() {
-  ivec2 texel = ivec2(texCoord * vec2(textureSize(depths, 0)));
+  ivec2 texel = ivec2(floor(texels.xy + texCoord * texels.zw));
   float depth = texelFetch(depths, texel, 0).r;
   if (depth >= 1.0) discard;
   gl_FragData[0] = texelFetch(colours, texel, 0);
@@ -71,66 +73,100 @@ float bitsFloat(uint32_t u) {
   return f;
 }
 
-// Keeps the smaller key: the nearer point (ties: the smaller colour, so the
-// image does not depend on which thread came first).
-void keepNearer(std::atomic<uint64_t>& pixel, uint64_t key) {
-  uint64_t current = pixel.load(std::memory_order_relaxed);
-  while (key < current && !pixel.compare_exchange_weak(current, key, std::memory_order_relaxed)) {
-  }
-}
+// Rows in bands of 8, dealt round the threads.
+size_t bandOf(int row, size_t threads) { return size_t(row >> 3) % threads; }
 
 uint32_t packRgba(const double rgb[3], double opacity) {
   const auto byte = [](double v) { return uint32_t(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5); };
   return byte(rgb[0]) | byte(rgb[1]) << 8 | byte(rgb[2]) << 16 | byte(opacity) << 24;
 }
 
+// One depth buffer per rendering thread, shared by its splatters (each
+// leaves it empty): the Studio makes new mappers on every rebuild of a view,
+// and a fresh 8 MB buffer each time cost a page fault per 4 kB.
+struct PixelBuffer {
+  std::unique_ptr<uint64_t[]> pixels;
+  size_t size = 0;
+};
+
+PixelBuffer& threadPixels() {
+  thread_local PixelBuffer buffer;
+  return buffer;
+}
+
+uint64_t* emptyPixels(size_t count) {
+  PixelBuffer& buffer = threadPixels();
+  if (buffer.size < count) {
+    buffer.pixels = std::make_unique<uint64_t[]>(count);
+    std::fill_n(buffer.pixels.get(), count, PointSplatter::kEmpty);
+    buffer.size = count;
+  }
+  return buffer.pixels.get();
+}
+
+// Large figures (up to 16384 pixels a side) keep no buffer after their frame.
+void releaseLargePixels() {
+  constexpr size_t kKeptPixels = size_t(4096) * 4096;
+  if (threadPixels().size > kKeptPixels) threadPixels() = {};
+}
+
 }  // namespace
 
 void PointSplatter::splat(const float* xyz, size_t count, const uint32_t* rgba, uint32_t uniformRgba,
                           const double worldToClip[16], int width, int height, int pointSize) {
-  if (width != width_ || height != height_) {
-    const size_t pixels = size_t(std::max(width, 0)) * size_t(std::max(height, 0));
-    pixels_ = std::make_unique<std::atomic<uint64_t>[]>(pixels);
-    for (size_t i = 0; i < pixels; ++i) pixels_[i].store(kEmpty, std::memory_order_relaxed);
-    width_ = width, height_ = height;
-  }
   covered_ = {};
   if (width <= 0 || height <= 0 || count == 0) return;
+  pixels_ = emptyPixels(size_t(width) * size_t(height));
+  width_ = width, height_ = height;
   float m[16];
   for (int k = 0; k < 16; ++k) m[k] = float(worldToClip[k]);
   const int size = std::max(pointSize, 1);
   const float corner = 0.5f - 0.5f * float(size);  // first covered pixel: floor(centre + corner)
-  constexpr size_t kChunks = 8;
-  std::array<Rect, kChunks> boxes;
-  parallelFor(kChunks, [&](size_t chunk) {
+  // Each thread projects every point but writes only its own bands of rows:
+  // no two threads touch a pixel, so no atomic operations (a locked
+  // compare-exchange per pixel cost more than the projection) and the same
+  // image whatever the number of threads.
+  const size_t threads = std::clamp<size_t>(std::thread::hardware_concurrency(), 1, kMaxThreads);
+  std::array<Rect, kMaxThreads> boxes;
+  uint64_t* pixels = pixels_;
+  rowOwner_.resize(size_t(height));
+  for (int row = 0; row < height; ++row) rowOwner_[size_t(row)] = uint8_t(bandOf(row, threads));
+  const uint8_t* owner = rowOwner_.data();
+  parallelFor(threads, [&](size_t thread) {
     Rect box{width, height, 0, 0};
-    for (size_t i = count * chunk / kChunks, end = count * (chunk + 1) / kChunks; i < end; ++i) {
+    for (size_t i = 0; i < count; ++i) {
       const float x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
       const float cw = m[12] * x + m[13] * y + m[14] * z + m[15];
-      const float cx = m[0] * x + m[1] * y + m[2] * z + m[3];
       const float cy = m[4] * x + m[5] * y + m[6] * z + m[7];
+      if (!(std::fabs(cy) <= cw)) continue;
+      const float inv = 1.f / cw;
+      const int py = int(std::floor((cy * inv + 1.f) * 0.5f * float(height) + corner));
+      const int y0 = std::max(py, 0), y1 = std::min(py + size, height);
+      bool mine = false;
+      for (int row = y0; row < y1; ++row) mine |= owner[row] == thread;
+      if (!mine) continue;
+      const float cx = m[0] * x + m[1] * y + m[2] * z + m[3];
       const float cz = m[8] * x + m[9] * y + m[10] * z + m[11];
       // GL clips a point whose centre leaves the view volume (NaN fails too).
-      if (!(std::fabs(cx) <= cw && std::fabs(cy) <= cw && std::fabs(cz) <= cw)) continue;
-      const float inv = 1.f / cw;
-      const float sx = (cx * inv + 1.f) * 0.5f * float(width);
-      const float sy = (cy * inv + 1.f) * 0.5f * float(height);
-      const float depth = cz * inv * 0.5f + 0.5f;
-      const uint64_t key = uint64_t(floatBits(depth)) << 32 | (rgba ? rgba[i] : uniformRgba);
-      const int px = int(std::floor(sx + corner)), py = int(std::floor(sy + corner));
+      if (!(std::fabs(cx) <= cw && std::fabs(cz) <= cw)) continue;
+      const int px = int(std::floor((cx * inv + 1.f) * 0.5f * float(width) + corner));
       const int x0 = std::max(px, 0), x1 = std::min(px + size, width);
-      const int y0 = std::max(py, 0), y1 = std::min(py + size, height);
-      if (x0 >= x1 || y0 >= y1) continue;
-      for (int row = y0; row < y1; ++row)
-        for (int col = x0; col < x1; ++col) keepNearer(pixels_[size_t(row) * size_t(width) + size_t(col)], key);
-      box = {std::min(box.x0, x0), std::min(box.y0, y0), std::max(box.x1, x1), std::max(box.y1, y1)};
+      if (x0 >= x1) continue;
+      const uint64_t key = uint64_t(floatBits(cz * inv * 0.5f + 0.5f)) << 32 | (rgba ? rgba[i] : uniformRgba);
+      for (int row = y0; row < y1; ++row) {
+        if (owner[row] != thread) continue;
+        uint64_t* line = pixels + size_t(row) * size_t(width);
+        for (int col = x0; col < x1; ++col) line[col] = std::min(line[col], key);
+        box = {std::min(box.x0, x0), std::min(box.y0, row), std::max(box.x1, x1), std::max(box.y1, row + 1)};
+      }
     }
-    boxes[chunk] = box;
+    boxes[thread] = box;
   });
   Rect all{width, height, 0, 0};
-  for (const Rect& b : boxes)
-    if (!b.empty())
-      all = {std::min(all.x0, b.x0), std::min(all.y0, b.y0), std::max(all.x1, b.x1), std::max(all.y1, b.y1)};
+  for (size_t t = 0; t < threads; ++t)
+    if (!boxes[t].empty())
+      all = {std::min(all.x0, boxes[t].x0), std::min(all.y0, boxes[t].y0), std::max(all.x1, boxes[t].x1),
+             std::max(all.y1, boxes[t].y1)};
   if (!all.empty()) covered_ = all;
 }
 
@@ -139,16 +175,18 @@ void PointSplatter::takeCovered(std::vector<uint32_t>& rgba, std::vector<float>&
   rgba.resize(size_t(r.width()) * size_t(r.height()));
   depth.resize(rgba.size());
   parallelFor(size_t(r.height()), [&](size_t row) {
-    std::atomic<uint64_t>* in = &pixels_[(size_t(r.y0) + row) * size_t(width_) + size_t(r.x0)];
+    uint64_t* in = pixels_ + (size_t(r.y0) + row) * size_t(width_) + size_t(r.x0);
     uint32_t* colourOut = &rgba[row * size_t(r.width())];
     float* depthOut = &depth[row * size_t(r.width())];
     for (int x = 0; x < r.width(); ++x) {
-      const uint64_t key = in[x].exchange(kEmpty, std::memory_order_relaxed);
+      const uint64_t key = in[x];
+      in[x] = kEmpty;
       colourOut[x] = uint32_t(key);
       depthOut[x] = key == kEmpty ? 1.f : bitsFloat(uint32_t(key >> 32));
     }
   });
   covered_ = {};
+  releaseLargePixels();
 }
 
 vtkStandardNewMacro(PointSplatMapper);
@@ -157,12 +195,19 @@ PointSplatMapper::PointSplatMapper() = default;
 
 PointSplatMapper::~PointSplatMapper() = default;
 
+void PointSplatMapper::ComputeBounds() {
+  vtkPolyData* poly = this->GetInput();
+  if (!poly || !poly->GetPoints() || poly->GetNumberOfPoints() == 0) return Superclass::ComputeBounds();
+  poly->GetPoints()->GetBounds(this->Bounds);
+}
+
 void PointSplatMapper::ReleaseGraphicsResources(vtkWindow* window) {
   quad_.reset();
   if (colourTexture_) colourTexture_->ReleaseGraphicsResources(window);
   if (depthTexture_) depthTexture_->ReleaseGraphicsResources(window);
   colourTexture_ = nullptr;
   depthTexture_ = nullptr;
+  textureSize_ = {0, 0};
   Superclass::ReleaseGraphicsResources(window);
 }
 
@@ -202,24 +247,30 @@ void PointSplatMapper::RenderPiece(vtkRenderer* renderer, vtkActor* actor) {
                   worldToClip->GetData(), viewport[2], viewport[3],
                   int(std::lround(actor->GetProperty()->GetPointSize())));
   if (splatter_.covered().empty()) return;
-  drawCovered(renderer, viewport[2], viewport[3]);
+  drawCovered(renderer, viewport);
 }
 
-void PointSplatMapper::drawCovered(vtkRenderer* renderer, int viewportWidth, int viewportHeight) {
+// Uploads the covered rectangle into viewport-sized textures (allocated once
+// per size: a fresh texture each frame cost Mesa fresh pages) and draws it.
+void PointSplatMapper::drawCovered(vtkRenderer* renderer, const int viewport[4]) {
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   const PointSplatter::Rect r = splatter_.covered();
   splatter_.takeCovered(rgba_, depth_);
-  for (vtkSmartPointer<vtkTextureObject>* texture : {&colourTexture_, &depthTexture_}) {
-    if (*texture) continue;
-    *texture = vtkSmartPointer<vtkTextureObject>::New();
-    (*texture)->SetContext(window);
-    (*texture)->SetMinificationFilter(vtkTextureObject::Nearest);
-    (*texture)->SetMagnificationFilter(vtkTextureObject::Nearest);
-    (*texture)->SetWrapS(vtkTextureObject::ClampToEdge);
-    (*texture)->SetWrapT(vtkTextureObject::ClampToEdge);
+  const bool resized = !colourTexture_ || textureSize_[0] != viewport[2] || textureSize_[1] != viewport[3];
+  if (resized) {
+    for (vtkSmartPointer<vtkTextureObject>* texture : {&colourTexture_, &depthTexture_}) {
+      if (*texture) (*texture)->ReleaseGraphicsResources(window);
+      *texture = vtkSmartPointer<vtkTextureObject>::New();
+      (*texture)->SetContext(window);
+      (*texture)->SetMinificationFilter(vtkTextureObject::Nearest);
+      (*texture)->SetMagnificationFilter(vtkTextureObject::Nearest);
+      (*texture)->SetWrapS(vtkTextureObject::ClampToEdge);
+      (*texture)->SetWrapT(vtkTextureObject::ClampToEdge);
+    }
+    colourTexture_->Allocate2D(unsigned(viewport[2]), unsigned(viewport[3]), 4, VTK_UNSIGNED_CHAR);
+    depthTexture_->Allocate2D(unsigned(viewport[2]), unsigned(viewport[3]), 1, VTK_FLOAT);
+    textureSize_ = {viewport[2], viewport[3]};
   }
-  colourTexture_->Create2DFromRaw(unsigned(r.width()), unsigned(r.height()), 4, VTK_UNSIGNED_CHAR, rgba_.data());
-  depthTexture_->Create2DFromRaw(unsigned(r.width()), unsigned(r.height()), 1, VTK_FLOAT, depth_.data());
   if (!quad_) quad_ = std::make_unique<vtkOpenGLQuadHelper>(window, kVertexShader, kFragmentShader, "");
   else window->GetShaderCache()->ReadyShaderProgram(quad_->Program);
   if (!quad_->Program || !quad_->Program->GetCompiled()) {
@@ -227,12 +278,16 @@ void PointSplatMapper::drawCovered(vtkRenderer* renderer, int viewportWidth, int
     return;
   }
   colourTexture_->Activate();
+  glTexSubImage2D(GL_TEXTURE_2D, 0, r.x0, r.y0, r.width(), r.height(), GL_RGBA, GL_UNSIGNED_BYTE, rgba_.data());
   depthTexture_->Activate();
+  glTexSubImage2D(GL_TEXTURE_2D, 0, r.x0, r.y0, r.width(), r.height(), GL_RED, GL_FLOAT, depth_.data());
   quad_->Program->SetUniformi("colours", colourTexture_->GetTextureUnit());
   quad_->Program->SetUniformi("depths", depthTexture_->GetTextureUnit());
+  const float texels[4] = {float(r.x0), float(r.y0), float(r.width()), float(r.height())};
+  quad_->Program->SetUniform4f("texels", texels);
   const auto ndc = [](int pixel, int size) { return 2.f * float(pixel) / float(size) - 1.f; };
-  const float rect[4] = {ndc(r.x0, viewportWidth), ndc(r.y0, viewportHeight), ndc(r.x1, viewportWidth),
-                         ndc(r.y1, viewportHeight)};
+  const float rect[4] = {ndc(r.x0, viewport[2]), ndc(r.y0, viewport[3]), ndc(r.x1, viewport[2]),
+                         ndc(r.y1, viewport[3])};
   quad_->Program->SetUniform4f("rect", rect);
   quad_->Render();
   colourTexture_->Deactivate();

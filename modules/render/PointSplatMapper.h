@@ -11,7 +11,7 @@
 #include <vtkOpenGLPolyDataMapper.h>
 #include <vtkSmartPointer.h>
 
-#include <atomic>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -25,7 +25,8 @@ namespace sf::render {
 class PointSplatter {
 public:
   // The nearest point per pixel: depth (0..1, as GL's window z) in the high
-  // 32 bits, RGBA in the low ones, so one atomic min keeps both together.
+  // 32 bits, RGBA in the low ones: one min keeps both (ties: the smaller
+  // colour, whatever the order).
   static constexpr uint64_t kEmpty = ~uint64_t(0);
 
   struct Rect {
@@ -50,9 +51,11 @@ public:
   void takeCovered(std::vector<uint32_t>& rgba, std::vector<float>& depth);
 
 private:
-  std::unique_ptr<std::atomic<uint64_t>[]> pixels_;
+  static constexpr size_t kMaxThreads = 16;
+  uint64_t* pixels_ = nullptr;  // the rendering thread's buffer, kEmpty between splats
   int width_ = 0, height_ = 0;
   Rect covered_;
+  std::vector<uint8_t> rowOwner_;  // the thread that writes each row
 };
 
 class PointSplatMapper : public vtkOpenGLPolyDataMapper {
@@ -65,10 +68,13 @@ public:
 protected:
   PointSplatMapper();
   ~PointSplatMapper() override;
+  // The points' bounds (cached by vtkPoints; the cloud view shares its points
+  // between rebuilds): VTK's walk over the vertex cells cost milliseconds.
+  void ComputeBounds() override;
 
 private:
   const uint32_t* pointColours(vtkActor* actor, uint32_t& uniform);
-  void drawCovered(vtkRenderer* renderer, int viewportWidth, int viewportHeight);
+  void drawCovered(vtkRenderer* renderer, const int viewport[4]);
 
   PointSplatter splatter_;
   std::vector<uint32_t> rgba_;
@@ -77,6 +83,7 @@ private:
   vtkMTimeType coloursTime_ = 0;
   std::unique_ptr<vtkOpenGLQuadHelper> quad_;
   vtkSmartPointer<vtkTextureObject> colourTexture_, depthTexture_;
+  std::array<int, 2> textureSize_{0, 0};
 };
 
 }  // namespace sf::render

@@ -6,6 +6,10 @@
 //    per frame, built as the Studio's cloud view builds it (addCloudView):
 //    every point drawn in every frame, still or moving (issue 13). edl:1 adds
 //    the Studio's depth shading (which it drops while the camera moves).
+//  - BM_RebuildDenseCloud: what the Studio's cloud view does once a landmark
+//    drag's rerun is done (and on each move of the drag's preview): clear the
+//    scene, build the cloud view of the dense scan afresh (addCloudView, with
+//    its landmarks) and draw one frame. Issue 13: rerun + this <= 100 ms.
 //  - BM_MorphSlider: what one move of a size slider costs in the Studio's
 //    morph view: requested size -> Model::inputsFor -> morphInto -> updateMeshVertices
 //    (points + normals in place) -> render. The model is $SF_MODEL (a
@@ -19,12 +23,14 @@
 // rotating >= 30 fps, slider >= 60 fps (docs/performance.md).
 #include "io/PartsFile.h"
 #include "core/Error.h"
+#include "core/Landmarks.h"
 #include "io/ScanReader.h"
 #include "render/Camera.h"
 #include "render/CloudView.h"
 #include "render/EyeDomeLighting.h"
 #include "render/FigureExport.h"
 #include "render/MorphView.h"
+#include "render/PointSplatMapper.h"
 #include "render/WindowSettings.h"
 #include "shapefactor/Model.h"
 #include "shapefactor/ModelFile.h"
@@ -33,6 +39,10 @@
 #include <vtkCamera.h>
 #include <vtkDataSet.h>
 #include <vtkMapper.h>
+#include <vtkMatrix4x4.h>
+#include <vtkDataArray.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
 #include <vtkRenderer.h>
 #include <cstdlib>
 #include <filesystem>
@@ -80,6 +90,58 @@ void BM_RotateDenseCloud(benchmark::State& state) {
 }
 BENCHMARK(BM_RotateDenseCloud)->ArgNames({"edl"})->Arg(0)->Arg(1)
     ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+
+void BM_RebuildDenseCloud(benchmark::State& state) {
+  const std::string base = std::string(SF_SHARED_DATA_DIR) + "/bench/dense.scan";
+  const PointCloud scan = io::readScan(base + ".ply");
+  const std::vector<uint8_t> parts = io::readParts(base + ".parts", scan.size());
+  Landmarks landmarks;  // a few spheres with names, like the Studio's
+  landmarks.valid = true;
+  const Vec3 centre = scan.points.front();
+  for (size_t i = 0; i < Landmarks::kCount; ++i) {
+    landmarks.at(i).position = centre + Vec3(float(i) * 20.f, 0.f, 0.f);
+    landmarks.at(i).confidence = 1.0;
+    landmarks.at(i).located = true;
+  }
+  render::OffscreenView view(kWidth, kHeight);
+  const auto build = [&] {
+    view.renderer()->RemoveAllViewProps();
+    render::addCloudView(view.renderer(), {&scan.points, &parts, nullptr, &landmarks});
+  };
+  build();
+  render::applyCamera(view.renderer(), render::CameraPreset::Front);
+  view.render();
+  timeFrames(state, [&] {
+    build();
+    view.render();
+  });
+}
+BENCHMARK(BM_RebuildDenseCloud)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+
+// The CPU half of the cloud's drawing alone (render::PointSplatter): project
+// and depth-test the 320k points, then take the covered pixels out.
+void BM_SplatDenseCloud(benchmark::State& state) {
+  const PointCloud scan = io::readScan(std::string(SF_SHARED_DATA_DIR) + "/bench/dense.scan.ply");
+  render::OffscreenView view(kWidth, kHeight);
+  render::CloudViewOptions heights;
+  heights.coloring = render::CloudColoring::Height;
+  vtkActor* cloud = render::addCloudView(view.renderer(), {&scan.points, nullptr, nullptr, nullptr}, heights);
+  render::applyCamera(view.renderer(), render::CameraPreset::Front);
+  vtkMatrix4x4* toClip = view.renderer()->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+      double(kWidth) / kHeight, -1, 1);
+  // The points as the cloud view hands them to its mapper (in Z order).
+  vtkDataArray* points = vtkPolyData::SafeDownCast(cloud->GetMapper()->GetInput())->GetPoints()->GetData();
+  std::vector<float> xyz(size_t(points->GetNumberOfValues()));
+  for (size_t k = 0; k < xyz.size(); ++k) xyz[k] = float(points->GetVariantValue(vtkIdType(k)).ToDouble());
+  render::PointSplatter splatter;
+  std::vector<uint32_t> rgba;
+  std::vector<float> depth;
+  timeFrames(state, [&] {
+    splatter.splat(xyz.data(), scan.size(), nullptr, 0xff0000ffu, toClip->GetData(), kWidth, kHeight, 2);
+    splatter.takeCovered(rgba, depth);
+  });
+}
+BENCHMARK(BM_SplatDenseCloud)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 std::string modelPath() {
   const char* env = std::getenv("SF_MODEL");
