@@ -1,0 +1,142 @@
+// The cloud's CPU point splatter (render/PointSplatMapper.h) against what it
+// replaces: VTK's GL points give the same picture, and other actors (the
+// landmark spheres) are hidden behind the points or drawn over them by depth.
+#include "RenderFixture.h"
+#include "render/CloudView.h"
+#include "render/ImageCompare.h"
+#include "render/PointSplatMapper.h"
+#include <gtest/gtest.h>
+#include <vtkActor.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <cstdio>
+#include <cstdlib>
+
+namespace {
+
+using namespace sf;
+using namespace sf::render;
+
+FigureOptions figureOptions() {
+  FigureOptions options;
+  options.width = test::kBaselineWidth;
+  options.height = test::kBaselineHeight;
+  return options;
+}
+
+void writeIfAsked(const RgbaImage& image, const char* name) {
+  if (const char* dir = std::getenv("SF_RENDER_OUT")) writePng(image, std::string(dir) + "/" + name);
+}
+
+// The truth body's cloud by part, drawn by the splatter or, with glPoints,
+// by VTK's own mapper of the same points and colours.
+SceneBuilder partCloud(bool glPoints, CameraPreset) {
+  return [glPoints](vtkRenderer* r) {
+    const test::TruthBody& b = test::truthBody();
+    CloudViewOptions options;
+    options.showLandmarks = false;
+    vtkActor* cloud = addCloudView(r, {&b.points, &b.parts, nullptr, nullptr}, options);
+    ASSERT_TRUE(PointSplatMapper::SafeDownCast(cloud->GetMapper()));
+    if (!glPoints) return;
+    auto gl = vtkSmartPointer<vtkPolyDataMapper>::New();
+    gl->ShallowCopy(cloud->GetMapper());
+    cloud->SetMapper(gl);
+  };
+}
+
+TEST(PointSplat, CloudLooksAsWithVtksGlPointsFromEverySide) {
+  for (CameraPreset camera : {CameraPreset::Front, CameraPreset::Side, CameraPreset::Iso}) {
+    FigureOptions options = figureOptions();
+    options.camera = camera;
+    const RgbaImage splat = renderFigure(partCloud(false, camera), options);
+    const RgbaImage gl = renderFigure(partCloud(true, camera), options);
+    writeIfAsked(splat, "splat_cloud.png");
+    writeIfAsked(gl, "gl_points_cloud.png");
+    const double body = foregroundShare(gl, {255, 255, 255});
+    EXPECT_GT(body, 0.05);
+    EXPECT_NEAR(foregroundShare(splat, {255, 255, 255}), body, 0.002);
+    // Only pixels on the edge of a point may differ (rounding of its position).
+    const ImageDifference d = compareImages(splat, gl, 32);
+    std::printf("camera %d: %zu of %d pixels differ\n", int(camera), d.differingPixels, splat.width * splat.height);
+    EXPECT_LT(d.differingShare, 0.002) << "camera " << int(camera);
+  }
+}
+
+// An unlit sphere of pure colour at `centre` (mm, body frame).
+void addSphere(vtkRenderer* r, const Vec3& centre, double radius, std::array<double, 3> rgb) {
+  auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+  sphere->SetCenter(centre.x(), centre.y(), centre.z());
+  sphere->SetRadius(radius);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+  actor->GetProperty()->SetLighting(false);
+  r->AddActor(actor);
+}
+
+TEST(PointSplat, SpheresInsideTheBodyAreHiddenAndInFrontAreDrawn) {
+  const test::TruthBody& b = test::truthBody();
+  Vec3 torso = Vec3::Zero();
+  float front = 0;  // the body faces -Y: its nearest point to a front camera
+  size_t count = 0;
+  for (size_t i = 0; i < b.points.size(); ++i) {
+    front = std::min(front, b.points[i].y());
+    if (b.parts[i] != uint8_t(Part::Torso)) continue;
+    torso += b.points[i];
+    ++count;
+  }
+  ASSERT_GT(count, 1000u);
+  torso /= float(count);
+  const RgbaImage image = renderFigure([&](vtkRenderer* r) {
+    partCloud(false, CameraPreset::Front)(r);
+    addSphere(r, torso, 40, {1, 0, 1});                                     // inside: hidden
+    addSphere(r, Vec3(torso.x(), front - 150, torso.z() - 200), 40, {0, 1, 0});  // in front: seen
+  }, figureOptions());
+  writeIfAsked(image, "splat_spheres.png");
+  // Both spheres have the same size on screen (about 700 pixels here); the
+  // hidden one may show only through the odd gap between points.
+  const size_t hidden = countPixelsNear(image, {255, 0, 255}, 10);
+  const size_t seen = countPixelsNear(image, {0, 255, 0}, 10);
+  std::printf("sphere pixels: inside the torso %zu, in front %zu\n", hidden, seen);
+  EXPECT_GT(seen, 400u) << "the sphere in front of the body is hidden";
+  EXPECT_LT(hidden, seen / 40) << "the sphere inside the torso shows through";
+}
+
+// The CPU half alone: every pixel a point covers holds the nearest point's
+// colour and depth, and the buffer is empty again for the next frame.
+TEST(PointSplat, SplatterKeepsTheNearestPointPerPixel) {
+  // Identity projection: clip = world, so x, y in -1..1 span the viewport.
+  const double identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  const float xyz[] = {0.f, 0.f, 0.5f,    // far, red
+                       0.f, 0.f, -0.5f,   // near, green: wins
+                       0.9f, 0.9f, 0.f,   // alone, top right
+                       3.f, 0.f, 0.f};    // outside the view: dropped
+  const uint32_t rgba[] = {0xff0000ffu, 0xff00ff00u, 0xffff0000u, 0xffffffffu};
+  PointSplatter splatter;
+  for (int frame = 0; frame < 2; ++frame) {
+    splatter.splat(xyz, 4, rgba, 0, identity, 10, 10, 2);
+    const PointSplatter::Rect r = splatter.covered();
+    // Centres at pixel 5 (x = 0) and 9.5 (x = 0.9): 2x2 squares 4..5 and 9 (clipped at the edge).
+    EXPECT_EQ(r.x0, 4);
+    EXPECT_EQ(r.y0, 4);
+    EXPECT_EQ(r.x1, 10);
+    EXPECT_EQ(r.y1, 10);
+    std::vector<uint32_t> colours;
+    std::vector<float> depth;
+    splatter.takeCovered(colours, depth);
+    const auto at = [&](int x, int y) { return size_t(y - r.y0) * size_t(r.width()) + size_t(x - r.x0); };
+    for (int y = 4; y <= 5; ++y)
+      for (int x = 4; x <= 5; ++x) {
+        EXPECT_EQ(colours[at(x, y)], 0xff00ff00u);
+        EXPECT_FLOAT_EQ(depth[at(x, y)], 0.25f);  // window depth of z = -0.5
+      }
+    EXPECT_EQ(colours[at(9, 9)], 0xffff0000u);
+    EXPECT_FLOAT_EQ(depth[at(7, 7)], 1.f);  // no point there
+  }
+}
+
+}  // namespace
