@@ -96,7 +96,9 @@ void CloudTab::buildScene(vtkRenderer* renderer) const {
   options.showLandmarkNames = names_->isChecked();
   options.showLandmarks = landmarks.has_value();
   // Every point, still or moving (issue 13: no thinning while the camera moves).
-  render::addCloudView(renderer, input, options);
+  // The view's own renderer keeps what a rebuild leaves unchanged (the cloud
+  // after a drag's rerun, every landmark but the dragged one in its preview).
+  render::addCloudView(renderer, input, options, renderer == view()->renderer() ? &cache_ : nullptr);
   // Depth shading in the view (still frames only) and in its figures.
   if (renderer == view()->renderer()) view()->setDepthShading(depthShading_->isChecked());
   else render::setEyeDomeLighting(renderer, depthShading_->isChecked());

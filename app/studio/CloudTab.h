@@ -4,6 +4,7 @@
 // the clean step removed, in grey.
 #include "ViewTab.h"
 #include "core/Landmarks.h"
+#include "render/CloudView.h"
 #include <optional>
 #include <string>
 
@@ -39,6 +40,7 @@ private:
   QCheckBox* removed_;
   LandmarkDragger* dragger_;
   std::optional<std::pair<std::string, Vec3>> dragPreview_;
+  mutable render::CloudViewCache cache_;  // the view's actors, reused by buildScene
 };
 
 }  // namespace sf::studio

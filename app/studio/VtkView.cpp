@@ -1,6 +1,7 @@
 #include "VtkView.h"
 
 #include "render/Camera.h"
+#include "render/CloudView.h"
 #include "render/EyeDomeLighting.h"
 #include "render/ViewKind.h"
 #include "render/WindowSettings.h"
@@ -212,7 +213,9 @@ void VtkView::requestRender() {
 }
 
 void VtkView::clearScene() {
-  renderer_->RemoveAllViewProps();
+  // Graphics resources stay with the props: a tab's scene cache may put
+  // them back (render::CloudViewCache); the others free theirs when destroyed.
+  render::removeViewPropsKeepingResources(renderer_);
   requestRender();
 }
 

@@ -13,6 +13,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
 #include <vtkTextProperty.h>
@@ -251,11 +252,9 @@ std::vector<Vec3> removedPointsShown(const ScanCleaning& cleaning, const BodyFra
   return out;
 }
 
-vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
-                       const CloudViewOptions& options) {
-  requireInput(renderer, "renderer");
-  requireInput(input.points, "the point cloud");
-  if (input.points->empty()) throwBadUsage("render: the point cloud is empty");
+namespace {
+
+vtkActor* addPointActor(vtkRenderer* renderer, const CloudViewInput& input, const CloudViewOptions& options) {
   const std::shared_ptr<const SortedCloud> sorted = sortedCloud(*input.points);
   const std::vector<uint32_t>& order = sorted->order;
   const std::vector<Vec3>& points = sorted->points;
@@ -267,7 +266,6 @@ vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
   mapper->SetInputData(poly);
   switch (options.coloring) {
     case CloudColoring::Part:
-      requireSameCount(input.parts, input.parts ? input.parts->size() : 0, points.size(), "part");
       poly->GetPointData()->SetScalars(partColorArray(permuted(*input.parts, order)));
       mapper->SetColorModeToDirectScalars();
       mapper->ScalarVisibilityOn();
@@ -280,8 +278,6 @@ vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
       break;
     }
     case CloudColoring::Distance:
-      requireSameCount(input.distances, input.distances ? input.distances->size() : 0,
-                       points.size(), "distance");
       colorByScalar(renderer, poly, mapper, permuted(*input.distances, order), "distance to mesh (mm)",
                     options.range ? *options.range : robustDistanceRange(*input.distances),
                     options.showScalarBar);
@@ -292,15 +288,153 @@ vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
   actor->GetProperty()->SetPointSize(options.pointSize);
   actor->GetProperty()->SetLighting(false);  // points have no normals: show the exact colours
   renderer->AddActor(actor);
+  return actor;
+}
+
+// What a cached part was built from, compared by value: spans of bytes
+// (small values and whole arrays), never copied into one string per build
+// (a fresh 4 MB string each time cost page faults).
+class InputBytes {
+public:
+  template <class T>
+  InputBytes& add(const T* values, size_t count) {
+    spans_.push_back({reinterpret_cast<const char*>(values), count * sizeof(T)});
+    return *this;
+  }
+  template <class T>
+  InputBytes& value(const T& v) {
+    const char* bytes = reinterpret_cast<const char*>(&v);
+    small_.insert(small_.end(), bytes, bytes + sizeof(T));
+    return *this;
+  }
+  bool equals(const std::vector<char>& stored) const {
+    size_t at = small_.size();
+    if (stored.size() != size() || std::memcmp(stored.data(), small_.data(), at) != 0) return false;
+    for (const auto& [data, bytes] : spans_) {
+      if (std::memcmp(stored.data() + at, data, bytes) != 0) return false;
+      at += bytes;
+    }
+    return true;
+  }
+  std::vector<char> copy() const {
+    std::vector<char> out(small_);
+    out.reserve(size());
+    for (const auto& [data, bytes] : spans_) out.insert(out.end(), data, data + bytes);
+    return out;
+  }
+
+private:
+  size_t size() const {
+    size_t n = small_.size();
+    for (const auto& span : spans_) n += span.second;
+    return n;
+  }
+  std::vector<char> small_;
+  std::vector<std::pair<const char*, size_t>> spans_;
+};
+
+InputBytes pointActorInputs(const CloudViewInput& input, const CloudViewOptions& options) {
+  InputBytes in;
+  in.value('c').value(options.coloring).value(options.pointSize).value(options.showScalarBar);
+  in.value(options.range ? *options.range : std::array<double, 2>{-1, -2});
+  in.add(input.points->data(), input.points->size());
+  if (options.coloring == CloudColoring::Part) in.add(input.parts->data(), input.parts->size());
+  if (options.coloring == CloudColoring::Distance) in.add(input.distances->data(), input.distances->size());
+  return in;
+}
+
+InputBytes landmarkInputs(const Landmark& landmark, size_t index, const CloudViewOptions& options) {
+  InputBytes in;
+  in.value('l').value(index).value(landmark.position).value(landmark.confidence);
+  in.value(options.landmarkRadiusMm).value(options.showLandmarkNames);
+  return in;
+}
+
+InputBytes removedInputs(const std::vector<Vec3>& removed, float pointSize) {
+  InputBytes in;
+  in.value('r').value(pointSize).add(removed.data(), removed.size());
+  return in;
+}
+
+}  // namespace
+
+struct CloudViewCache::Impl {
+  struct Entry {
+    std::vector<char> inputs;
+    std::vector<vtkSmartPointer<vtkProp>> props;
+  };
+  vtkRenderer* renderer = nullptr;
+  bool enabled = false;
+  std::vector<Entry> entries;  // of the last build
+  std::vector<Entry> used;     // of the build in progress
+
+  // Puts back the props cached for the same inputs, or builds them (what
+  // `build` adds to the renderer); returns the first.
+  template <class Build>
+  vtkProp* add(vtkRenderer* r, const InputBytes& inputs, Build build) {
+    if (enabled)
+      for (Entry& e : entries)
+        if (!e.props.empty() && inputs.equals(e.inputs)) {
+          for (vtkProp* p : e.props) r->AddViewProp(p);
+          used.push_back(std::move(e));
+          e.props.clear();
+          return used.back().props.front();
+        }
+    vtkPropCollection* props = r->GetViewProps();
+    const int before = props->GetNumberOfItems();
+    build();
+    Entry e{enabled ? inputs.copy() : std::vector<char>{}, {}};
+    for (int i = before; i < props->GetNumberOfItems(); ++i)
+      e.props.emplace_back(vtkProp::SafeDownCast(props->GetItemAsObject(i)));
+    used.push_back(std::move(e));
+    return used.back().props.empty() ? nullptr : used.back().props.front();
+  }
+};
+
+void removeViewPropsKeepingResources(vtkRenderer* renderer) {
+  vtkPropCollection* props = renderer->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* p = props->GetNextProp(it)) p->RemoveConsumer(renderer);
+  props->RemoveAllItems();
+  renderer->Modified();
+}
+
+CloudViewCache::CloudViewCache() : impl_(std::make_unique<Impl>()) {}
+
+CloudViewCache::~CloudViewCache() = default;
+
+vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
+                       const CloudViewOptions& options, CloudViewCache* cache) {
+  requireInput(renderer, "renderer");
+  requireInput(input.points, "the point cloud");
+  if (input.points->empty()) throwBadUsage("render: the point cloud is empty");
+  const size_t count = input.points->size();
+  if (options.coloring == CloudColoring::Part)
+    requireSameCount(input.parts, input.parts ? input.parts->size() : 0, count, "part");
+  if (options.coloring == CloudColoring::Distance)
+    requireSameCount(input.distances, input.distances ? input.distances->size() : 0, count, "distance");
+  CloudViewCache::Impl scratch;  // no cache: everything is built
+  CloudViewCache::Impl& parts = cache ? *cache->impl_ : scratch;
+  if (parts.renderer != renderer) parts.entries.clear();
+  parts.renderer = renderer;
+  parts.enabled = cache != nullptr;
+  parts.used.clear();
+  auto* actor = vtkActor::SafeDownCast(parts.add(renderer, pointActorInputs(input, options),
+                                                 [&] { addPointActor(renderer, input, options); }));
   if (options.showRemoved && input.removed && !input.removed->empty())
-    addRemovedPoints(renderer, *input.removed, options.pointSize);
+    parts.add(renderer, removedInputs(*input.removed, options.pointSize),
+              [&] { addRemovedPoints(renderer, *input.removed, options.pointSize); });
   if (options.showLandmarks && input.landmarks && input.landmarks->valid) {
     const Landmarks& l = *input.landmarks;
     for (size_t i = 0; i < Landmarks::kCount; ++i) {
       if (!l.has(i) || (&l.at(i) == &l.neck && l.neck.confidence <= 0)) continue;
-      addLandmark(renderer, l.at(i), i, options);
+      parts.add(renderer, landmarkInputs(l.at(i), i, options),
+                [&] { addLandmark(renderer, l.at(i), i, options); });
     }
   }
+  parts.entries = std::move(parts.used);
+  parts.used.clear();
   return actor;
 }
 

@@ -6,6 +6,7 @@
 #include "core/ScanCleaning.h"
 #include "core/Types.h"
 #include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -47,11 +48,40 @@ constexpr std::array<unsigned char, 3> kRemovedGrey = {150, 150, 150};
 // body frame when there is one (after align), else the scan's.
 std::vector<Vec3> removedPointsShown(const ScanCleaning& cleaning, const BodyFrame* frame);
 
-// Adds fresh actors to `renderer`; returns the point actor (owned by the renderer);
+// The actors of the last cloud view built into one renderer. The Studio
+// clears and rebuilds its view after every landmark drag and on each move of
+// the drag's preview; with a cache the next build into the same renderer
+// puts back the actors whose inputs are unchanged (the cloud, most
+// landmarks: compared by value) instead of making them anew (the landmark
+// names' text alone is several ms of FreeType). One renderer per cache:
+// actors must not be shared between windows.
+class CloudViewCache {
+public:
+  CloudViewCache();
+  ~CloudViewCache();
+  CloudViewCache(const CloudViewCache&) = delete;
+  CloudViewCache& operator=(const CloudViewCache&) = delete;
+  struct Impl;
+
+private:
+  friend vtkActor* addCloudView(vtkRenderer*, const struct CloudViewInput&, const struct CloudViewOptions&,
+                                CloudViewCache*);
+  std::unique_ptr<Impl> impl_;
+};
+
+// Empties `renderer` as vtkRenderer::RemoveAllViewProps does, but leaves the
+// props' graphics resources alone: those a CloudViewCache puts back keep their
+// textures and buffers (VTK's removal releases them, and the next frame made
+// the landmark names' text and the cloud's textures anew); props nobody keeps
+// free theirs when destroyed.
+void removeViewPropsKeepingResources(vtkRenderer* renderer);
+
+// Adds actors to `renderer` (fresh ones, or with `cache` the cached ones
+// whose inputs are unchanged); returns the point actor (owned by the renderer);
 // the removed points, when shown, are a second point actor.
 // Throws BadUsage if points are missing or the chosen colouring lacks its
 // per-point data (or its size differs from the points').
 vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
-                       const CloudViewOptions& options = {});
+                       const CloudViewOptions& options = {}, CloudViewCache* cache = nullptr);
 
 }  // namespace sf::render

@@ -2,7 +2,9 @@
 // replaces: VTK's GL points give the same picture, and other actors (the
 // landmark spheres) are hidden behind the points or drawn over them by depth.
 #include "RenderFixture.h"
+#include "render/Camera.h"
 #include "render/CloudView.h"
+#include "render/ColorMap.h"
 #include "render/ImageCompare.h"
 #include "render/PointSplatMapper.h"
 #include <gtest/gtest.h>
@@ -137,6 +139,54 @@ TEST(PointSplat, SplatterKeepsTheNearestPointPerPixel) {
     EXPECT_EQ(colours[at(9, 9)], 0xffff0000u);
     EXPECT_FLOAT_EQ(depth[at(7, 7)], 1.f);  // no point there
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The cloud view built into one offscreen renderer with a CloudViewCache, as
+// the Studio's cloud tab rebuilds it, against a fresh build of the same inputs.
+struct CachedCloud {
+  OffscreenView view{test::kBaselineWidth, test::kBaselineHeight};
+  CloudViewCache cache;
+  vtkActor* build(const CloudViewInput& input, bool cached) {
+    removeViewPropsKeepingResources(view.renderer());
+    vtkActor* cloud = addCloudView(view.renderer(), input, {}, cached ? &cache : nullptr);
+    applyCamera(view.renderer(), CameraPreset::Front);
+    return cloud;
+  }
+};
+
+TEST(CloudViewCache, RebuildPutsBackWhatIsUnchangedAndShowsWhatChanged) {
+  const test::TruthBody& b = test::truthBody();
+  Landmarks landmarks = b.landmarks;
+  std::vector<uint8_t> parts = b.parts;
+  CachedCloud cached, fresh;
+  vtkActor* first = cached.build({&b.points, &parts, nullptr, &landmarks}, true);
+  const RgbaImage before = cached.view.capture();
+
+  // A drag's preview: one landmark moves, the cloud is put back as it was.
+  landmarks.at(0).position += Vec3(0.f, 0.f, 150.f);
+  EXPECT_EQ(cached.build({&b.points, &parts, nullptr, &landmarks}, true), first);
+  fresh.build({&b.points, &parts, nullptr, &landmarks}, false);
+  const RgbaImage moved = cached.view.capture();
+  EXPECT_GT(compareImages(moved, before).differingPixels, 50u) << "the moved landmark does not show";
+  EXPECT_LT(compareImages(moved, fresh.view.capture()).differingShare, 0.0005);
+
+  // A rerun that relabels the points: the cloud is rebuilt with the new colours.
+  for (uint8_t& p : parts)
+    if (p == uint8_t(Part::Torso)) p = uint8_t(Part::Head);
+  EXPECT_NE(cached.build({&b.points, &parts, nullptr, &landmarks}, true), first);
+  fresh.build({&b.points, &parts, nullptr, &landmarks}, false);
+  const RgbaImage relabelled = cached.view.capture();
+  writeIfAsked(relabelled, "cache_relabelled.png");
+  const std::array<uint8_t, 3> torso = {uint8_t(partColors()[int(Part::Torso)][0] * 255 + 0.5),
+                                        uint8_t(partColors()[int(Part::Torso)][1] * 255 + 0.5),
+                                        uint8_t(partColors()[int(Part::Torso)][2] * 255 + 0.5)};
+  EXPECT_GT(countPixelsNear(before, torso, 6), 1000u);
+  EXPECT_LT(countPixelsNear(relabelled, torso, 6), 20u) << "the old part colours are still drawn";
+  EXPECT_LT(compareImages(relabelled, fresh.view.capture()).differingShare, 0.0005);
 }
 
 }  // namespace

@@ -9,7 +9,9 @@
 //  - BM_RebuildDenseCloud: what the Studio's cloud view does once a landmark
 //    drag's rerun is done (and on each move of the drag's preview): clear the
 //    scene, build the cloud view of the dense scan afresh (addCloudView, with
-//    its landmarks) and draw one frame. Issue 13: rerun + this <= 100 ms.
+//    its landmarks, one of them moved a millimetre) and draw one frame.
+//    cache:1 as the Studio does it (render::CloudViewCache: unchanged actors
+//    put back), cache:0 all made anew. Issue 13: rerun + this <= 100 ms.
 //  - BM_MorphSlider: what one move of a size slider costs in the Studio's
 //    morph view: requested size -> Model::inputsFor -> morphInto -> updateMeshVertices
 //    (points + normals in place) -> render. The model is $SF_MODEL (a
@@ -104,9 +106,18 @@ void BM_RebuildDenseCloud(benchmark::State& state) {
     landmarks.at(i).located = true;
   }
   render::OffscreenView view(kWidth, kHeight);
+  render::CloudViewCache cache;  // the Studio's cloud tab keeps one
+  const bool cached = state.range(0) != 0;
+  int frame = 0;
   const auto build = [&] {
-    view.renderer()->RemoveAllViewProps();
-    render::addCloudView(view.renderer(), {&scan.points, &parts, nullptr, &landmarks});
+    // As the Studio's view clears its scene (VtkView::clearScene).
+    if (cached) render::removeViewPropsKeepingResources(view.renderer());
+    else view.renderer()->RemoveAllViewProps();
+    // The drag's preview moves one landmark a frame; the rest stay.
+    landmarks.at(frame % Landmarks::kCount).position += Vec3(0.f, 0.f, frame % 2 ? 1.f : -1.f);
+    ++frame;
+    render::addCloudView(view.renderer(), {&scan.points, &parts, nullptr, &landmarks}, {},
+                         cached ? &cache : nullptr);
   };
   build();
   render::applyCamera(view.renderer(), render::CameraPreset::Front);
@@ -116,7 +127,8 @@ void BM_RebuildDenseCloud(benchmark::State& state) {
     view.render();
   });
 }
-BENCHMARK(BM_RebuildDenseCloud)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_RebuildDenseCloud)->ArgNames({"cache"})->Arg(0)->Arg(1)
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
 // The CPU half of the cloud's drawing alone (render::PointSplatter): project
 // and depth-test the 320k points, then take the covered pixels out.
