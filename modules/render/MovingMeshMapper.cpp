@@ -3,6 +3,10 @@
 #include <vtkActor.h>
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
+#include <vtkLight.h>
+#include <vtkLightCollection.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkRenderWindow.h>
 #include <vtkMath.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
@@ -56,6 +60,82 @@ void MovingMeshMapper::BuildIBO(vtkRenderer* renderer, vtkActor* actor, vtkPolyD
   Superclass::BuildIBO(renderer, actor, poly);
   built_ = state;
   haveBuilt_ = trianglesOnly;
+}
+
+// VTK's headlight alone (its default light, or one the scene set the same way).
+bool onlyAHeadlight(vtkRenderer* renderer) {
+  vtkLightCollection* lights = renderer->GetLights();
+  if (lights->GetNumberOfItems() != 1) return false;
+  auto* light = vtkLight::SafeDownCast(lights->GetItemAsObject(0));
+  return light && light->GetSwitch() && light->LightTypeIsHeadlight() && !light->GetPositional();
+}
+
+bool MovingMeshMapper::drawnByCpu(vtkRenderer* renderer, vtkActor* actor) {
+  vtkPolyData* poly = this->GetInput();
+  vtkProperty* p = actor->GetProperty();
+  int cellFlag = 0;
+  const bool scalars = poly && this->GetScalarVisibility() &&
+                       vtkAbstractMapper::GetScalars(poly, this->ScalarMode, this->ArrayAccessMode, this->ArrayId,
+                                                     this->ArrayName, cellFlag) != nullptr;
+  return !renderer->GetSelector() && vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()) &&
+         poly && poly->GetPoints() && vtkFloatArray::SafeDownCast(poly->GetPoints()->GetData()) &&
+         vtkFloatArray::SafeDownCast(poly->GetPointData()->GetNormals()) && !scalars &&
+         actor->GetIsIdentity() && !actor->GetTexture() && p->GetRepresentation() == VTK_SURFACE &&
+         p->GetLighting() && p->GetInterpolation() != VTK_FLAT && !p->GetEdgeVisibility() &&
+         !p->GetVertexVisibility() && p->GetOpacity() >= 1.0 && onlyAHeadlight(renderer) &&
+         poly->GetVerts()->GetNumberOfCells() == 0 && poly->GetLines()->GetNumberOfCells() == 0 &&
+         poly->GetStrips()->GetNumberOfCells() == 0 && updateTriangles(poly);
+}
+
+// The polygons as vertex index triples, while they are all triangles.
+bool MovingMeshMapper::updateTriangles(vtkPolyData* poly) {
+  vtkCellArray* polys = poly->GetPolys();
+  if (polys->GetNumberOfConnectivityIds() != 3 * polys->GetNumberOfCells()) return false;
+  if (polys->GetMTime() == trianglesTime_ && triangles_.size() == size_t(polys->GetNumberOfConnectivityIds()))
+    return true;
+  vtkDataArray* ids = polys->GetConnectivityArray();
+  triangles_.resize(size_t(ids->GetNumberOfTuples()));
+  const vtkIdType points = poly->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i) {
+    const auto id = vtkIdType(ids->GetComponent(i, 0));
+    if (id < 0 || id >= points) return false;
+    triangles_[size_t(i)] = uint32_t(id);
+  }
+  trianglesTime_ = polys->GetMTime();
+  return true;
+}
+
+void MovingMeshMapper::RenderPiece(vtkRenderer* renderer, vtkActor* actor) {
+  if (!drawnByCpu(renderer, actor)) return Superclass::RenderPiece(renderer, actor);
+  vtkPolyData* poly = this->GetInput();
+  vtkProperty* p = actor->GetProperty();
+  auto* light = vtkLight::SafeDownCast(renderer->GetLights()->GetItemAsObject(0));
+  PointSplatter::MeshShading shading;
+  for (int k = 0; k < 3; ++k) {
+    const double lightColour = light->GetDiffuseColor()[k] * light->GetIntensity();
+    shading.ambient[k] = float(p->GetAmbient() * p->GetAmbientColor()[k]);
+    shading.diffuse[k] = float(p->GetDiffuse() * p->GetDiffuseColor()[k] * lightColour);
+    shading.specular[k] = float(p->GetSpecular() * p->GetSpecularColor()[k] * lightColour);
+  }
+  shading.specularPower = float(p->GetSpecularPower());
+  shading.opacity = float(p->GetOpacity());
+  shading.cullBack = p->GetBackfaceCulling();
+  shading.cullFront = p->GetFrontfaceCulling();
+  int viewport[4];
+  currentViewport(renderer, viewport);
+  double worldToClip[16], worldToView[16];
+  cameraMatrices(renderer, actor, worldToClip, worldToView);
+  auto* points = vtkFloatArray::SafeDownCast(poly->GetPoints()->GetData());
+  auto* normals = vtkFloatArray::SafeDownCast(poly->GetPointData()->GetNormals());
+  splatter_.splatTriangles(points->GetPointer(0), normals->GetPointer(0), size_t(points->GetNumberOfTuples()),
+                           triangles_.data(), triangles_.size() / 3, worldToClip, worldToView, shading,
+                           viewport[2], viewport[3]);
+  drawer_.draw(renderer, splatter_, viewport);
+}
+
+void MovingMeshMapper::ReleaseGraphicsResources(vtkWindow* window) {
+  drawer_.release(window);
+  Superclass::ReleaseGraphicsResources(window);
 }
 
 }  // namespace sf::render

@@ -5,7 +5,16 @@
 // bounds by walking every cell (with a thread pool of its own). This one
 // keeps the index buffer while the cells are unchanged and takes the bounds
 // of the points (every vertex of the meshes shown is used by a face).
+// Under VTK's single headlight an opaque, unlit-by-scalars mesh (the morph,
+// the size-run line-up) is drawn by the CPU (PointSplatter::splatTriangles):
+// llvmpipe spent about 85 % of a morph frame rasterizing and shading the
+// triangles (docs/performance.md). Anything else goes to VTK's GL path.
+#include "render/PointSplatMapper.h"
+
 #include <vtkOpenGLPolyDataMapper.h>
+
+#include <cstdint>
+#include <vector>
 
 namespace sf::render {
 
@@ -19,7 +28,19 @@ protected:
   void ComputeBounds() override;
   void BuildIBO(vtkRenderer* renderer, vtkActor* actor, vtkPolyData* poly) override;
 
+public:
+  void RenderPiece(vtkRenderer* renderer, vtkActor* actor) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
 private:
+  bool drawnByCpu(vtkRenderer* renderer, vtkActor* actor);
+  bool updateTriangles(vtkPolyData* poly);
+
+  PointSplatter splatter_;
+  SplatDrawer drawer_;
+  std::vector<uint32_t> triangles_;
+  vtkMTimeType trianglesTime_ = 0;
+
   // What the index buffer depends on: the cell arrays and how they are drawn.
   struct IndexState {
     vtkMTimeType cells[4] = {0, 0, 0, 0};

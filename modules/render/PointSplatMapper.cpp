@@ -26,6 +26,7 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <thread>
 
 namespace sf::render {
@@ -116,8 +117,7 @@ void PointSplatter::splat(const float* xyz, size_t count, const uint32_t* rgba, 
                           const double worldToClip[16], int width, int height, int pointSize) {
   covered_ = {};
   if (width <= 0 || height <= 0 || count == 0) return;
-  pixels_ = emptyPixels(size_t(width) * size_t(height));
-  width_ = width, height_ = height;
+  const size_t threads = prepare(width, height);
   float m[16];
   for (int k = 0; k < 16; ++k) m[k] = float(worldToClip[k]);
   const int size = std::max(pointSize, 1);
@@ -126,11 +126,8 @@ void PointSplatter::splat(const float* xyz, size_t count, const uint32_t* rgba, 
   // no two threads touch a pixel, so no atomic operations (a locked
   // compare-exchange per pixel cost more than the projection) and the same
   // image whatever the number of threads.
-  const size_t threads = std::clamp<size_t>(std::thread::hardware_concurrency(), 1, kMaxThreads);
   std::array<Rect, kMaxThreads> boxes;
   uint64_t* pixels = pixels_;
-  rowOwner_.resize(size_t(height));
-  for (int row = 0; row < height; ++row) rowOwner_[size_t(row)] = uint8_t(bandOf(row, threads));
   const uint8_t* owner = rowOwner_.data();
   parallelFor(threads, [&](size_t thread) {
     Rect box{width, height, 0, 0};
@@ -162,12 +159,134 @@ void PointSplatter::splat(const float* xyz, size_t count, const uint32_t* rgba, 
     }
     boxes[thread] = box;
   });
-  Rect all{width, height, 0, 0};
+  mergeBoxes(boxes, threads);
+}
+
+size_t PointSplatter::prepare(int width, int height) {
+  pixels_ = emptyPixels(size_t(width) * size_t(height));
+  width_ = width, height_ = height;
+  const size_t threads = std::clamp<size_t>(std::thread::hardware_concurrency(), 1, kMaxThreads);
+  rowOwner_.resize(size_t(height));
+  for (int row = 0; row < height; ++row) rowOwner_[size_t(row)] = uint8_t(bandOf(row, threads));
+  return threads;
+}
+
+void PointSplatter::mergeBoxes(const std::array<Rect, kMaxThreads>& boxes, size_t threads) {
+  Rect all{width_, height_, 0, 0};
   for (size_t t = 0; t < threads; ++t)
     if (!boxes[t].empty())
       all = {std::min(all.x0, boxes[t].x0), std::min(all.y0, boxes[t].y0), std::max(all.x1, boxes[t].x1),
              std::max(all.y1, boxes[t].y1)};
   if (!all.empty()) covered_ = all;
+}
+
+void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_t vertexCount,
+                                   const uint32_t* triangles, size_t triangleCount, const double worldToClip[16],
+                                   const double worldToView[16], const MeshShading& shading, int width,
+                                   int height) {
+  covered_ = {};
+  if (width <= 0 || height <= 0 || vertexCount == 0 || triangleCount == 0) return;
+  const size_t threads = prepare(width, height);
+  float m[16], v[16];
+  for (int k = 0; k < 16; ++k) m[k] = float(worldToClip[k]), v[k] = float(worldToView[k]);
+  // Vertices once: window position and depth (NaN behind the camera or
+  // outside the depth range: their triangles are dropped), view-space normal.
+  screen_.resize(3 * vertexCount);
+  viewNormals_.resize(3 * vertexCount);
+  parallelFor(threads, [&](size_t thread) {
+    for (size_t i = vertexCount * thread / threads, end = vertexCount * (thread + 1) / threads; i < end; ++i) {
+      const float x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
+      const float cw = m[12] * x + m[13] * y + m[14] * z + m[15];
+      const float cz = m[8] * x + m[9] * y + m[10] * z + m[11];
+      float* s = &screen_[3 * i];
+      if (!(cw > 0 && std::fabs(cz) <= cw)) {
+        s[0] = s[1] = s[2] = std::numeric_limits<float>::quiet_NaN();
+      } else {
+        const float inv = 1.f / cw;
+        s[0] = ((m[0] * x + m[1] * y + m[2] * z + m[3]) * inv + 1.f) * 0.5f * float(width);
+        s[1] = ((m[4] * x + m[5] * y + m[6] * z + m[7]) * inv + 1.f) * 0.5f * float(height);
+        s[2] = cz * inv * 0.5f + 0.5f;
+      }
+      const float nx = normals[3 * i], ny = normals[3 * i + 1], nz = normals[3 * i + 2];
+      float* n = &viewNormals_[3 * i];
+      for (int r = 0; r < 3; ++r) n[r] = v[4 * r] * nx + v[4 * r + 1] * ny + v[4 * r + 2] * nz;
+    }
+  });
+  const auto toByte = [](float c) { return uint32_t(std::clamp(c, 0.f, 1.f) * 255.f + 0.5f); };
+  // df^power; whole powers (VTK's usual 20 and the views' own) by squaring: powf was a fifth of a frame.
+  const float power = shading.specularPower;
+  const bool wholePower = power >= 0.f && power <= 256.f && power == std::floor(power);
+  const auto specularFactor = [power, wholePower](float df) {
+    if (!wholePower) return std::pow(df, power);
+    float result = 1.f, base = df;
+    for (unsigned e = unsigned(power); e; e >>= 1, base *= base)
+      if (e & 1u) result *= base;
+    return result;
+  };
+  const uint32_t alpha = toByte(shading.opacity) << 24;
+  std::array<Rect, kMaxThreads> boxes;
+  uint64_t* pixels = pixels_;
+  const uint8_t* owner = rowOwner_.data();
+  const float* sc = screen_.data();
+  const float* vn = viewNormals_.data();
+  parallelFor(threads, [&](size_t thread) {
+    Rect box{width, height, 0, 0};
+    for (size_t t = 0; t < triangleCount; ++t) {
+      const uint32_t* tri = &triangles[3 * t];
+      const float* a = &sc[3 * tri[0]];
+      const float* b = &sc[3 * tri[1]];
+      const float* c = &sc[3 * tri[2]];
+      // Rows first: most triangles are a pixel or two high, in the other thread's band.
+      const float top = std::max({a[1], b[1], c[1]}), bottom = std::min({a[1], b[1], c[1]});
+      if (!(top - bottom < float(height))) continue;  // a vertex dropped (NaN)
+      const int y0 = std::max(int(std::ceil(bottom - 0.5f)), 0);
+      const int y1 = std::min(int(std::floor(top - 0.5f)), height - 1);
+      bool mine = false;
+      for (int row = y0; row <= y1 && !mine; ++row) mine = owner[row] == thread;
+      if (!mine) continue;
+      const float area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+      if (!(area != 0.f)) continue;  // degenerate, or a vertex dropped (NaN)
+      const bool back = area < 0.f;  // clockwise on the screen (y up): the back side
+      if ((back && shading.cullBack) || (!back && shading.cullFront)) continue;
+      const int x0 = std::max(int(std::ceil(std::min({a[0], b[0], c[0]}) - 0.5f)), 0);
+      const int x1 = std::min(int(std::floor(std::max({a[0], b[0], c[0]}) - 0.5f)), width - 1);
+      if (x0 > x1 || y0 > y1) continue;
+      const float inv = 1.f / area;
+      const float* na = &vn[3 * tri[0]];
+      const float* nb = &vn[3 * tri[1]];
+      const float* nc = &vn[3 * tri[2]];
+      const float flip = back ? -1.f : 1.f;
+      for (int row = y0; row <= y1; ++row) {
+        if (owner[row] != thread) continue;
+        const float py = float(row) + 0.5f;
+        uint64_t* line = pixels + size_t(row) * size_t(width);
+        for (int col = x0; col <= x1; ++col) {
+          const float px = float(col) + 0.5f;
+          // Barycentric weights of a, b, c (edge functions over the area).
+          const float wa = ((b[0] - px) * (c[1] - py) - (b[1] - py) * (c[0] - px)) * inv;
+          const float wb = ((c[0] - px) * (a[1] - py) - (c[1] - py) * (a[0] - px)) * inv;
+          const float wc = 1.f - wa - wb;
+          if (wa < 0.f || wb < 0.f || wc < 0.f) continue;
+          const float depth = wa * a[2] + wb * b[2] + wc * c[2];
+          const uint64_t depthKey = uint64_t(floatBits(depth)) << 32;
+          if (depthKey >= (line[col] & 0xffffffff00000000ull)) continue;
+          float n[3];
+          for (int r = 0; r < 3; ++r) n[r] = wa * na[r] + wb * nb[r] + wc * nc[r];
+          const float length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+          const float df = length > 0.f ? std::max(0.f, flip * n[2] / length) : 0.f;
+          const float sf = df > 0.f ? specularFactor(df) : 0.f;
+          uint32_t rgba = alpha;
+          for (int k = 0; k < 3; ++k)
+            rgba |= toByte(shading.ambient[k] + df * shading.diffuse[k] + sf * shading.specular[k]) << (8 * k);
+          line[col] = depthKey | rgba;
+          box = {std::min(box.x0, col), std::min(box.y0, row), std::max(box.x1, col + 1),
+                 std::max(box.y1, row + 1)};
+        }
+      }
+    }
+    boxes[thread] = box;
+  });
+  mergeBoxes(boxes, threads);
 }
 
 void PointSplatter::takeCovered(std::vector<uint32_t>& rgba, std::vector<float>& depth) {
@@ -202,13 +321,26 @@ void PointSplatMapper::ComputeBounds() {
 }
 
 void PointSplatMapper::ReleaseGraphicsResources(vtkWindow* window) {
-  quad_.reset();
-  if (colourTexture_) colourTexture_->ReleaseGraphicsResources(window);
-  if (depthTexture_) depthTexture_->ReleaseGraphicsResources(window);
-  colourTexture_ = nullptr;
-  depthTexture_ = nullptr;
-  textureSize_ = {0, 0};
+  drawer_.release(window);
   Superclass::ReleaseGraphicsResources(window);
+}
+
+void currentViewport(vtkRenderer* renderer, int viewport[4]) {
+  static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow())->GetState()->vtkglGetIntegerv(GL_VIEWPORT,
+                                                                                                  viewport);
+}
+
+void cameraMatrices(vtkRenderer* renderer, vtkActor* actor, double worldToClip[16], double worldToView[16]) {
+  vtkCamera* camera = renderer->GetActiveCamera();
+  vtkMatrix4x4* clip = camera->GetCompositeProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1);
+  vtkMatrix4x4* view = camera->GetViewTransformMatrix();
+  if (actor->GetIsIdentity()) {
+    vtkMatrix4x4::DeepCopy(worldToClip, clip);
+    vtkMatrix4x4::DeepCopy(worldToView, view);
+    return;
+  }
+  vtkMatrix4x4::Multiply4x4(clip->GetData(), actor->GetMatrix()->GetData(), worldToClip);
+  vtkMatrix4x4::Multiply4x4(view->GetData(), actor->GetMatrix()->GetData(), worldToView);
 }
 
 // RGBA per point from the mapper's scalars (part colours, a lookup table), or
@@ -235,27 +367,34 @@ void PointSplatMapper::RenderPiece(vtkRenderer* renderer, vtkActor* actor) {
   // Picking renders ids, not colours: VTK's own points do that.
   if (renderer->GetSelector() || !window || !points) return Superclass::RenderPiece(renderer, actor);
   int viewport[4];
-  window->GetState()->vtkglGetIntegerv(GL_VIEWPORT, viewport);
-  vtkNew<vtkMatrix4x4> worldToClip;
-  vtkMatrix4x4* camera =
-      renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1);
-  if (actor->GetIsIdentity()) worldToClip->DeepCopy(camera);
-  else vtkMatrix4x4::Multiply4x4(camera, actor->GetMatrix(), worldToClip);
+  currentViewport(renderer, viewport);
+  double worldToClip[16], worldToView[16];
+  cameraMatrices(renderer, actor, worldToClip, worldToView);
   uint32_t uniform = 0;
   const uint32_t* colours = pointColours(actor, uniform);
-  splatter_.splat(points->GetPointer(0), size_t(points->GetNumberOfTuples()), colours, uniform,
-                  worldToClip->GetData(), viewport[2], viewport[3],
-                  int(std::lround(actor->GetProperty()->GetPointSize())));
-  if (splatter_.covered().empty()) return;
-  drawCovered(renderer, viewport);
+  splatter_.splat(points->GetPointer(0), size_t(points->GetNumberOfTuples()), colours, uniform, worldToClip,
+                  viewport[2], viewport[3], int(std::lround(actor->GetProperty()->GetPointSize())));
+  drawer_.draw(renderer, splatter_, viewport);
 }
 
-// Uploads the covered rectangle into viewport-sized textures (allocated once
-// per size: a fresh texture each frame cost Mesa fresh pages) and draws it.
-void PointSplatMapper::drawCovered(vtkRenderer* renderer, const int viewport[4]) {
+SplatDrawer::SplatDrawer() = default;
+
+SplatDrawer::~SplatDrawer() = default;
+
+void SplatDrawer::release(vtkWindow* window) {
+  quad_.reset();
+  if (colourTexture_) colourTexture_->ReleaseGraphicsResources(window);
+  if (depthTexture_) depthTexture_->ReleaseGraphicsResources(window);
+  colourTexture_ = nullptr;
+  depthTexture_ = nullptr;
+  textureSize_ = {0, 0};
+}
+
+void SplatDrawer::draw(vtkRenderer* renderer, PointSplatter& splatter, const int viewport[4]) {
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
-  const PointSplatter::Rect r = splatter_.covered();
-  splatter_.takeCovered(rgba_, depth_);
+  const PointSplatter::Rect r = splatter.covered();
+  if (r.empty()) return;
+  splatter.takeCovered(rgba_, depth_);
   const bool resized = !colourTexture_ || textureSize_[0] != viewport[2] || textureSize_[1] != viewport[3];
   if (resized) {
     for (vtkSmartPointer<vtkTextureObject>* texture : {&colourTexture_, &depthTexture_}) {
@@ -274,7 +413,7 @@ void PointSplatMapper::drawCovered(vtkRenderer* renderer, const int viewport[4])
   if (!quad_) quad_ = std::make_unique<vtkOpenGLQuadHelper>(window, kVertexShader, kFragmentShader, "");
   else window->GetShaderCache()->ReadyShaderProgram(quad_->Program);
   if (!quad_->Program || !quad_->Program->GetCompiled()) {
-    vtkErrorMacro("the point splat shaders did not compile");
+    vtkGenericWarningMacro("render: the point splat shaders did not compile");
     return;
   }
   colourTexture_->Activate();

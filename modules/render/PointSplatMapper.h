@@ -43,6 +43,26 @@ public:
   void splat(const float* xyz, size_t count, const uint32_t* rgba, uint32_t uniformRgba,
              const double worldToClip[16], int width, int height, int pointSize);
 
+  // Phong shading of a triangle mesh under VTK's single headlight, as VTK's
+  // shaders compute it for that light (the normal's view-space z: diffuse
+  // max(0, z), specular max(0, z)^power), colours premultiplied by the
+  // property's coefficients; unculled back faces are lit from behind (VTK's
+  // two-sided lighting).
+  struct MeshShading {
+    std::array<float, 3> ambient{}, diffuse{}, specular{};
+    float specularPower = 1.f;
+    float opacity = 1.f;
+    bool cullBack = false, cullFront = false;
+  };
+
+  // Rasterizes triangles (vertex indices into xyz and normals, world frame)
+  // into the same depth-tested image as splat (the pixels whose centres a
+  // triangle covers; depth and normal interpolated linearly on the screen).
+  // worldToView: the camera's view transform (row-major 4x4, rigid).
+  void splatTriangles(const float* xyz, const float* normals, size_t vertexCount, const uint32_t* triangles,
+                      size_t triangleCount, const double worldToClip[16], const double worldToView[16],
+                      const MeshShading& shading, int width, int height);
+
   // The pixels the last splat covered (empty when no point is in view).
   const Rect& covered() const { return covered_; }
 
@@ -56,7 +76,37 @@ private:
   int width_ = 0, height_ = 0;
   Rect covered_;
   std::vector<uint8_t> rowOwner_;  // the thread that writes each row
+  // Per vertex of the last splatTriangles: window x, y, depth; view normal.
+  std::vector<float> screen_, viewNormals_;
+
+  size_t prepare(int width, int height);  // buffer and row owners; returns the thread count
+  void mergeBoxes(const std::array<Rect, 16>& boxes, size_t threads);
 };
+
+// Draws a splatter's covered pixels into the frame being rendered: uploads
+// them into viewport-sized textures (allocated once per size: fresh textures
+// every frame cost Mesa fresh pages) and draws one rectangle whose fragment
+// shader writes their colour and depth.
+class SplatDrawer {
+public:
+  SplatDrawer();
+  ~SplatDrawer();
+  void draw(vtkRenderer* renderer, PointSplatter& splatter, const int viewport[4]);
+  void release(vtkWindow* window);
+
+private:
+  std::vector<uint32_t> rgba_;
+  std::vector<float> depth_;
+  std::unique_ptr<vtkOpenGLQuadHelper> quad_;
+  vtkSmartPointer<vtkTextureObject> colourTexture_, depthTexture_;
+  std::array<int, 2> textureSize_{0, 0};
+};
+
+// The viewport VTK set for the renderer being drawn (x, y, width, height).
+void currentViewport(vtkRenderer* renderer, int viewport[4]);
+
+// The camera's world-to-clip matrix (with the actor's) and view matrix, as VTK's shaders use them.
+void cameraMatrices(vtkRenderer* renderer, vtkActor* actor, double worldToClip[16], double worldToView[16]);
 
 class PointSplatMapper : public vtkOpenGLPolyDataMapper {
 public:
@@ -74,16 +124,11 @@ protected:
 
 private:
   const uint32_t* pointColours(vtkActor* actor, uint32_t& uniform);
-  void drawCovered(vtkRenderer* renderer, const int viewport[4]);
 
   PointSplatter splatter_;
-  std::vector<uint32_t> rgba_;
-  std::vector<float> depth_;
+  SplatDrawer drawer_;
   std::vector<uint32_t> colours_;  // per point, from the mapper's scalars
   vtkMTimeType coloursTime_ = 0;
-  std::unique_ptr<vtkOpenGLQuadHelper> quad_;
-  vtkSmartPointer<vtkTextureObject> colourTexture_, depthTexture_;
-  std::array<int, 2> textureSize_{0, 0};
 };
 
 }  // namespace sf::render

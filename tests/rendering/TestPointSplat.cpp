@@ -6,6 +6,7 @@
 #include "render/CloudView.h"
 #include "render/ColorMap.h"
 #include "render/ImageCompare.h"
+#include "render/MorphView.h"
 #include "render/PointSplatMapper.h"
 #include <gtest/gtest.h>
 #include <vtkActor.h>
@@ -187,6 +188,46 @@ TEST(CloudViewCache, RebuildPutsBackWhatIsUnchangedAndShowsWhatChanged) {
   EXPECT_GT(countPixelsNear(before, torso, 6), 1000u);
   EXPECT_LT(countPixelsNear(relabelled, torso, 6), 20u) << "the old part colours are still drawn";
   EXPECT_LT(compareImages(relabelled, fresh.view.capture()).differingShare, 0.0005);
+}
+
+}  // namespace
+
+namespace {
+
+// The truth body's mesh in the morph view, drawn by MovingMeshMapper's CPU
+// path or, with glMesh, by VTK's own mapper of the same mesh and property.
+SceneBuilder morphMesh(bool glMesh) {
+  return [glMesh](vtkRenderer* r) {
+    const test::TruthBody& b = test::truthBody();
+    MorphViewInput input;
+    input.vertices = &b.meshVertices;
+    input.faces = &b.meshFaces;
+    vtkActor* mesh = addMorphView(r, input);
+    if (!glMesh) return;
+    auto gl = vtkSmartPointer<vtkPolyDataMapper>::New();
+    gl->ShallowCopy(mesh->GetMapper());
+    mesh->SetMapper(gl);
+  };
+}
+
+TEST(MeshSplat, MorphMeshLooksAsWithVtksGlTrianglesFromEverySide) {
+  for (CameraPreset camera : {CameraPreset::Front, CameraPreset::Side, CameraPreset::Iso}) {
+    FigureOptions options = figureOptions();
+    options.camera = camera;
+    const RgbaImage cpu = renderFigure(morphMesh(false), options);
+    const RgbaImage gl = renderFigure(morphMesh(true), options);
+    writeIfAsked(cpu, "cpu_mesh.png");
+    writeIfAsked(gl, "gl_mesh.png");
+    const double body = foregroundShare(gl, {255, 255, 255});
+    EXPECT_GT(body, 0.05);
+    EXPECT_NEAR(foregroundShare(cpu, {255, 255, 255}), body, 0.002);
+    // Shading within a few levels everywhere (tolerance 8 of 255), but for
+    // pixels on the silhouette and on triangle edges.
+    const ImageDifference d = compareImages(cpu, gl, 8);
+    std::printf("camera %d: %zu of %d pixels differ by more than 8, at most %d\n", int(camera),
+                d.differingPixels, cpu.width * cpu.height, d.maxChannelDifference);
+    EXPECT_LT(d.differingShare, 0.003) << "camera " << int(camera);
+  }
 }
 
 }  // namespace
