@@ -229,25 +229,43 @@ void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_
   const uint8_t* owner = rowOwner_.data();
   const float* sc = screen_.data();
   const float* vn = viewNormals_.data();
+  // Which threads' rows each triangle touches (bit per thread; 0: culled,
+  // degenerate or dropped), found once for all: most triangles are a pixel
+  // or two high, within one band.
+  triangleOwners_.resize(triangleCount);
+  uint16_t* owners = triangleOwners_.data();
   parallelFor(threads, [&](size_t thread) {
-    Rect box{width, height, 0, 0};
-    for (size_t t = 0; t < triangleCount; ++t) {
+    for (size_t t = triangleCount * thread / threads, end = triangleCount * (thread + 1) / threads; t < end; ++t) {
       const uint32_t* tri = &triangles[3 * t];
       const float* a = &sc[3 * tri[0]];
       const float* b = &sc[3 * tri[1]];
       const float* c = &sc[3 * tri[2]];
-      // Rows first: most triangles are a pixel or two high, in the other thread's band.
-      const float top = std::max({a[1], b[1], c[1]}), bottom = std::min({a[1], b[1], c[1]});
-      if (!(top - bottom < float(height))) continue;  // a vertex dropped (NaN)
-      const int y0 = std::max(int(std::ceil(bottom - 0.5f)), 0);
-      const int y1 = std::min(int(std::floor(top - 0.5f)), height - 1);
-      bool mine = false;
-      for (int row = y0; row <= y1 && !mine; ++row) mine = owner[row] == thread;
-      if (!mine) continue;
+      owners[t] = 0;
       const float area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
       if (!(area != 0.f)) continue;  // degenerate, or a vertex dropped (NaN)
       const bool back = area < 0.f;  // clockwise on the screen (y up): the back side
       if ((back && shading.cullBack) || (!back && shading.cullFront)) continue;
+      const int y0 = std::max(int(std::ceil(std::min({a[1], b[1], c[1]}) - 0.5f)), 0);
+      const int y1 = std::min(int(std::floor(std::max({a[1], b[1], c[1]}) - 0.5f)), height - 1);
+      uint16_t mask = 0;
+      for (int row = y0; row <= y1 && mask != (1u << threads) - 1; ++row) mask |= uint16_t(1u << owner[row]);
+      owners[t] = mask;
+    }
+  });
+  parallelFor(threads, [&](size_t thread) {
+    Rect box{width, height, 0, 0};
+    const uint16_t mine = uint16_t(1u << thread);
+    for (size_t t = 0; t < triangleCount; ++t) {
+      if (!(owners[t] & mine)) continue;
+      const uint32_t* tri = &triangles[3 * t];
+      const float* a = &sc[3 * tri[0]];
+      const float* b = &sc[3 * tri[1]];
+      const float* c = &sc[3 * tri[2]];
+      const float top = std::max({a[1], b[1], c[1]}), bottom = std::min({a[1], b[1], c[1]});
+      const int y0 = std::max(int(std::ceil(bottom - 0.5f)), 0);
+      const int y1 = std::min(int(std::floor(top - 0.5f)), height - 1);
+      const float area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+      const bool back = area < 0.f;
       const int x0 = std::max(int(std::ceil(std::min({a[0], b[0], c[0]}) - 0.5f)), 0);
       const int x1 = std::min(int(std::floor(std::max({a[0], b[0], c[0]}) - 0.5f)), width - 1);
       if (x0 > x1 || y0 > y1) continue;

@@ -8,6 +8,7 @@
 // lighting compose with the points as with GL points. Every point of the
 // input is drawn (as a square of the actor's point size, unlit), in every
 // frame. Hardware selection (picking) falls back to VTK's GL points.
+// The same image and drawer serve MovingMeshMapper's CPU-drawn meshes.
 #include <vtkOpenGLPolyDataMapper.h>
 #include <vtkSmartPointer.h>
 
@@ -21,7 +22,8 @@ class vtkTextureObject;
 
 namespace sf::render {
 
-// The CPU half: a depth-tested image of points, in the viewport's pixels.
+// The CPU half: a depth-tested image of points (or triangles), in the
+// viewport's pixels. Each thread writes only its own bands of rows.
 class PointSplatter {
 public:
   // The nearest point per pixel: depth (0..1, as GL's window z) in the high
@@ -78,6 +80,7 @@ private:
   std::vector<uint8_t> rowOwner_;  // the thread that writes each row
   // Per vertex of the last splatTriangles: window x, y, depth; view normal.
   std::vector<float> screen_, viewNormals_;
+  std::vector<uint16_t> triangleOwners_;  // per triangle: a bit per thread whose rows it touches
 
   size_t prepare(int width, int height);  // buffer and row owners; returns the thread count
   void mergeBoxes(const std::array<Rect, 16>& boxes, size_t threads);
