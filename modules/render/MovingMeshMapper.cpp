@@ -106,7 +106,8 @@ bool MovingMeshMapper::updateTriangles(vtkPolyData* poly) {
 }
 
 void MovingMeshMapper::RenderPiece(vtkRenderer* renderer, vtkActor* actor) {
-  if (!drawnByCpu(renderer, actor)) return Superclass::RenderPiece(renderer, actor);
+  drewOnCpu_ = drawnByCpu(renderer, actor);
+  if (!drewOnCpu_) return Superclass::RenderPiece(renderer, actor);
   vtkPolyData* poly = this->GetInput();
   vtkProperty* p = actor->GetProperty();
   auto* light = vtkLight::SafeDownCast(renderer->GetLights()->GetItemAsObject(0));

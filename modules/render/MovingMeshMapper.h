@@ -31,8 +31,10 @@ protected:
 public:
   void RenderPiece(vtkRenderer* renderer, vtkActor* actor) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
+  bool drewOnCpu() const { return drewOnCpu_; }  // the last frame: the CPU path or VTK's GL one
 
 private:
+  bool drewOnCpu_ = false;
   bool drawnByCpu(vtkRenderer* renderer, vtkActor* actor);
   bool updateTriangles(vtkPolyData* poly);
 

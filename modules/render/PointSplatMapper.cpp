@@ -383,7 +383,8 @@ void PointSplatMapper::RenderPiece(vtkRenderer* renderer, vtkActor* actor) {
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
   auto* points = poly && poly->GetPoints() ? vtkFloatArray::SafeDownCast(poly->GetPoints()->GetData()) : nullptr;
   // Picking renders ids, not colours: VTK's own points do that.
-  if (renderer->GetSelector() || !window || !points) return Superclass::RenderPiece(renderer, actor);
+  drewOnCpu_ = !renderer->GetSelector() && window && points;
+  if (!drewOnCpu_) return Superclass::RenderPiece(renderer, actor);
   int viewport[4];
   currentViewport(renderer, viewport);
   double worldToClip[16], worldToView[16];

@@ -117,6 +117,7 @@ public:
   vtkTypeMacro(PointSplatMapper, vtkOpenGLPolyDataMapper);
   void RenderPiece(vtkRenderer* renderer, vtkActor* actor) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
+  bool drewOnCpu() const { return drewOnCpu_; }  // the last frame: the splatter or VTK's GL points
 
 protected:
   PointSplatMapper();
@@ -128,6 +129,7 @@ protected:
 private:
   const uint32_t* pointColours(vtkActor* actor, uint32_t& uniform);
 
+  bool drewOnCpu_ = false;
   PointSplatter splatter_;
   SplatDrawer drawer_;
   std::vector<uint32_t> colours_;  // per point, from the mapper's scalars

@@ -7,15 +7,19 @@
 #include "render/ColorMap.h"
 #include "render/ImageCompare.h"
 #include "render/MorphView.h"
+#include "render/MovingMeshMapper.h"
 #include "render/PointSplatMapper.h"
 #include <gtest/gtest.h>
 #include <vtkActor.h>
+#include <vtkActorCollection.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
+#include <string>
 
 namespace {
 
@@ -33,38 +37,67 @@ void writeIfAsked(const RgbaImage& image, const char* name) {
   if (const char* dir = std::getenv("SF_RENDER_OUT")) writePng(image, std::string(dir) + "/" + name);
 }
 
+// Hands the actor's drawing back to VTK's own GL mapper (same input, colours, property).
+void drawWithVtksGlMapper(vtkActor* actor) {
+  auto gl = vtkSmartPointer<vtkPolyDataMapper>::New();
+  gl->ShallowCopy(actor->GetMapper());
+  actor->SetMapper(gl);
+}
+
+// Whether a cloud or mesh mapper of the renderer drew its last frame on the CPU.
+bool drewOnCpu(vtkRenderer* renderer) {
+  vtkActorCollection* actors = renderer->GetActors();
+  actors->InitTraversal();
+  while (vtkActor* a = actors->GetNextActor()) {
+    if (auto* points = PointSplatMapper::SafeDownCast(a->GetMapper()); points && points->drewOnCpu()) return true;
+    if (auto* mesh = MovingMeshMapper::SafeDownCast(a->GetMapper()); mesh && mesh->drewOnCpu()) return true;
+  }
+  return false;
+}
+
+// The scene drawn by the CPU (scene(false)) against VTK's GL (scene(true))
+// from the front, side and iso: the same silhouette, and at most `maxShare`
+// of the pixels differing by more than `tolerance`.
+void expectSameAsVtksGl(const std::function<SceneBuilder(bool)>& scene, int tolerance, double maxShare,
+                        const std::string& name) {
+  for (CameraPreset camera : {CameraPreset::Front, CameraPreset::Side, CameraPreset::Iso}) {
+    FigureOptions options = figureOptions();
+    options.camera = camera;
+    // The CPU's image from a view kept open, to ask its mappers how they drew.
+    OffscreenView view(options.width, options.height);
+    scene(false)(view.renderer());
+    applyCamera(view.renderer(), camera);
+    const RgbaImage cpu = view.capture();
+    EXPECT_TRUE(drewOnCpu(view.renderer())) << name << ": VTK's GL path drew it";
+    const RgbaImage gl = renderFigure(scene(true), options);
+    writeIfAsked(cpu, (name + "_cpu.png").c_str());
+    writeIfAsked(gl, (name + "_gl.png").c_str());
+    const double body = foregroundShare(gl, {255, 255, 255});
+    EXPECT_GT(body, 0.05);
+    EXPECT_NEAR(foregroundShare(cpu, {255, 255, 255}), body, 0.002);
+    const ImageDifference d = compareImages(cpu, gl, tolerance);
+    std::printf("%s, camera %d: %zu of %d pixels differ by more than %d\n", name.c_str(), int(camera),
+                d.differingPixels, cpu.width * cpu.height, tolerance);
+    EXPECT_LT(d.differingShare, maxShare) << name << ", camera " << int(camera);
+  }
+}
+
 // The truth body's cloud by part, drawn by the splatter or, with glPoints,
 // by VTK's own mapper of the same points and colours.
-SceneBuilder partCloud(bool glPoints, CameraPreset) {
+SceneBuilder partCloud(bool glPoints) {
   return [glPoints](vtkRenderer* r) {
     const test::TruthBody& b = test::truthBody();
     CloudViewOptions options;
     options.showLandmarks = false;
     vtkActor* cloud = addCloudView(r, {&b.points, &b.parts, nullptr, nullptr}, options);
     ASSERT_TRUE(PointSplatMapper::SafeDownCast(cloud->GetMapper()));
-    if (!glPoints) return;
-    auto gl = vtkSmartPointer<vtkPolyDataMapper>::New();
-    gl->ShallowCopy(cloud->GetMapper());
-    cloud->SetMapper(gl);
+    if (glPoints) drawWithVtksGlMapper(cloud);
   };
 }
 
+// Only pixels on the edge of a point may differ (rounding of its position).
 TEST(PointSplat, CloudLooksAsWithVtksGlPointsFromEverySide) {
-  for (CameraPreset camera : {CameraPreset::Front, CameraPreset::Side, CameraPreset::Iso}) {
-    FigureOptions options = figureOptions();
-    options.camera = camera;
-    const RgbaImage splat = renderFigure(partCloud(false, camera), options);
-    const RgbaImage gl = renderFigure(partCloud(true, camera), options);
-    writeIfAsked(splat, "splat_cloud.png");
-    writeIfAsked(gl, "gl_points_cloud.png");
-    const double body = foregroundShare(gl, {255, 255, 255});
-    EXPECT_GT(body, 0.05);
-    EXPECT_NEAR(foregroundShare(splat, {255, 255, 255}), body, 0.002);
-    // Only pixels on the edge of a point may differ (rounding of its position).
-    const ImageDifference d = compareImages(splat, gl, 32);
-    std::printf("camera %d: %zu of %d pixels differ\n", int(camera), d.differingPixels, splat.width * splat.height);
-    EXPECT_LT(d.differingShare, 0.002) << "camera " << int(camera);
-  }
+  expectSameAsVtksGl(partCloud, 32, 0.002, "cloud");
 }
 
 // An unlit sphere of pure colour at `centre` (mm, body frame).
@@ -95,7 +128,7 @@ TEST(PointSplat, SpheresInsideTheBodyAreHiddenAndInFrontAreDrawn) {
   ASSERT_GT(count, 1000u);
   torso /= float(count);
   const RgbaImage image = renderFigure([&](vtkRenderer* r) {
-    partCloud(false, CameraPreset::Front)(r);
+    partCloud(false)(r);
     addSphere(r, torso, 40, {1, 0, 1});                                     // inside: hidden
     addSphere(r, Vec3(torso.x(), front - 150, torso.z() - 200), 40, {0, 1, 0});  // in front: seen
   }, figureOptions());
@@ -203,31 +236,14 @@ SceneBuilder morphMesh(bool glMesh) {
     input.vertices = &b.meshVertices;
     input.faces = &b.meshFaces;
     vtkActor* mesh = addMorphView(r, input);
-    if (!glMesh) return;
-    auto gl = vtkSmartPointer<vtkPolyDataMapper>::New();
-    gl->ShallowCopy(mesh->GetMapper());
-    mesh->SetMapper(gl);
+    if (glMesh) drawWithVtksGlMapper(mesh);
   };
 }
 
+// Shading within a few levels (8 of 255) but for pixels on the silhouette
+// and on triangle edges.
 TEST(MeshSplat, MorphMeshLooksAsWithVtksGlTrianglesFromEverySide) {
-  for (CameraPreset camera : {CameraPreset::Front, CameraPreset::Side, CameraPreset::Iso}) {
-    FigureOptions options = figureOptions();
-    options.camera = camera;
-    const RgbaImage cpu = renderFigure(morphMesh(false), options);
-    const RgbaImage gl = renderFigure(morphMesh(true), options);
-    writeIfAsked(cpu, "cpu_mesh.png");
-    writeIfAsked(gl, "gl_mesh.png");
-    const double body = foregroundShare(gl, {255, 255, 255});
-    EXPECT_GT(body, 0.05);
-    EXPECT_NEAR(foregroundShare(cpu, {255, 255, 255}), body, 0.002);
-    // Shading within a few levels everywhere (tolerance 8 of 255), but for
-    // pixels on the silhouette and on triangle edges.
-    const ImageDifference d = compareImages(cpu, gl, 8);
-    std::printf("camera %d: %zu of %d pixels differ by more than 8, at most %d\n", int(camera),
-                d.differingPixels, cpu.width * cpu.height, d.maxChannelDifference);
-    EXPECT_LT(d.differingShare, 0.003) << "camera " << int(camera);
-  }
+  expectSameAsVtksGl(morphMesh, 8, 0.003, "morph");
 }
 
 }  // namespace
