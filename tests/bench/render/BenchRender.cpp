@@ -14,7 +14,8 @@
 //    put back), cache:0 all made anew. Issue 13: rerun + this <= 100 ms.
 //  - BM_MorphSlider: what one move of a size slider costs in the Studio's
 //    morph view: requested size -> Model::inputsFor -> morphInto -> updateMeshVertices
-//    (points + normals in place) -> render. The model is $SF_MODEL (a
+//    (points + normals in place) -> render (the mesh drawn on the CPU by
+//    MovingMeshMapper since session 6). The model is $SF_MODEL (a
 //    shapefactor model .ply with its .json; default /tmp/sf-bench/model.ply,
 //    e.g. made by `shapefactor fit BODIES... --sizes bust,waist,hip,stature`).
 //    Re-measuring the morph (morphToSizes, several ms) is not per frame: the
