@@ -40,8 +40,7 @@ private:
   QCheckBox* removed_;
   LandmarkDragger* dragger_;
   std::optional<std::pair<std::string, Vec3>> dragPreview_;
-  // The points as last drawn: a drag's preview and rerun redraw only colours and glyphs.
-  mutable render::CloudPointCache pointCache_;
+  mutable render::CloudViewCache cache_;  // the view's actors, reused by buildScene
 };
 
 }  // namespace sf::studio

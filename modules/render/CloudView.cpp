@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "render/ColorMap.h"
+#include "render/PointSplatMapper.h"
 #include "render/VtkData.h"
 
 #include <vtkActor.h>
@@ -12,14 +13,17 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderer.h>
-#include <vtkShaderProperty.h>
 #include <vtkSphereSource.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <memory>
+#include <mutex>
 #include <limits>
 #include <string>
 #include <utility>
@@ -137,37 +141,56 @@ void addLandmark(vtkRenderer* renderer, const Landmark& landmark, size_t index,
   renderer->AddActor2D(caption);
 }
 
-// Interleaves the low 21 bits of x with two zero bits after each.
-uint64_t spreadBits(uint64_t x) {
-  uint64_t r = 0;
-  for (int b = 0; b < 21; ++b) r |= ((x >> b) & 1u) << (3 * b);
-  return r;
+// Interleaves the low 10 bits of x with two zero bits after each.
+uint32_t spreadBits(uint32_t x) {
+  x &= 0x3ffu;
+  x = (x | x << 16) & 0x030000ffu;
+  x = (x | x << 8) & 0x0300f00fu;
+  x = (x | x << 4) & 0x030c30c3u;
+  x = (x | x << 2) & 0x09249249u;
+  return x;
 }
 
-// The points in Z order (Morton code of 2 mm cells). Drawn in this order,
-// points that follow each other land in the same screen tiles, and llvmpipe
-// draws the dense scan in about half the CPU time of the scanner's own order
-// (its binning and rasterizer threads stay in one tile's memory;
-// docs/performance.md). The image is the same: the depth test decides.
+// Point indices in ascending key order, equal keys in index order (a stable
+// LSD radix sort of 3 x 11 bits: about a tenth of std::sort's time on the
+// dense scan, which the Studio rebuilds after every landmark drag).
+std::vector<uint32_t> sortedByKey(const std::vector<uint32_t>& keys) {
+  constexpr int kBits = 11;
+  constexpr uint32_t kBuckets = 1u << kBits;
+  std::vector<uint32_t> order(keys.size()), next(keys.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = uint32_t(i);
+  for (int shift = 0; shift < 32; shift += kBits) {
+    std::vector<uint32_t> start(kBuckets + 1, 0);
+    for (uint32_t key : keys) ++start[((key >> shift) & (kBuckets - 1)) + 1];
+    for (uint32_t b = 0; b < kBuckets; ++b) start[b + 1] += start[b];
+    for (uint32_t i : order) next[start[(keys[i] >> shift) & (kBuckets - 1)]++] = i;
+    order.swap(next);
+  }
+  return order;
+}
+
+// The points in Z order (Morton code of cells of at least 2 mm, 1024 a
+// side). Drawn in this order, points that follow each other land next to
+// each other on the screen: the splatter's depth buffer stays in the cache
+// (and llvmpipe, with GL points, stays in one tile's memory; about half its
+// time: docs/performance.md). The image is the same: the depth test decides.
 std::vector<uint32_t> spatialOrder(const std::vector<Vec3>& points) {
   Vec3 lo = Vec3::Constant(std::numeric_limits<float>::max());
+  Vec3 hi = Vec3::Constant(std::numeric_limits<float>::lowest());
   for (const Vec3& p : points)
-    if (p.allFinite()) lo = lo.cwiseMin(p);
-  constexpr float kCellMm = 2.f;
-  constexpr float kMaxCell = float((1 << 21) - 1);
-  std::vector<std::pair<uint64_t, uint32_t>> keyed(points.size());
+    if (p.allFinite()) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  constexpr float kMaxCell = 1023.f;
+  const float cellMm = std::max(2.f, (hi - lo).maxCoeff() / kMaxCell);
+  std::vector<uint32_t> keys(points.size());
   for (size_t i = 0; i < points.size(); ++i) {
-    uint64_t key = ~uint64_t(0);  // non-finite points last
+    uint32_t key = ~uint32_t(0);  // non-finite points last
     if (points[i].allFinite()) {
-      const Vec3 g = ((points[i] - lo) / kCellMm).cwiseMin(kMaxCell);
-      key = spreadBits(uint64_t(g.x())) | spreadBits(uint64_t(g.y())) << 1 | spreadBits(uint64_t(g.z())) << 2;
+      const Vec3 g = ((points[i] - lo) / cellMm).cwiseMin(kMaxCell);
+      key = spreadBits(uint32_t(g.x())) | spreadBits(uint32_t(g.y())) << 1 | spreadBits(uint32_t(g.z())) << 2;
     }
-    keyed[i] = {key, uint32_t(i)};
+    keys[i] = key;
   }
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<uint32_t> order(points.size());
-  for (size_t k = 0; k < keyed.size(); ++k) order[k] = keyed[k].second;
-  return order;
+  return sortedByKey(keys);
 }
 
 template <class T>
@@ -177,9 +200,38 @@ std::vector<T> permuted(const std::vector<T>& values, const std::vector<uint32_t
   return out;
 }
 
+// The cloud's points in Z order, as drawn, and their VTK points and vertices.
+struct SortedCloud {
+  std::vector<Vec3> source;  // the points as given
+  std::vector<uint32_t> order;
+  std::vector<Vec3> points;  // source in `order`
+  vtkSmartPointer<vtkPolyData> shape;
+};
+
+// The Studio rebuilds the cloud view from scratch after every landmark drag
+// (its rerun leaves the points as they were) and on each move of the drag's
+// preview: the last cloud's order and VTK arrays are kept and reused while
+// the points are the same (a compare of their bytes, a fraction of a
+// millisecond, against several for the sort and copies).
+std::shared_ptr<const SortedCloud> sortedCloud(const std::vector<Vec3>& points) {
+  static std::mutex mutex;
+  static std::shared_ptr<const SortedCloud> last;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (last && last->source.size() == points.size() &&
+      std::memcmp(last->source.data(), points.data(), points.size() * sizeof(Vec3)) == 0)
+    return last;
+  auto cloud = std::make_shared<SortedCloud>();
+  cloud->source = points;
+  cloud->order = spatialOrder(points);
+  cloud->points = permuted(points, cloud->order);
+  cloud->shape = newVertexPolyData(cloud->points);
+  last = cloud;
+  return last;
+}
+
 // Unlit points of one colour, like the cloud's (no normals).
 void addRemovedPoints(vtkRenderer* renderer, const std::vector<Vec3>& removed, float pointSize) {
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  auto mapper = vtkSmartPointer<PointSplatMapper>::New();
   mapper->SetInputData(newVertexPolyData(removed));
   mapper->ScalarVisibilityOff();
   auto actor = vtkSmartPointer<vtkActor>::New();
@@ -188,15 +240,6 @@ void addRemovedPoints(vtkRenderer* renderer, const std::vector<Vec3>& removed, f
   actor->GetProperty()->SetPointSize(pointSize);
   actor->GetProperty()->SetLighting(false);
   renderer->AddActor(actor);
-}
-
-// The cache's geometry for these positions, rebuilt only when they changed.
-const CloudPointCache& pointGeometry(const std::vector<Vec3>& points, CloudPointCache& cache) {
-  if (cache.geometry && cache.points == points) return cache;
-  cache.points = points;
-  cache.order = spatialOrder(points);
-  cache.geometry = newVertexPolyData(permuted(points, cache.order));
-  return cache;
 }
 
 }  // namespace
@@ -209,38 +252,32 @@ std::vector<Vec3> removedPointsShown(const ScanCleaning& cleaning, const BodyFra
   return out;
 }
 
-vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
-                       const CloudViewOptions& options, CloudPointCache* cache) {
-  requireInput(renderer, "renderer");
-  requireInput(input.points, "the point cloud");
-  if (input.points->empty()) throwBadUsage("render: the point cloud is empty");
-  CloudPointCache local;
-  const CloudPointCache& geometry = pointGeometry(*input.points, cache ? *cache : local);
-  const std::vector<uint32_t>& order = geometry.order;
-  const size_t count = order.size();
-  // The positions and cells are shared with the cache; the colours are this actor's.
-  auto poly = vtkSmartPointer<vtkPolyData>::New();
-  poly->SetPoints(geometry.geometry->GetPoints());
-  poly->SetVerts(geometry.geometry->GetVerts());
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+namespace {
+
+vtkActor* addPointActor(vtkRenderer* renderer, const CloudViewInput& input, const CloudViewOptions& options) {
+  const std::shared_ptr<const SortedCloud> sorted = sortedCloud(*input.points);
+  const std::vector<uint32_t>& order = sorted->order;
+  const std::vector<Vec3>& points = sorted->points;
+  auto poly = vtkSmartPointer<vtkPolyData>::New();  // its own scalars, shared points
+  poly->SetPoints(sorted->shape->GetPoints());
+  poly->SetVerts(sorted->shape->GetVerts());
+  // Drawn by the CPU, not as GL points: 320k GL points cost llvmpipe 35-80 ms a frame.
+  auto mapper = vtkSmartPointer<PointSplatMapper>::New();
   mapper->SetInputData(poly);
   switch (options.coloring) {
     case CloudColoring::Part:
-      requireSameCount(input.parts, input.parts ? input.parts->size() : 0, count, "part");
       poly->GetPointData()->SetScalars(partColorArray(permuted(*input.parts, order)));
       mapper->SetColorModeToDirectScalars();
       mapper->ScalarVisibilityOn();
       break;
     case CloudColoring::Height:
     {
-      const std::vector<float> z = heights(permuted(*input.points, order));
+      const std::vector<float> z = heights(points);
       colorByScalar(renderer, poly, mapper, z, "height (mm)",
                     options.range ? *options.range : finiteRange(z), options.showScalarBar);
       break;
     }
     case CloudColoring::Distance:
-      requireSameCount(input.distances, input.distances ? input.distances->size() : 0,
-                       count, "distance");
       colorByScalar(renderer, poly, mapper, permuted(*input.distances, order), "distance to mesh (mm)",
                     options.range ? *options.range : robustDistanceRange(*input.distances),
                     options.showScalarBar);
@@ -250,20 +287,154 @@ vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
   actor->SetMapper(mapper);
   actor->GetProperty()->SetPointSize(options.pointSize);
   actor->GetProperty()->SetLighting(false);  // points have no normals: show the exact colours
-  // VTK's fragment shader drops fragments of alpha 0 (none here: the colours
-  // are opaque); without the `discard` llvmpipe tests depth before shading
-  // and skips the hidden side's points (~8% of a frame of the dense scan).
-  actor->GetShaderProperty()->AddFragmentShaderReplacement("discard;", true, "", true);
   renderer->AddActor(actor);
+  return actor;
+}
+
+// What a cached part was built from, compared by value: spans of bytes
+// (small values and whole arrays), never copied into one string per build
+// (a fresh 4 MB string each time cost page faults).
+class InputBytes {
+public:
+  template <class T>
+  InputBytes& add(const T* values, size_t count) {
+    spans_.push_back({reinterpret_cast<const char*>(values), count * sizeof(T)});
+    return *this;
+  }
+  template <class T>
+  InputBytes& value(const T& v) {
+    const char* bytes = reinterpret_cast<const char*>(&v);
+    small_.insert(small_.end(), bytes, bytes + sizeof(T));
+    return *this;
+  }
+  bool equals(const std::vector<char>& stored) const {
+    size_t at = small_.size();
+    if (stored.size() != size() || std::memcmp(stored.data(), small_.data(), at) != 0) return false;
+    for (const auto& [data, bytes] : spans_) {
+      if (std::memcmp(stored.data() + at, data, bytes) != 0) return false;
+      at += bytes;
+    }
+    return true;
+  }
+  std::vector<char> copy() const {
+    std::vector<char> out(small_);
+    out.reserve(size());
+    for (const auto& [data, bytes] : spans_) out.insert(out.end(), data, data + bytes);
+    return out;
+  }
+
+private:
+  size_t size() const {
+    size_t n = small_.size();
+    for (const auto& span : spans_) n += span.second;
+    return n;
+  }
+  std::vector<char> small_;
+  std::vector<std::pair<const char*, size_t>> spans_;
+};
+
+InputBytes pointActorInputs(const CloudViewInput& input, const CloudViewOptions& options) {
+  InputBytes in;
+  in.value('c').value(options.coloring).value(options.pointSize).value(options.showScalarBar);
+  in.value(options.range ? *options.range : std::array<double, 2>{-1, -2});
+  in.add(input.points->data(), input.points->size());
+  if (options.coloring == CloudColoring::Part) in.add(input.parts->data(), input.parts->size());
+  if (options.coloring == CloudColoring::Distance) in.add(input.distances->data(), input.distances->size());
+  return in;
+}
+
+InputBytes landmarkInputs(const Landmark& landmark, size_t index, const CloudViewOptions& options) {
+  InputBytes in;
+  in.value('l').value(index).value(landmark.position).value(landmark.confidence);
+  in.value(options.landmarkRadiusMm).value(options.showLandmarkNames);
+  return in;
+}
+
+InputBytes removedInputs(const std::vector<Vec3>& removed, float pointSize) {
+  InputBytes in;
+  in.value('r').value(pointSize).add(removed.data(), removed.size());
+  return in;
+}
+
+}  // namespace
+
+struct CloudViewCache::Impl {
+  struct Entry {
+    std::vector<char> inputs;
+    std::vector<vtkSmartPointer<vtkProp>> props;
+  };
+  vtkRenderer* renderer = nullptr;
+  bool enabled = false;
+  std::vector<Entry> entries;  // of the last build
+  std::vector<Entry> used;     // of the build in progress
+
+  // Puts back the props cached for the same inputs, or builds them (what
+  // `build` adds to the renderer); returns the first.
+  template <class Build>
+  vtkProp* add(vtkRenderer* r, const InputBytes& inputs, Build build) {
+    if (enabled)
+      for (Entry& e : entries)
+        if (!e.props.empty() && inputs.equals(e.inputs)) {
+          for (vtkProp* p : e.props) r->AddViewProp(p);
+          used.push_back(std::move(e));
+          e.props.clear();
+          return used.back().props.front();
+        }
+    vtkPropCollection* props = r->GetViewProps();
+    const int before = props->GetNumberOfItems();
+    build();
+    Entry e{enabled ? inputs.copy() : std::vector<char>{}, {}};
+    for (int i = before; i < props->GetNumberOfItems(); ++i)
+      e.props.emplace_back(vtkProp::SafeDownCast(props->GetItemAsObject(i)));
+    used.push_back(std::move(e));
+    return used.back().props.empty() ? nullptr : used.back().props.front();
+  }
+};
+
+void removeViewPropsKeepingResources(vtkRenderer* renderer) {
+  vtkPropCollection* props = renderer->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* p = props->GetNextProp(it)) p->RemoveConsumer(renderer);
+  props->RemoveAllItems();
+  renderer->Modified();
+}
+
+CloudViewCache::CloudViewCache() : impl_(std::make_unique<Impl>()) {}
+
+CloudViewCache::~CloudViewCache() = default;
+
+vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
+                       const CloudViewOptions& options, CloudViewCache* cache) {
+  requireInput(renderer, "renderer");
+  requireInput(input.points, "the point cloud");
+  if (input.points->empty()) throwBadUsage("render: the point cloud is empty");
+  const size_t count = input.points->size();
+  if (options.coloring == CloudColoring::Part)
+    requireSameCount(input.parts, input.parts ? input.parts->size() : 0, count, "part");
+  if (options.coloring == CloudColoring::Distance)
+    requireSameCount(input.distances, input.distances ? input.distances->size() : 0, count, "distance");
+  CloudViewCache::Impl scratch;  // no cache: everything is built
+  CloudViewCache::Impl& parts = cache ? *cache->impl_ : scratch;
+  if (parts.renderer != renderer) parts.entries.clear();
+  parts.renderer = renderer;
+  parts.enabled = cache != nullptr;
+  parts.used.clear();
+  auto* actor = vtkActor::SafeDownCast(parts.add(renderer, pointActorInputs(input, options),
+                                                 [&] { addPointActor(renderer, input, options); }));
   if (options.showRemoved && input.removed && !input.removed->empty())
-    addRemovedPoints(renderer, *input.removed, options.pointSize);
+    parts.add(renderer, removedInputs(*input.removed, options.pointSize),
+              [&] { addRemovedPoints(renderer, *input.removed, options.pointSize); });
   if (options.showLandmarks && input.landmarks && input.landmarks->valid) {
     const Landmarks& l = *input.landmarks;
     for (size_t i = 0; i < Landmarks::kCount; ++i) {
       if (!l.has(i) || (&l.at(i) == &l.neck && l.neck.confidence <= 0)) continue;
-      addLandmark(renderer, l.at(i), i, options);
+      parts.add(renderer, landmarkInputs(l.at(i), i, options),
+                [&] { addLandmark(renderer, l.at(i), i, options); });
     }
   }
+  parts.entries = std::move(parts.used);
+  parts.used.clear();
   return actor;
 }
 

@@ -6,12 +6,11 @@
 #include "core/ScanCleaning.h"
 #include "core/Types.h"
 #include <array>
+#include <memory>
 #include <optional>
 #include <vector>
-#include <vtkSmartPointer.h>
 
 class vtkActor;
-class vtkPolyData;
 class vtkRenderer;
 
 namespace sf::render {
@@ -49,23 +48,40 @@ constexpr std::array<unsigned char, 3> kRemovedGrey = {150, 150, 150};
 // body frame when there is one (after align), else the scan's.
 std::vector<Vec3> removedPointsShown(const ScanCleaning& cleaning, const BodyFrame* frame);
 
-// What addCloudView builds from the point positions alone (their drawing
-// order and VTK arrays). A view keeps one between scene rebuilds: after a
-// landmark drag or a rerun the points are the same, only their colours and the
-// glyphs change, and the points are not ordered and converted again.
-struct CloudPointCache {
-  std::vector<Vec3> points;               // the positions it was built from
-  std::vector<uint32_t> order;            // drawing order: points[order[k]] is drawn k-th
-  vtkSmartPointer<vtkPolyData> geometry;  // the ordered points and their vertex cells
+// The actors of the last cloud view built into one renderer. The Studio
+// clears and rebuilds its view after every landmark drag and on each move of
+// the drag's preview; with a cache the next build into the same renderer
+// puts back the actors whose inputs are unchanged (the cloud, most
+// landmarks: compared by value) instead of making them anew (the landmark
+// names' text alone is several ms of FreeType). One renderer per cache:
+// actors must not be shared between windows.
+class CloudViewCache {
+public:
+  CloudViewCache();
+  ~CloudViewCache();
+  CloudViewCache(const CloudViewCache&) = delete;
+  CloudViewCache& operator=(const CloudViewCache&) = delete;
+  struct Impl;
+
+private:
+  friend vtkActor* addCloudView(vtkRenderer*, const struct CloudViewInput&, const struct CloudViewOptions&,
+                                CloudViewCache*);
+  std::unique_ptr<Impl> impl_;
 };
 
-// Adds fresh actors to `renderer`; returns the point actor (owned by the renderer);
-// the removed points, when shown, are a second point actor. With a cache, the
-// points' geometry is reused when the positions equal the cached ones (and
-// cached otherwise).
+// Empties `renderer` as vtkRenderer::RemoveAllViewProps does, but leaves the
+// props' graphics resources alone: those a CloudViewCache puts back keep their
+// textures and buffers (VTK's removal releases them, and the next frame made
+// the landmark names' text and the cloud's textures anew); props nobody keeps
+// free theirs when destroyed.
+void removeViewPropsKeepingResources(vtkRenderer* renderer);
+
+// Adds actors to `renderer` (fresh ones, or with `cache` the cached ones
+// whose inputs are unchanged); returns the point actor (owned by the renderer);
+// the removed points, when shown, are a second point actor.
 // Throws BadUsage if points are missing or the chosen colouring lacks its
 // per-point data (or its size differs from the points').
 vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
-                       const CloudViewOptions& options = {}, CloudPointCache* cache = nullptr);
+                       const CloudViewOptions& options = {}, CloudViewCache* cache = nullptr);
 
 }  // namespace sf::render

@@ -1,0 +1,455 @@
+#include "render/PointSplatMapper.h"
+
+#include "core/ParallelFor.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkFloatArray.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLQuadHelper.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLShaderCache.h>
+#include <vtkOpenGLState.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkShaderProgram.h>
+#include <vtkTextureObject.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtk_glew.h>
+
+#include <algorithm>
+#include <array>
+#include <climits>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <thread>
+
+namespace sf::render {
+
+namespace {
+
+// The quad covers the splatted rectangle (`rect`, normalized device
+// coordinates); the textures are the viewport's size, one texel a pixel.
+const char* kVertexShader = R"(//VTK::System::Dec
+in vec4 ndCoordIn;
+in vec2 texCoordIn;
+out vec2 texCoord;
+uniform vec4 rect;
+void main() {
+  gl_Position = vec4(mix(rect.xy, rect.zw, ndCoordIn.xy * 0.5 + 0.5), 0.0, 1.0);
+  texCoord = texCoordIn;
+}
+)";
+
+// Depth 1 marks a pixel no point covers: the scene behind shows through.
+const char* kFragmentShader = R"(//VTK::System::Dec
+in vec2 texCoord;
+uniform sampler2D colours;
+uniform sampler2D depths;
+uniform vec4 texels;  // the rectangle's first texel and its size
+//VTK::Output::Dec
+void main() {
+  ivec2 texel = ivec2(floor(texels.xy + texCoord * texels.zw));
+  float depth = texelFetch(depths, texel, 0).r;
+  if (depth >= 1.0) discard;
+  gl_FragData[0] = texelFetch(colours, texel, 0);
+  gl_FragDepth = depth;
+}
+)";
+
+uint32_t floatBits(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, sizeof u);
+  return u;
+}
+
+float bitsFloat(uint32_t u) {
+  float f;
+  std::memcpy(&f, &u, sizeof f);
+  return f;
+}
+
+// Rows in bands of 8, dealt round the threads.
+size_t bandOf(int row, size_t threads) { return size_t(row >> 3) % threads; }
+
+uint32_t packRgba(const double rgb[3], double opacity) {
+  const auto byte = [](double v) { return uint32_t(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5); };
+  return byte(rgb[0]) | byte(rgb[1]) << 8 | byte(rgb[2]) << 16 | byte(opacity) << 24;
+}
+
+// One depth buffer per rendering thread, shared by its splatters (each
+// leaves it empty): the Studio makes new mappers on every rebuild of a view,
+// and a fresh 8 MB buffer each time cost a page fault per 4 kB.
+struct PixelBuffer {
+  std::unique_ptr<uint64_t[]> pixels;
+  size_t size = 0;
+};
+
+PixelBuffer& threadPixels() {
+  thread_local PixelBuffer buffer;
+  return buffer;
+}
+
+uint64_t* emptyPixels(size_t count) {
+  PixelBuffer& buffer = threadPixels();
+  if (buffer.size < count) {
+    buffer.pixels = std::make_unique<uint64_t[]>(count);
+    std::fill_n(buffer.pixels.get(), count, PointSplatter::kEmpty);
+    buffer.size = count;
+  }
+  return buffer.pixels.get();
+}
+
+// Large figures (up to 16384 pixels a side) keep no buffer after their frame.
+void releaseLargePixels() {
+  constexpr size_t kKeptPixels = size_t(4096) * 4096;
+  if (threadPixels().size > kKeptPixels) threadPixels() = {};
+}
+
+}  // namespace
+
+void PointSplatter::splat(const float* xyz, size_t count, const uint32_t* rgba, uint32_t uniformRgba,
+                          const double worldToClip[16], int width, int height, int pointSize) {
+  covered_ = {};
+  if (width <= 0 || height <= 0 || count == 0) return;
+  const size_t threads = prepare(width, height);
+  float m[16];
+  for (int k = 0; k < 16; ++k) m[k] = float(worldToClip[k]);
+  const int size = std::max(pointSize, 1);
+  const float corner = 0.5f - 0.5f * float(size);  // first covered pixel: floor(centre + corner)
+  // Each thread projects every point but writes only its own bands of rows:
+  // no two threads touch a pixel, so no atomic operations (a locked
+  // compare-exchange per pixel cost more than the projection) and the same
+  // image whatever the number of threads.
+  std::array<Rect, kMaxThreads> boxes;
+  uint64_t* pixels = pixels_;
+  const uint8_t* owner = rowOwner_.data();
+  parallelFor(threads, [&](size_t thread) {
+    Rect box{width, height, 0, 0};
+    for (size_t i = 0; i < count; ++i) {
+      const float x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
+      const float cw = m[12] * x + m[13] * y + m[14] * z + m[15];
+      const float cy = m[4] * x + m[5] * y + m[6] * z + m[7];
+      if (!(std::fabs(cy) <= cw)) continue;
+      const float inv = 1.f / cw;
+      const int py = int(std::floor((cy * inv + 1.f) * 0.5f * float(height) + corner));
+      const int y0 = std::max(py, 0), y1 = std::min(py + size, height);
+      bool mine = false;
+      for (int row = y0; row < y1; ++row) mine |= owner[row] == thread;
+      if (!mine) continue;
+      const float cx = m[0] * x + m[1] * y + m[2] * z + m[3];
+      const float cz = m[8] * x + m[9] * y + m[10] * z + m[11];
+      // GL clips a point whose centre leaves the view volume (NaN fails too).
+      if (!(std::fabs(cx) <= cw && std::fabs(cz) <= cw)) continue;
+      const int px = int(std::floor((cx * inv + 1.f) * 0.5f * float(width) + corner));
+      const int x0 = std::max(px, 0), x1 = std::min(px + size, width);
+      if (x0 >= x1) continue;
+      const uint64_t key = uint64_t(floatBits(cz * inv * 0.5f + 0.5f)) << 32 | (rgba ? rgba[i] : uniformRgba);
+      for (int row = y0; row < y1; ++row) {
+        if (owner[row] != thread) continue;
+        uint64_t* line = pixels + size_t(row) * size_t(width);
+        for (int col = x0; col < x1; ++col) line[col] = std::min(line[col], key);
+        box = {std::min(box.x0, x0), std::min(box.y0, row), std::max(box.x1, x1), std::max(box.y1, row + 1)};
+      }
+    }
+    boxes[thread] = box;
+  });
+  mergeBoxes(boxes, threads);
+}
+
+size_t PointSplatter::prepare(int width, int height) {
+  pixels_ = emptyPixels(size_t(width) * size_t(height));
+  width_ = width, height_ = height;
+  const size_t threads = std::clamp<size_t>(std::thread::hardware_concurrency(), 1, kMaxThreads);
+  rowOwner_.resize(size_t(height));
+  for (int row = 0; row < height; ++row) rowOwner_[size_t(row)] = uint8_t(bandOf(row, threads));
+  return threads;
+}
+
+void PointSplatter::mergeBoxes(const std::array<Rect, kMaxThreads>& boxes, size_t threads) {
+  Rect all{width_, height_, 0, 0};
+  for (size_t t = 0; t < threads; ++t)
+    if (!boxes[t].empty())
+      all = {std::min(all.x0, boxes[t].x0), std::min(all.y0, boxes[t].y0), std::max(all.x1, boxes[t].x1),
+             std::max(all.y1, boxes[t].y1)};
+  if (!all.empty()) covered_ = all;
+}
+
+void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_t vertexCount,
+                                   const uint32_t* triangles, size_t triangleCount, const double worldToClip[16],
+                                   const double worldToView[16], const MeshShading& shading, int width,
+                                   int height) {
+  covered_ = {};
+  if (width <= 0 || height <= 0 || vertexCount == 0 || triangleCount == 0) return;
+  const size_t threads = prepare(width, height);
+  float m[16], v[16];
+  for (int k = 0; k < 16; ++k) m[k] = float(worldToClip[k]), v[k] = float(worldToView[k]);
+  // Vertices once: window position and depth (NaN behind the camera or
+  // outside the depth range: their triangles are dropped), view-space normal.
+  screen_.resize(3 * vertexCount);
+  viewNormals_.resize(3 * vertexCount);
+  parallelFor(threads, [&](size_t thread) {
+    for (size_t i = vertexCount * thread / threads, end = vertexCount * (thread + 1) / threads; i < end; ++i) {
+      const float x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
+      const float cw = m[12] * x + m[13] * y + m[14] * z + m[15];
+      const float cz = m[8] * x + m[9] * y + m[10] * z + m[11];
+      float* s = &screen_[3 * i];
+      if (!(cw > 0 && std::fabs(cz) <= cw)) {
+        s[0] = s[1] = s[2] = std::numeric_limits<float>::quiet_NaN();
+      } else {
+        const float inv = 1.f / cw;
+        s[0] = ((m[0] * x + m[1] * y + m[2] * z + m[3]) * inv + 1.f) * 0.5f * float(width);
+        s[1] = ((m[4] * x + m[5] * y + m[6] * z + m[7]) * inv + 1.f) * 0.5f * float(height);
+        s[2] = cz * inv * 0.5f + 0.5f;
+      }
+      const float nx = normals[3 * i], ny = normals[3 * i + 1], nz = normals[3 * i + 2];
+      float* n = &viewNormals_[3 * i];
+      for (int r = 0; r < 3; ++r) n[r] = v[4 * r] * nx + v[4 * r + 1] * ny + v[4 * r + 2] * nz;
+    }
+  });
+  const auto toByte = [](float c) { return uint32_t(std::clamp(c, 0.f, 1.f) * 255.f + 0.5f); };
+  // df^power; whole powers (VTK's usual 20 and the views' own) by squaring: powf was a fifth of a frame.
+  const float power = shading.specularPower;
+  const bool wholePower = power >= 0.f && power <= 256.f && power == std::floor(power);
+  const auto specularFactor = [power, wholePower](float df) {
+    if (!wholePower) return std::pow(df, power);
+    float result = 1.f, base = df;
+    for (unsigned e = unsigned(power); e; e >>= 1, base *= base)
+      if (e & 1u) result *= base;
+    return result;
+  };
+  const uint32_t alpha = toByte(shading.opacity) << 24;
+  std::array<Rect, kMaxThreads> boxes;
+  uint64_t* pixels = pixels_;
+  const uint8_t* owner = rowOwner_.data();
+  const float* sc = screen_.data();
+  const float* vn = viewNormals_.data();
+  // Which threads' rows each triangle touches (bit per thread; 0: culled,
+  // degenerate or dropped), found once for all: most triangles are a pixel
+  // or two high, within one band.
+  triangleOwners_.resize(triangleCount);
+  uint16_t* owners = triangleOwners_.data();
+  parallelFor(threads, [&](size_t thread) {
+    for (size_t t = triangleCount * thread / threads, end = triangleCount * (thread + 1) / threads; t < end; ++t) {
+      const uint32_t* tri = &triangles[3 * t];
+      const float* a = &sc[3 * tri[0]];
+      const float* b = &sc[3 * tri[1]];
+      const float* c = &sc[3 * tri[2]];
+      owners[t] = 0;
+      const float area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+      if (!(area != 0.f)) continue;  // degenerate, or a vertex dropped (NaN)
+      const bool back = area < 0.f;  // clockwise on the screen (y up): the back side
+      if ((back && shading.cullBack) || (!back && shading.cullFront)) continue;
+      const int y0 = std::max(int(std::ceil(std::min({a[1], b[1], c[1]}) - 0.5f)), 0);
+      const int y1 = std::min(int(std::floor(std::max({a[1], b[1], c[1]}) - 0.5f)), height - 1);
+      uint16_t mask = 0;
+      for (int row = y0; row <= y1 && mask != (1u << threads) - 1; ++row) mask |= uint16_t(1u << owner[row]);
+      owners[t] = mask;
+    }
+  });
+  parallelFor(threads, [&](size_t thread) {
+    Rect box{width, height, 0, 0};
+    const uint16_t mine = uint16_t(1u << thread);
+    for (size_t t = 0; t < triangleCount; ++t) {
+      if (!(owners[t] & mine)) continue;
+      const uint32_t* tri = &triangles[3 * t];
+      const float* a = &sc[3 * tri[0]];
+      const float* b = &sc[3 * tri[1]];
+      const float* c = &sc[3 * tri[2]];
+      const float top = std::max({a[1], b[1], c[1]}), bottom = std::min({a[1], b[1], c[1]});
+      const int y0 = std::max(int(std::ceil(bottom - 0.5f)), 0);
+      const int y1 = std::min(int(std::floor(top - 0.5f)), height - 1);
+      const float area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+      const bool back = area < 0.f;
+      const int x0 = std::max(int(std::ceil(std::min({a[0], b[0], c[0]}) - 0.5f)), 0);
+      const int x1 = std::min(int(std::floor(std::max({a[0], b[0], c[0]}) - 0.5f)), width - 1);
+      if (x0 > x1 || y0 > y1) continue;
+      const float inv = 1.f / area;
+      const float* na = &vn[3 * tri[0]];
+      const float* nb = &vn[3 * tri[1]];
+      const float* nc = &vn[3 * tri[2]];
+      const float flip = back ? -1.f : 1.f;
+      for (int row = y0; row <= y1; ++row) {
+        if (owner[row] != thread) continue;
+        const float py = float(row) + 0.5f;
+        uint64_t* line = pixels + size_t(row) * size_t(width);
+        for (int col = x0; col <= x1; ++col) {
+          const float px = float(col) + 0.5f;
+          // Barycentric weights of a, b, c (edge functions over the area).
+          const float wa = ((b[0] - px) * (c[1] - py) - (b[1] - py) * (c[0] - px)) * inv;
+          const float wb = ((c[0] - px) * (a[1] - py) - (c[1] - py) * (a[0] - px)) * inv;
+          const float wc = 1.f - wa - wb;
+          if (wa < 0.f || wb < 0.f || wc < 0.f) continue;
+          const float depth = wa * a[2] + wb * b[2] + wc * c[2];
+          const uint64_t depthKey = uint64_t(floatBits(depth)) << 32;
+          if (depthKey >= (line[col] & 0xffffffff00000000ull)) continue;
+          float n[3];
+          for (int r = 0; r < 3; ++r) n[r] = wa * na[r] + wb * nb[r] + wc * nc[r];
+          const float length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+          const float df = length > 0.f ? std::max(0.f, flip * n[2] / length) : 0.f;
+          const float sf = df > 0.f ? specularFactor(df) : 0.f;
+          uint32_t rgba = alpha;
+          for (int k = 0; k < 3; ++k)
+            rgba |= toByte(shading.ambient[k] + df * shading.diffuse[k] + sf * shading.specular[k]) << (8 * k);
+          line[col] = depthKey | rgba;
+          box = {std::min(box.x0, col), std::min(box.y0, row), std::max(box.x1, col + 1),
+                 std::max(box.y1, row + 1)};
+        }
+      }
+    }
+    boxes[thread] = box;
+  });
+  mergeBoxes(boxes, threads);
+}
+
+void PointSplatter::takeCovered(std::vector<uint32_t>& rgba, std::vector<float>& depth) {
+  const Rect r = covered_;
+  rgba.resize(size_t(r.width()) * size_t(r.height()));
+  depth.resize(rgba.size());
+  parallelFor(size_t(r.height()), [&](size_t row) {
+    uint64_t* in = pixels_ + (size_t(r.y0) + row) * size_t(width_) + size_t(r.x0);
+    uint32_t* colourOut = &rgba[row * size_t(r.width())];
+    float* depthOut = &depth[row * size_t(r.width())];
+    for (int x = 0; x < r.width(); ++x) {
+      const uint64_t key = in[x];
+      in[x] = kEmpty;
+      colourOut[x] = uint32_t(key);
+      depthOut[x] = key == kEmpty ? 1.f : bitsFloat(uint32_t(key >> 32));
+    }
+  });
+  covered_ = {};
+  releaseLargePixels();
+}
+
+vtkStandardNewMacro(PointSplatMapper);
+
+PointSplatMapper::PointSplatMapper() = default;
+
+PointSplatMapper::~PointSplatMapper() = default;
+
+void PointSplatMapper::ComputeBounds() {
+  vtkPolyData* poly = this->GetInput();
+  if (!poly || !poly->GetPoints() || poly->GetNumberOfPoints() == 0) return Superclass::ComputeBounds();
+  poly->GetPoints()->GetBounds(this->Bounds);
+}
+
+void PointSplatMapper::ReleaseGraphicsResources(vtkWindow* window) {
+  drawer_.release(window);
+  Superclass::ReleaseGraphicsResources(window);
+}
+
+void currentViewport(vtkRenderer* renderer, int viewport[4]) {
+  static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow())->GetState()->vtkglGetIntegerv(GL_VIEWPORT,
+                                                                                                  viewport);
+}
+
+void cameraMatrices(vtkRenderer* renderer, vtkActor* actor, double worldToClip[16], double worldToView[16]) {
+  vtkCamera* camera = renderer->GetActiveCamera();
+  vtkMatrix4x4* clip = camera->GetCompositeProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1);
+  vtkMatrix4x4* view = camera->GetViewTransformMatrix();
+  if (actor->GetIsIdentity()) {
+    vtkMatrix4x4::DeepCopy(worldToClip, clip);
+    vtkMatrix4x4::DeepCopy(worldToView, view);
+    return;
+  }
+  vtkMatrix4x4::Multiply4x4(clip->GetData(), actor->GetMatrix()->GetData(), worldToClip);
+  vtkMatrix4x4::Multiply4x4(view->GetData(), actor->GetMatrix()->GetData(), worldToView);
+}
+
+// RGBA per point from the mapper's scalars (part colours, a lookup table), or
+// null and `uniform` set to the actor's colour when the scalars are off.
+const uint32_t* PointSplatMapper::pointColours(vtkActor* actor, uint32_t& uniform) {
+  vtkProperty* property = actor->GetProperty();
+  uniform = packRgba(property->GetColor(), property->GetOpacity());
+  vtkUnsignedCharArray* mapped = this->MapScalars(this->GetInput(), property->GetOpacity());
+  if (!mapped || mapped->GetNumberOfComponents() != 4 ||
+      mapped->GetNumberOfTuples() != this->GetInput()->GetNumberOfPoints())
+    return nullptr;
+  if (mapped->GetMTime() != coloursTime_ || colours_.size() != size_t(mapped->GetNumberOfTuples())) {
+    colours_.resize(size_t(mapped->GetNumberOfTuples()));
+    std::memcpy(colours_.data(), mapped->GetPointer(0), colours_.size() * sizeof(uint32_t));
+    coloursTime_ = mapped->GetMTime();
+  }
+  return colours_.data();
+}
+
+void PointSplatMapper::RenderPiece(vtkRenderer* renderer, vtkActor* actor) {
+  vtkPolyData* poly = this->GetInput();
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  auto* points = poly && poly->GetPoints() ? vtkFloatArray::SafeDownCast(poly->GetPoints()->GetData()) : nullptr;
+  // Picking renders ids, not colours: VTK's own points do that.
+  drewOnCpu_ = !renderer->GetSelector() && window && points;
+  if (!drewOnCpu_) return Superclass::RenderPiece(renderer, actor);
+  int viewport[4];
+  currentViewport(renderer, viewport);
+  double worldToClip[16], worldToView[16];
+  cameraMatrices(renderer, actor, worldToClip, worldToView);
+  uint32_t uniform = 0;
+  const uint32_t* colours = pointColours(actor, uniform);
+  splatter_.splat(points->GetPointer(0), size_t(points->GetNumberOfTuples()), colours, uniform, worldToClip,
+                  viewport[2], viewport[3], int(std::lround(actor->GetProperty()->GetPointSize())));
+  drawer_.draw(renderer, splatter_, viewport);
+}
+
+SplatDrawer::SplatDrawer() = default;
+
+SplatDrawer::~SplatDrawer() = default;
+
+void SplatDrawer::release(vtkWindow* window) {
+  quad_.reset();
+  if (colourTexture_) colourTexture_->ReleaseGraphicsResources(window);
+  if (depthTexture_) depthTexture_->ReleaseGraphicsResources(window);
+  colourTexture_ = nullptr;
+  depthTexture_ = nullptr;
+  textureSize_ = {0, 0};
+}
+
+void SplatDrawer::draw(vtkRenderer* renderer, PointSplatter& splatter, const int viewport[4]) {
+  auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
+  const PointSplatter::Rect r = splatter.covered();
+  if (r.empty()) return;
+  splatter.takeCovered(rgba_, depth_);
+  const bool resized = !colourTexture_ || textureSize_[0] != viewport[2] || textureSize_[1] != viewport[3];
+  if (resized) {
+    for (vtkSmartPointer<vtkTextureObject>* texture : {&colourTexture_, &depthTexture_}) {
+      if (*texture) (*texture)->ReleaseGraphicsResources(window);
+      *texture = vtkSmartPointer<vtkTextureObject>::New();
+      (*texture)->SetContext(window);
+      (*texture)->SetMinificationFilter(vtkTextureObject::Nearest);
+      (*texture)->SetMagnificationFilter(vtkTextureObject::Nearest);
+      (*texture)->SetWrapS(vtkTextureObject::ClampToEdge);
+      (*texture)->SetWrapT(vtkTextureObject::ClampToEdge);
+    }
+    colourTexture_->Allocate2D(unsigned(viewport[2]), unsigned(viewport[3]), 4, VTK_UNSIGNED_CHAR);
+    depthTexture_->Allocate2D(unsigned(viewport[2]), unsigned(viewport[3]), 1, VTK_FLOAT);
+    textureSize_ = {viewport[2], viewport[3]};
+  }
+  if (!quad_) quad_ = std::make_unique<vtkOpenGLQuadHelper>(window, kVertexShader, kFragmentShader, "");
+  else window->GetShaderCache()->ReadyShaderProgram(quad_->Program);
+  if (!quad_->Program || !quad_->Program->GetCompiled()) {
+    vtkGenericWarningMacro("render: the point splat shaders did not compile");
+    return;
+  }
+  colourTexture_->Activate();
+  glTexSubImage2D(GL_TEXTURE_2D, 0, r.x0, r.y0, r.width(), r.height(), GL_RGBA, GL_UNSIGNED_BYTE, rgba_.data());
+  depthTexture_->Activate();
+  glTexSubImage2D(GL_TEXTURE_2D, 0, r.x0, r.y0, r.width(), r.height(), GL_RED, GL_FLOAT, depth_.data());
+  quad_->Program->SetUniformi("colours", colourTexture_->GetTextureUnit());
+  quad_->Program->SetUniformi("depths", depthTexture_->GetTextureUnit());
+  const float texels[4] = {float(r.x0), float(r.y0), float(r.width()), float(r.height())};
+  quad_->Program->SetUniform4f("texels", texels);
+  const auto ndc = [](int pixel, int size) { return 2.f * float(pixel) / float(size) - 1.f; };
+  const float rect[4] = {ndc(r.x0, viewport[2]), ndc(r.y0, viewport[3]), ndc(r.x1, viewport[2]),
+                         ndc(r.y1, viewport[3])};
+  quad_->Program->SetUniform4f("rect", rect);
+  quad_->Render();
+  colourTexture_->Deactivate();
+  depthTexture_->Deactivate();
+}
+
+}  // namespace sf::render
