@@ -9,14 +9,30 @@
 namespace sf {
 namespace {
 
-// Every k-th point of the grid (and of the mask), k chosen for about `samples` of them.
+// Every k-th point of the grid (and of the mask), k chosen for about
+// `samples` of them, in the order of their cells: neighbouring queries then
+// read neighbouring memory (each sample's result is its own, so the order
+// changes nothing else).
 std::vector<uint32_t> spreadSample(const std::vector<Vec3>& points, const PointGrid& grid,
                                    const std::vector<uint8_t>& mask, size_t samples) {
   const size_t step = std::max<size_t>(1, points.size() / std::max<size_t>(samples, 1));
-  std::vector<uint32_t> out;
+  std::vector<uint64_t> keyed;
   for (size_t i = 0; i < points.size(); i += step)
-    if (grid.cellOf(i) >= 0 && (mask.empty() || mask[i])) out.push_back(uint32_t(i));
+    if (grid.cellOf(i) >= 0 && (mask.empty() || mask[i])) keyed.push_back(uint64_t(grid.cellOf(i)) << 32 | i);
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<uint32_t> out(keyed.size());
+  for (size_t k = 0; k < keyed.size(); ++k) out[k] = uint32_t(keyed[k]);
   return out;
+}
+
+// f(k) for k in [0, count), in a few contiguous ranges side by side (the
+// sorted samples' locality stays within a thread).
+template <class F>
+void inRanges(size_t count, F&& f) {
+  constexpr size_t kRanges = 8;
+  parallelFor(kRanges, [&](size_t r) {
+    for (size_t k = count * r / kRanges; k < count * (r + 1) / kRanges; ++k) f(k);
+  });
 }
 
 SurfacePlane fitLocalPlane(const std::vector<Vec3>& points, const std::vector<uint32_t>& near) {
@@ -52,7 +68,7 @@ double median(std::vector<double> v) {
 double medianSpacing(const std::vector<Vec3>& points, const PointGrid& grid, size_t samples) {
   const std::vector<uint32_t> sample = spreadSample(points, grid, {}, samples);
   std::vector<float> best(sample.size());
-  parallelFor(sample.size(), [&](size_t k) { best[k] = grid.nearestOtherSquared(sample[k]); });
+  inRanges(sample.size(), [&](size_t k) { best[k] = grid.nearestOtherSquared(sample[k]); });
   std::vector<double> nearest;
   for (float b : best)
     if (std::isfinite(b)) nearest.push_back(std::sqrt(double(b)));
@@ -75,7 +91,7 @@ double estimateNoise(const std::vector<Vec3>& points, const PointGrid& grid, flo
                      const std::vector<uint8_t>& mask, size_t samples) {
   const std::vector<uint32_t> sample = spreadSample(points, grid, mask, samples);
   std::vector<std::optional<std::pair<double, size_t>>> found(sample.size());
-  parallelFor(sample.size(), [&](size_t k) {
+  inRanges(sample.size(), [&](size_t k) {
     const auto plane = surfacePlaneAt(points, grid, sample[k], radiusMm, mask);
     if (plane) found[k] = std::make_pair(std::abs(plane->distance(points[sample[k]])), plane->neighbours);
   });

@@ -47,25 +47,41 @@ constexpr uint64_t kEmpty = ~uint64_t(0);
 
 }  // namespace
 
-PointGrid::Coord PointGrid::coordOf(const Vec3& p) const {
+inline PointGrid::Coord PointGrid::coordOf(const Vec3& p) const {
   const Vec3 g = (p - origin_) / cell_;
   // +1: a free border round the occupied cells, so that neighbours never wrap.
   auto axis = [](float v) { return std::clamp(int64_t(std::floor(v)), int64_t(-2), kMaxCells) + 1; };
   return {axis(g.x()), axis(g.y()), axis(g.z())};
 }
 
-uint64_t PointGrid::keyOf(const Coord& c) const { return uint64_t((c.x * ny_ + c.y) * nz_ + c.z); }
+inline uint64_t PointGrid::keyOf(const Coord& c) const { return uint64_t((c.x * ny_ + c.y) * nz_ + c.z); }
 
 PointGrid::PointGrid(const std::vector<Vec3>& points, float cellMm, const std::vector<uint8_t>& use)
     : points_(points), cell_(cellMm), origin_(Vec3::Zero()), pointCell_(points.size(), -1) {
-  auto inserted = [&](size_t i) { return (use.empty() || use[i]) && points[i].allFinite(); };
+  build([&](auto&& f) {
+    for (size_t i = 0; i < points.size(); ++i)
+      if ((use.empty() || use[i]) && points[i].allFinite()) f(i);
+  });
+}
+
+PointGrid::PointGrid(const std::vector<Vec3>& points, float cellMm, const std::vector<uint32_t>& indices)
+    : points_(points), cell_(cellMm), origin_(Vec3::Zero()), pointCell_(points.size(), -1) {
+  build([&](auto&& f) {
+    for (uint32_t i : indices)
+      if (points[i].allFinite()) f(size_t(i));
+  });
+}
+
+// forEachInserted(f) calls f(i) for the points to insert, ascending.
+template <class ForEachIndex>
+void PointGrid::build(ForEachIndex&& forEachInserted) {
+  const std::vector<Vec3>& points = points_;
   size_t count = 0;
   Vec3 top = Vec3::Zero();
-  for (size_t i = 0; i < points.size(); ++i)
-    if (inserted(i)) {
-      origin_ = count ? origin_.cwiseMin(points[i]) : points[i];
-      top = count++ ? top.cwiseMax(points[i]) : points[i];
-    }
+  forEachInserted([&](size_t i) {
+    origin_ = count ? origin_.cwiseMin(points[i]) : points[i];
+    top = count++ ? top.cwiseMax(points[i]) : points[i];
+  });
   // floor is monotonic: the box's top corner has the largest coordinates.
   const Coord hi = coordOf(top);
   ny_ = hi.y + 2;
@@ -87,16 +103,14 @@ PointGrid::PointGrid(const std::vector<Vec3>& points, float cellMm, const std::v
   if (indexBits + keyBits <= 64) {
     std::vector<uint64_t> packed;
     packed.reserve(count);
-    for (size_t i = 0; i < points.size(); ++i)
-      if (inserted(i)) packed.push_back(keyOf(coordOf(points[i])) << indexBits | i);
+    forEachInserted([&](size_t i) { packed.push_back(keyOf(coordOf(points[i])) << indexBits | i); });
     radixSort(packed, indexBits, indexBits + keyBits);
     const uint64_t indexMask = (uint64_t(1) << indexBits) - 1;
     for (uint64_t v : packed) append(v >> indexBits, uint32_t(v & indexMask));
   } else {  // a cloud spread over billions of cells
     std::vector<std::pair<uint64_t, uint32_t>> keyed;
     keyed.reserve(count);
-    for (size_t i = 0; i < points.size(); ++i)
-      if (inserted(i)) keyed.emplace_back(keyOf(coordOf(points[i])), uint32_t(i));
+    forEachInserted([&](size_t i) { keyed.emplace_back(keyOf(coordOf(points[i])), uint32_t(i)); });
     std::sort(keyed.begin(), keyed.end());
     for (const auto& [key, i] : keyed) append(key, i);
   }

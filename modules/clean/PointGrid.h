@@ -24,6 +24,9 @@ public:
   // when use is empty). Cells are numbered in (x, y, z) order of their
   // position, and each cell lists its points in ascending index.
   PointGrid(const std::vector<Vec3>& points, float cellMm, const std::vector<uint8_t>& use = {});
+  // Only the finite points of the list (ascending indices): the same grid as
+  // with the mask of those points, at the cost of the list, not of all points.
+  PointGrid(const std::vector<Vec3>& points, float cellMm, const std::vector<uint32_t>& indices);
 
   size_t cellCount() const { return cellStart_.size() - 1; }
   // The points of cell c (indices into the constructor's points).
@@ -60,6 +63,8 @@ private:
   struct Coord {
     int64_t x, y, z;
   };
+  template <class ForEachIndex>
+  void build(ForEachIndex&& forEachInserted);
   Coord coordOf(const Vec3& p) const;
   uint64_t keyOf(const Coord& c) const;
   CellList cellsAround(const Coord& c) const;

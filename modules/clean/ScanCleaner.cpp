@@ -76,111 +76,160 @@ struct UnionFind {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
   }
-  void unite(uint32_t a, uint32_t b) { parent[find(a)] = find(b); }
+  // The later root under the earlier: the cells are united in order, so the
+  // roots stay at the parts' first cells and the paths short.
+  void unite(uint32_t a, uint32_t b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
 };
 
+// A connected part of the body points, as the grid cells it is made of (a
+// cell belongs to one part; its body points are the part's).
 struct Component {
-  std::vector<uint32_t> points;
+  std::vector<uint32_t> cells;
+  size_t pointCount = 0;
   Vec3 lo = Vec3::Constant(1e30f), hi = Vec3::Constant(-1e30f);
   double size() const { return double((hi - lo).norm()); }
+  // f(i, position) for each of its points.
+  template <class F>
+  void forEachPoint(const PointGrid& grid, const std::vector<uint8_t>& cause, F&& f) const {
+    for (uint32_t c : cells) {
+      const Vec3* at = grid.cellPositions(c);
+      for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p, ++at)
+        if (cause[*p] == kBody) f(*p, *at);
+    }
+  }
 };
 
-// Connected components of the body points: grid cells that touch (26-neighbours).
-std::vector<Component> components(const std::vector<Vec3>& pts, const std::vector<uint8_t>& cause,
-                                  const PointGrid& grid) {
-  std::vector<uint8_t> active(grid.cellCount(), 0);  // cells holding a body point
-  for (size_t c = 0; c < grid.cellCount(); ++c)
-    for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c) && !active[c]; ++p)
-      active[c] = cause[*p] == kBody;
+// Per cell: how many body points it holds and their box.
+struct CellBody {
+  uint32_t count = 0;
+  Vec3 lo = Vec3::Constant(1e30f), hi = Vec3::Constant(-1e30f);
+};
+
+std::vector<CellBody> bodyPerCell(const std::vector<uint8_t>& cause, const PointGrid& grid) {
+  std::vector<CellBody> out(grid.cellCount());
+  parallelFor(8, [&](size_t r) {  // cells write only their own slot
+    const size_t n = grid.cellCount();
+    for (size_t c = n * r / 8; c < n * (r + 1) / 8; ++c) {
+      CellBody& b = out[c];
+      const Vec3* at = grid.cellPositions(c);
+      for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p, ++at)
+        if (cause[*p] == kBody) {
+          ++b.count;
+          b.lo = b.lo.cwiseMin(*at);
+          b.hi = b.hi.cwiseMax(*at);
+        }
+    }
+  });
+  return out;
+}
+
+// Connected components of the body points: grid cells that touch (26-neighbours),
+// in the order of their first cell.
+std::vector<Component> components(const std::vector<uint8_t>& cause, const PointGrid& grid) {
+  const std::vector<CellBody> body = bodyPerCell(cause, grid);
   UnionFind uf(grid.cellCount());
   grid.forEachCell(true, [&](size_t c, const CellList& after) {  // each touching pair once
-    if (active[c])
+    if (body[c].count)
       for (uint32_t n : after)
-        if (active[n]) uf.unite(uint32_t(c), n);
+        if (body[n].count) uf.unite(uint32_t(c), n);
   });
   std::vector<int> slot(grid.cellCount(), -1);
   std::vector<Component> out;
   for (size_t c = 0; c < grid.cellCount(); ++c) {
-    if (!active[c]) continue;
+    if (!body[c].count) continue;
     const uint32_t root = uf.find(uint32_t(c));
     if (slot[root] < 0) {
       slot[root] = int(out.size());
       out.emplace_back();
     }
     Component& comp = out[size_t(slot[root])];
-    const Vec3* at = grid.cellPositions(c);
-    for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p, ++at) {
-      if (cause[*p] != kBody) continue;
-      comp.points.push_back(*p);
-      comp.lo = comp.lo.cwiseMin(*at);
-      comp.hi = comp.hi.cwiseMax(*at);
-    }
+    comp.cells.push_back(uint32_t(c));
+    comp.pointCount += body[c].count;
+    comp.lo = comp.lo.cwiseMin(body[c].lo);
+    comp.hi = comp.hi.cwiseMax(body[c].hi);
   }
   return out;
 }
 
-bool nearFloor(const std::vector<Vec3>& pts, const Component& comp,
+bool nearFloor(const PointGrid& grid, const std::vector<uint8_t>& cause, const Component& comp,
                const std::optional<FloorPlane>& floor, double heightMm) {
   if (!floor) return false;
-  for (uint32_t i : comp.points)
-    if (floor->height(pts[i]) > heightMm) return false;
-  return true;
+  bool near = true;
+  comp.forEachPoint(grid, cause, [&](uint32_t, const Vec3& p) { near = near && floor->height(p) <= heightMm; });
+  return near;
 }
 
 // A small part within attachDistanceMm of the body is the body seen sparsely
 // (the crotch and armpit vaults, where the scanner reaches few points), not a
 // separate object: removing it moved the demo's phantom07 crotch 17 mm up.
-bool attachedToBody(const std::vector<Vec3>& pts, const Component& part, const PointGrid& bodyGrid,
-                    const CleanOptions& opt) {
-  for (uint32_t i : part.points)
-    if (bodyGrid.anyWithin(pts[i], float(opt.attachDistanceMm))) return true;
-  return false;
+bool attachedToBody(const PointGrid& grid, const std::vector<uint8_t>& cause, const Component& part,
+                    const PointGrid& bodyGrid, const CleanOptions& opt) {
+  bool attached = false;
+  part.forEachPoint(grid, cause, [&](uint32_t, const Vec3& p) {
+    attached = attached || bodyGrid.anyWithin(p, float(opt.attachDistanceMm));
+  });
+  return attached;
 }
 
 bool mayAttach(const Component& part, const Component& body, const CleanOptions& opt) {
-  return &part != &body && part.points.size() <= size_t(opt.maxAttachedPoints);
+  return &part != &body && part.pointCount <= size_t(opt.maxAttachedPoints);
+}
+
+bool inBox(const Vec3& p, const Vec3& lo, const Vec3& hi) {
+  return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
 }
 
 // The body's points that can lie within attachDistanceMm of a small part: those
 // in the parts' boxes grown by that distance (a grid of all of them cost as
-// much as the rest of the step when one stray cluster was near).
-std::vector<uint8_t> bodyNearSmallParts(const std::vector<Vec3>& pts, const std::vector<Component>& comps,
-                                        const Component& body, const CleanOptions& opt) {
+// much as the rest of the step when one stray cluster was near), ascending.
+// The body's cells whose box misses them all are passed over.
+std::vector<uint32_t> bodyNearSmallParts(const PointGrid& grid, const std::vector<uint8_t>& cause,
+                                         const std::vector<Component>& comps, const Component& body,
+                                         const CleanOptions& opt) {
   std::vector<std::pair<Vec3, Vec3>> boxes;
   const Vec3 grow = Vec3::Constant(float(opt.attachDistanceMm));
   for (const Component& c : comps)
     if (mayAttach(c, body, opt)) boxes.emplace_back(c.lo - grow, c.hi + grow);
-  std::vector<uint8_t> near(pts.size(), 0);
-  for (uint32_t i : body.points)
-    for (const auto& [lo, hi] : boxes)
-      if ((pts[i].array() >= lo.array()).all() && (pts[i].array() <= hi.array()).all()) {
-        near[i] = 1;
-        break;
-      }
+  std::vector<uint32_t> near;
+  for (uint32_t c : body.cells) {
+    const Vec3* at = grid.cellPositions(c);
+    for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p, ++at)
+      if (cause[*p] == kBody)
+        for (const auto& [lo, hi] : boxes)
+          if (inBox(*at, lo, hi)) {
+            near.push_back(*p);
+            break;
+          }
+  }
+  std::sort(near.begin(), near.end());
   return near;
 }
 
 void markObjects(const std::vector<Vec3>& pts, const PointGrid& grid,
                  const std::optional<FloorPlane>& floor, const CleanOptions& opt,
                  std::vector<uint8_t>& cause) {
-  const std::vector<Component> comps = components(pts, cause, grid);
+  const std::vector<Component> comps = components(cause, grid);
   const Component* body = nullptr;
   for (const Component& c : comps)
     if (c.size() >= opt.minBodySizeMm && c.size() <= opt.maxBodySizeMm &&
-        (!body || c.points.size() > body->points.size()))
+        (!body || c.pointCount > body->pointCount))
       body = &c;
   if (!body) return;
   std::optional<PointGrid> bodyGrid;  // made only when a small part needs it
   for (const Component& c : comps) {
     if (&c == body) continue;
     if (mayAttach(c, *body, opt)) {
-      if (!bodyGrid) bodyGrid.emplace(pts, float(opt.attachDistanceMm), bodyNearSmallParts(pts, comps, *body, opt));
-      if (attachedToBody(pts, c, *bodyGrid, opt)) continue;
+      if (!bodyGrid)
+        bodyGrid.emplace(pts, float(opt.attachDistanceMm), bodyNearSmallParts(grid, cause, comps, *body, opt));
+      if (attachedToBody(grid, cause, c, *bodyGrid, opt)) continue;
     }
-    const PointCause why = nearFloor(pts, c, floor, opt.platformHeightMm) ? PointCause::Floor
-                           : c.points.size() < size_t(opt.minObjectPoints) ? PointCause::Outlier
-                                                                            : PointCause::Object;
-    for (uint32_t i : c.points) cause[i] = uint8_t(why);
+    const PointCause why = nearFloor(grid, cause, c, floor, opt.platformHeightMm) ? PointCause::Floor
+                           : c.pointCount < size_t(opt.minObjectPoints)          ? PointCause::Outlier
+                                                                                  : PointCause::Object;
+    c.forEachPoint(grid, cause, [&](uint32_t i, const Vec3&) { cause[i] = uint8_t(why); });
   }
 }
 

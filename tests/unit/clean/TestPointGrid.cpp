@@ -113,4 +113,27 @@ TEST(PointGrid, OnlyTheUsedFinitePointsAreInserted) {
   EXPECT_TRUE(empty.within(pts[0], 5.f).empty());
 }
 
+// The grid of an index list is the grid of the same points' mask: cells,
+// their points and positions, and every neighbour query.
+TEST(PointGrid, AnIndexListGivesTheGridOfItsMask) {
+  std::vector<Vec3> pts = testCloud();
+  pts[6] = Vec3(0.f, INFINITY, 0.f);
+  std::vector<uint8_t> use(pts.size(), 0);
+  std::vector<uint32_t> list;
+  for (uint32_t i = 0; i < pts.size(); i += 3) {
+    use[i] = 1;
+    list.push_back(i);
+  }
+  const sf::PointGrid masked(pts, 5.f, use), listed(pts, 5.f, list);
+  ASSERT_EQ(listed.cellCount(), masked.cellCount());
+  ASSERT_GT(listed.cellCount(), 10u);
+  for (size_t c = 0; c < masked.cellCount(); ++c)
+    ASSERT_TRUE(std::equal(masked.cellBegin(c), masked.cellEnd(c), listed.cellBegin(c), listed.cellEnd(c)));
+  for (size_t i = 0; i < pts.size(); ++i) {
+    EXPECT_EQ(listed.cellOf(i), masked.cellOf(i));
+    EXPECT_EQ(listed.within(pts[i], 4.f), masked.within(pts[i], 4.f));
+  }
+  EXPECT_EQ(listed.cellOf(6), -1);
+}
+
 }  // namespace
