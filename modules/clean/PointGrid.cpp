@@ -49,8 +49,14 @@ constexpr uint64_t kEmpty = ~uint64_t(0);
 
 inline PointGrid::Coord PointGrid::coordOf(const Vec3& p) const {
   const Vec3 g = (p - origin_) / cell_;
-  // +1: a free border round the occupied cells, so that neighbours never wrap.
-  auto axis = [](float v) { return std::clamp(int64_t(std::floor(v)), int64_t(-2), kMaxCells) + 1; };
+  // Clamped, then floored (the same as floored, then clamped: the bounds are
+  // whole), without a call to floorf; +1: a free border round the occupied
+  // cells, so that neighbours never wrap.
+  auto axis = [](float v) {
+    const float c = std::min(std::max(v, -2.f), float(kMaxCells));
+    const int64_t t = int64_t(c);
+    return t - (float(t) > c) + 1;
+  };
   return {axis(g.x()), axis(g.y()), axis(g.z())};
 }
 
@@ -77,11 +83,14 @@ template <class ForEachIndex>
 void PointGrid::build(ForEachIndex&& forEachInserted) {
   const std::vector<Vec3>& points = points_;
   size_t count = 0;
-  Vec3 top = Vec3::Zero();
+  Vec3 lo = Vec3::Constant(INFINITY), top = Vec3::Constant(-INFINITY);
   forEachInserted([&](size_t i) {
-    origin_ = count ? origin_.cwiseMin(points[i]) : points[i];
-    top = count++ ? top.cwiseMax(points[i]) : points[i];
+    lo = lo.cwiseMin(points[i]);
+    top = top.cwiseMax(points[i]);
+    ++count;
   });
+  if (count == 0) lo = top = Vec3::Zero();
+  origin_ = lo;
   // floor is monotonic: the box's top corner has the largest coordinates.
   const Coord hi = coordOf(top);
   ny_ = hi.y + 2;

@@ -44,8 +44,20 @@ bool hasNeighbours(const PointGrid& grid, const Vec3& q, float r2, int minNeighb
   return false;
 }
 
+// The cells of around but own, those next to own in the cell order (its
+// column's) first.
+CellList othersNearFirst(const CellList& around, uint32_t own) {
+  CellList out;
+  for (uint32_t c : around)
+    if (c != own && c + 1 >= own && c <= own + 1) out.cell[out.count++] = c;
+  for (uint32_t c : around)
+    if (c + 1 < own || c > own + 1) out.cell[out.count++] = c;
+  return out;
+}
+
 // Points with fewer than minNeighbours others within the cell size; most
-// find them in their own cell, the others in the neighbouring cells.
+// find them in their own cell, the others in the neighbouring cells (those of
+// their own column first: they lie next to it in memory).
 void markStrayPoints(const std::vector<Vec3>& pts, const PointGrid& grid, float radius,
                      int minNeighbours, std::vector<uint8_t>& cause) {
   const float r2 = radius * radius;
@@ -54,11 +66,11 @@ void markStrayPoints(const std::vector<Vec3>& pts, const PointGrid& grid, float 
   auto markCell = [&](size_t c, const CellList& around) {
     const uint32_t own = uint32_t(c);
     const Vec3* at = grid.cellPositions(c);
+    CellList others;  // built when a point needs them
     for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p, ++at) {
       int count = -1;  // the point finds itself
       if (hasNeighbours(grid, *at, r2, minNeighbours, &own, &own + 1, count)) continue;
-      CellList others = around;  // its own cell is counted already
-      others.count = int(std::remove(others.cell, others.cell + others.count, own) - others.cell);
+      if (others.count == 0) others = othersNearFirst(around, own);
       if (!hasNeighbours(grid, *at, r2, minNeighbours, others.begin(), others.end(), count))
         cause[*p] = uint8_t(PointCause::Outlier);
     }

@@ -4,6 +4,7 @@
 // added (the noise reduction runs on every body point).
 // Run: bench_clean --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "GroundTruth.h"
+#include "clean/PointGrid.h"
 #include "clean/ScanCleaner.h"
 #include "core/HeapReuse.h"
 #include "phantom/ScanDegrader.h"
@@ -58,8 +59,15 @@ void BM_FindFloorDense(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(sf::findFloor(points, {}).planes.size());
 }
 
+// One grid of the dense scan at its neighbour radius (5.15 mm).
+void BM_PointGridDense(benchmark::State& state) {
+  const std::vector<sf::Vec3>& points = dense().scan.points;
+  for (auto _ : state) benchmark::DoNotOptimize(sf::PointGrid(points, 5.15f).cellCount());
+}
+
 }  // namespace
 
+BENCHMARK(BM_PointGridDense)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FindFloorDense)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CleanDenseScan)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CleanDenseFloorOutliers)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
