@@ -3,6 +3,7 @@
 #include "core/ParallelFor.h"
 #include <Eigen/Dense>
 #include <cmath>
+#include <algorithm>
 #include <optional>
 
 namespace sf {
@@ -64,6 +65,39 @@ std::optional<SurfacePatch> fitPatch(const std::vector<Vec3>& points, const Poin
   return SurfacePatch{plane->normal.dot(p - foot) - c[0], std::sqrt(sum / double(n))};
 }
 
+// Neighbours a fit needs (a denser cloud is thinned to about this many).
+constexpr size_t kEnoughNeighbours = 64;
+
+// The mean number of neighbours within radiusMm of an evenly spread sample
+// of the grid's points (mask points only, when given).
+double meanNeighbours(const std::vector<Vec3>& points, const PointGrid& grid, float radiusMm,
+                      const std::vector<uint8_t>& mask) {
+  constexpr size_t kSamples = 500;
+  const size_t step = std::max<size_t>(1, points.size() / kSamples);
+  double sum = 0;
+  size_t n = 0;
+  for (size_t i = 0; i < points.size(); i += step)
+    if (grid.cellOf(i) >= 0 && (mask.empty() || mask[i])) {
+      sum += double(grid.within(points[i], radiusMm, mask).size());
+      ++n;
+    }
+  return n ? sum / double(n) : 0.0;
+}
+
+// Every stride-th point of each cell (in the cell's order, so the thinning is
+// even in space whatever the points' order), of the mask's points.
+std::vector<uint32_t> thinned(const PointGrid& grid, const std::vector<uint8_t>& mask, size_t stride) {
+  std::vector<uint32_t> out;
+  for (size_t c = 0; c < grid.cellCount(); ++c) {
+    size_t k = 0;
+    for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p)
+      if (mask.empty() || mask[*p])
+        if (k++ % stride == 0) out.push_back(*p);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 }  // namespace
 
 std::vector<Vec3> bringNoiseTo(const std::vector<Vec3>& points, const PointGrid& grid, float radiusMm,
@@ -75,12 +109,22 @@ std::vector<Vec3> bringNoiseTo(const std::vector<Vec3>& points, const PointGrid&
   // of it leaves noise of the target's size.
   const double keep = options.targetNoiseMm / noiseMm;
   const double maxSpread = options.maxPlaneSpreadSigmas * noiseMm;
+  // The fits need a few dozen neighbours. On a very dense cloud (the radius
+  // clamps at 4 mm, and hundreds of points lie within it) each query would
+  // scan and fit them all: every stride-th point stands for the others, so a
+  // point's cost is bounded (a 5M-point cloud of 1 mm jitter took 153 s).
+  // Scans of up to twice that many neighbours (the public and the dense bench
+  // scans have 17-45) keep every point.
+  const size_t stride = size_t(meanNeighbours(points, grid, radiusMm, mask) / double(kEnoughNeighbours));
+  std::optional<PointGrid> thin;
+  if (stride > 1) thin.emplace(points, grid.cellSize(), thinned(grid, mask, stride));
+  const PointGrid& near = thin ? *thin : grid;
   // Every point's patch is fitted to the unmoved points (out is written, points read).
   parallelFor(points.size(), [&](size_t i) {
     if ((!mask.empty() && !mask[i]) || grid.cellOf(i) < 0) return;  // not in the grid: not finite
-    const auto plane = surfacePlaneAt(points, grid, uint32_t(i), radiusMm, mask);
+    const auto plane = surfacePlaneAt(points, near, uint32_t(i), radiusMm, mask);
     if (!plane) return;
-    const auto patch = fitPatch(points, grid, uint32_t(i), radiusMm, mask, *plane);
+    const auto patch = fitPatch(points, near, uint32_t(i), radiusMm, mask, *plane);
     if (!patch || patch->rms > maxSpread) return;
     out[i] = (points[i].cast<double>() - (1.0 - keep) * patch->offset * plane->normal).cast<float>();
   });

@@ -66,3 +66,25 @@ TEST(SurfaceDenoise, LeavesAScanAtTheTargetAlone) {
   ASSERT_EQ(moved.size(), points.size());
   for (size_t i = 0; i < points.size(); ++i) ASSERT_EQ(moved[i], points[i]);
 }
+
+// A cloud of hundreds of neighbours per point (the sphere sampled four times
+// over, 240 within the radius): each fit uses a thinned share of them, so its
+// cost stays that of a normal scan, and the noise still comes down to the
+// target with the surface in place.
+TEST(SurfaceDenoise, AVeryDenseCloudIsBroughtToTheTargetToo) {
+  std::vector<sf::Vec3> points;
+  for (int copy = 0; copy < 4; ++copy) {
+    std::vector<sf::Vec3> one = noisySphere(1.2);
+    std::mt19937 rng(copy);
+    std::uniform_real_distribution<float> shift(-1.f, 1.f);
+    for (sf::Vec3& p : one) points.push_back(p + sf::Vec3(shift(rng), shift(rng), shift(rng)) * 0.5f);
+  }
+  const sf::PointGrid grid(points, 8.f);
+  const double estimated = sf::estimateNoise(points, grid, 8.f);
+  const std::vector<sf::Vec3> moved = sf::bringNoiseTo(points, grid, 8.f, estimated, {});
+  const RadialError before = radialError(points), after = radialError(moved);
+  std::printf("%zu points: estimated %.2f, radial sd %.2f -> %.2f mm, mean %+.2f -> %+.2f mm\n", points.size(),
+              estimated, before.sd, after.sd, before.mean, after.mean);
+  EXPECT_NEAR(after.sd, 0.8, 0.2);
+  EXPECT_LT(std::abs(after.mean), 0.15);
+}
