@@ -1,4 +1,5 @@
 #include "clean/PointGrid.h"
+#include "core/ParallelFor.h"
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -106,7 +107,6 @@ void PointGrid::build(ForEachIndex&& forEachInserted) {
       cellKey_.push_back(key);
       cellStart_.push_back(uint32_t(order_.size()));
     }
-    pointCell_[i] = int32_t(cellKey_.size() - 1);
     order_.push_back(i);
   };
   if (indexBits + keyBits <= 64) {
@@ -125,16 +125,27 @@ void PointGrid::build(ForEachIndex&& forEachInserted) {
   }
   cellStart_.push_back(uint32_t(order_.size()));
   position_.resize(order_.size());
-  for (size_t k = 0; k < order_.size(); ++k) position_[k] = points[order_[k]];
   slotBits_ = 4;
   while ((size_t(1) << slotBits_) < 2 * cellKey_.size()) ++slotBits_;
-  slots_.assign(size_t(1) << slotBits_, Slot{kEmpty, 0});
-  const size_t mask = slots_.size() - 1;
-  for (size_t c = 0; c < cellKey_.size(); ++c) {
-    size_t s = hashSlot(cellKey_[c], slotBits_);
-    while (slots_[s].key != kEmpty) s = (s + 1) & mask;
-    slots_[s] = {cellKey_[c], uint32_t(c)};
-  }
+  // The rest is random memory access, four independent parts on both cores:
+  // the positions (two halves), each point's cell, the hash table.
+  const size_t n = order_.size();
+  parallelFor(4, [&](size_t part) {
+    if (part < 2) {
+      for (size_t k = n * part / 2; k < n * (part + 1) / 2; ++k) position_[k] = points[order_[k]];
+    } else if (part == 2) {
+      for (size_t c = 0; c < cellKey_.size(); ++c)
+        for (uint32_t k = cellStart_[c]; k < cellStart_[c + 1]; ++k) pointCell_[order_[k]] = int32_t(c);
+    } else {
+      slots_.assign(size_t(1) << slotBits_, Slot{kEmpty, 0});
+      const size_t mask = slots_.size() - 1;
+      for (size_t c = 0; c < cellKey_.size(); ++c) {
+        size_t s = hashSlot(cellKey_[c], slotBits_);
+        while (slots_[s].key != kEmpty) s = (s + 1) & mask;
+        slots_[s] = {cellKey_[c], uint32_t(c)};
+      }
+    }
+  });
 }
 
 int64_t PointGrid::findCell(uint64_t key) const {

@@ -120,13 +120,22 @@ std::vector<Vec3> bringNoiseTo(const std::vector<Vec3>& points, const PointGrid&
   if (stride > 1) thin.emplace(points, grid.cellSize(), thinned(grid, mask, stride));
   const PointGrid& near = thin ? *thin : grid;
   // Every point's patch is fitted to the unmoved points (out is written, points read).
-  parallelFor(points.size(), [&](size_t i) {
-    if ((!mask.empty() && !mask[i]) || grid.cellOf(i) < 0) return;  // not in the grid: not finite
-    const auto plane = surfacePlaneAt(points, near, uint32_t(i), radiusMm, mask);
+  auto bring = [&](uint32_t i) {
+    if (!mask.empty() && !mask[i]) return;
+    const auto plane = surfacePlaneAt(points, near, i, radiusMm, mask);
     if (!plane) return;
-    const auto patch = fitPatch(points, near, uint32_t(i), radiusMm, mask, *plane);
+    const auto patch = fitPatch(points, near, i, radiusMm, mask, *plane);
     if (!patch || patch->rms > maxSpread) return;
     out[i] = (points[i].cast<double>() - (1.0 - keep) * patch->offset * plane->normal).cast<float>();
+  };
+  // Cell by cell (the points not in the grid are not finite, and stay): the
+  // queries of neighbouring points read the same memory. Ranges of cells run
+  // side by side; each point is written once, by its own cell's range.
+  constexpr size_t kRanges = 64;
+  const size_t cells = grid.cellCount();
+  parallelFor(kRanges, [&](size_t r) {
+    for (size_t c = cells * r / kRanges; c < cells * (r + 1) / kRanges; ++c)
+      for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p) bring(*p);
   });
   return out;
 }

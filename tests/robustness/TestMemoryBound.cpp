@@ -90,11 +90,10 @@ fs::path MemoryBound::dir_;
 }  // namespace
 
 TEST_F(MemoryBound, FiveMillionPointsAreProcessedUnderTwoGigabytes) {
-  // The scan repeats one body with 1 mm of jitter, so its noise (about 1 mm) would start the clean
-  // step's noise reduction on 5M points of a clamped 4 mm radius: minutes in release and over
-  // this test's limit under the sanitizers (docs/cleaning.md). Memory is what this test holds.
-  const Measured m = runMeasured({"process", (dir_ / "dense.ply").string(), "--out", (dir_ / "out").string(),
-                                  "--clean.target_noise_mm=0"},
+  // The scan repeats one body with 1 mm of jitter, so its noise (about 1 mm) starts the clean
+  // step's noise reduction on all 5M points, hundreds of neighbours each within the clamped 4 mm
+  // radius: it thins them (docs/cleaning.md "Speed"), which keeps the run within the limit.
+  const Measured m = runMeasured({"process", (dir_ / "dense.ply").string(), "--out", (dir_ / "out").string()},
                                  800);
   std::cout << "[memory] 5M points: exit " << m.exitCode << ", peak RSS " << m.peakRssKb / 1024 << " MB\n"
             << m.err;
