@@ -101,20 +101,21 @@ void PointGrid::forEachCell(size_t first, size_t last, bool forwardOnly, F&& f) 
       if (!forwardOnly || dx > 0 || (dx == 0 && dy >= 0)) offset[columns++] = (dx * ny_ + dy) * nz_;
   const size_t n = cellKey_.size();
   if (first >= last || last > n) return;
+  const uint64_t* keys = cellKey_.data();  // locals: the cursors stay in registers
   size_t cursor[9];
   for (int k = 0; k < columns; ++k)
-    cursor[k] = size_t(std::lower_bound(cellKey_.begin(), cellKey_.end(),
-                                        uint64_t(int64_t(cellKey_[first]) + offset[k]) - 1) -
-                       cellKey_.begin());
+    cursor[k] = size_t(std::lower_bound(keys, keys + n, uint64_t(int64_t(keys[first]) + offset[k]) - 1) - keys);
   for (size_t c = first; c < last; ++c) {
     CellList list;
+    const int64_t key = int64_t(keys[c]);
     for (int k = 0; k < columns; ++k) {
-      const uint64_t centre = uint64_t(int64_t(cellKey_[c]) + offset[k]);
+      const uint64_t centre = uint64_t(key + offset[k]);
       // own column, forward: only the cell above
       const uint64_t lo = forwardOnly && offset[k] == 0 ? centre + 1 : centre - 1;
-      size_t& j = cursor[k];
-      while (j < n && cellKey_[j] < lo) ++j;
-      for (size_t i = j; i < n && cellKey_[i] <= centre + 1; ++i) list.cell[list.count++] = uint32_t(i);
+      size_t j = cursor[k];
+      while (j < n && keys[j] < lo) ++j;
+      cursor[k] = j;
+      for (size_t i = j; i < n && keys[i] <= centre + 1; ++i) list.cell[list.count++] = uint32_t(i);
     }
     f(c, list);
   }
