@@ -189,7 +189,7 @@ float PointGrid::nearestOtherSquared(uint32_t i) const {
   const Vec3 q = points_[i];
   for (uint32_t c : cellsAround(coordOf(q))) {
     const Vec3* at = cellPositions(c);
-    for (const uint32_t* p = cellBegin(c); p != cellEnd(c); ++p, ++at)
+    for (const uint32_t *p = cellBegin(c), *end = cellEnd(c); p != end; ++p, ++at)
       if (*p != i) best = std::min(best, (*at - q).squaredNorm());
   }
   return best;
@@ -199,10 +199,11 @@ std::vector<uint32_t> PointGrid::within(const Vec3& q, float radiusMm,
                                         const std::vector<uint8_t>& mask) const {
   const float r2 = radiusMm * radiusMm;
   std::vector<uint32_t> out;
+  const uint8_t* use = mask.empty() ? nullptr : mask.data();
   for (uint32_t c : cellsAround(coordOf(q))) {
     const Vec3* at = cellPositions(c);
-    for (const uint32_t* p = cellBegin(c); p != cellEnd(c); ++p, ++at)
-      if ((*at - q).squaredNorm() <= r2 && (mask.empty() || mask[*p])) out.push_back(*p);
+    for (const uint32_t *p = cellBegin(c), *end = cellEnd(c); p != end; ++p, ++at)
+      if ((*at - q).squaredNorm() <= r2 && (!use || use[*p])) out.push_back(*p);
   }
   return out;
 }

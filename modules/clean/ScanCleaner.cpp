@@ -36,11 +36,16 @@ PointGrid neighbourGrid(const std::vector<Vec3>& pts, const CleanOptions& opt, d
 // minNeighbours others within the radius among the points of the given cells.
 bool hasNeighbours(const PointGrid& grid, const Vec3& q, float r2, int minNeighbours,
                    const uint32_t* cellsBegin, const uint32_t* cellsEnd, int& count) {
+  int found = count;  // a local: the count through a reference was reloaded and stored on every point
   for (const uint32_t* n = cellsBegin; n != cellsEnd; ++n) {
-    for (const Vec3* at = grid.cellPositions(*n); at != grid.cellPositions(*n + 1) && count < minNeighbours; ++at)
-      count += (*at - q).squaredNorm() <= r2;
-    if (count >= minNeighbours) return true;
+    const Vec3 *at = grid.cellPositions(*n), *end = grid.cellPositions(*n + 1);
+    for (; at != end && found < minNeighbours; ++at) found += (*at - q).squaredNorm() <= r2;
+    if (found >= minNeighbours) {
+      count = found;
+      return true;
+    }
   }
+  count = found;
   return false;
 }
 
