@@ -92,9 +92,14 @@ fs::path MemoryBound::dir_;
 TEST_F(MemoryBound, FiveMillionPointsAreProcessedUnderTwoGigabytes) {
   // The scan repeats one body with 1 mm of jitter, so its noise (about 1 mm) starts the clean
   // step's noise reduction on all 5M points, hundreds of neighbours each within the clamped 4 mm
-  // radius: it thins them (docs/cleaning.md "Speed"), which keeps the run within the limit.
-  const Measured m = runMeasured({"process", (dir_ / "dense.ply").string(), "--out", (dir_ / "out").string()},
-                                 800);
+  // radius: it thins them (docs/cleaning.md "Speed"), 54 s in release instead of 153 s. Under
+  // AddressSanitizer (about 10x slower: some 9 minutes against this test's 800 s) it stays off;
+  // memory is what this test holds, and test_clean runs the reduction under the sanitizers.
+  std::vector<std::string> args = {"process", (dir_ / "dense.ply").string(), "--out", (dir_ / "out").string()};
+#ifdef __SANITIZE_ADDRESS__
+  args.push_back("--clean.target_noise_mm=0");
+#endif
+  const Measured m = runMeasured(args, 800);
   std::cout << "[memory] 5M points: exit " << m.exitCode << ", peak RSS " << m.peakRssKb / 1024 << " MB\n"
             << m.err;
   ASSERT_TRUE(m.finished) << "killed or crashed\n" << m.err;
