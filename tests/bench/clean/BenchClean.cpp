@@ -18,7 +18,12 @@ const sf::test::GroundTruth& dense() {
   return gt;
 }
 
-std::vector<sf::Vec3> degraded(const sf::DegradeOptions& o) {
+// The dense scan with a floor, and flying pixels or extra noise.
+std::vector<sf::Vec3> withFloor(double outlierShare, double extraNoiseMm) {
+  sf::DegradeOptions o;
+  o.floor = true;
+  o.outlierShare = outlierShare;
+  o.extraNoiseMm = extraNoiseMm;
   const sf::test::GroundTruth& gt = dense();
   const sf::Vec3d floorPoint = sf::test::canonicalToScan(gt, sf::Vec3::Zero()).cast<double>();
   return sf::degradeScan(gt.scan, gt.upInScan.cast<double>(), floorPoint, o).cloud.points;
@@ -38,18 +43,12 @@ void run(benchmark::State& state, const std::vector<sf::Vec3>& points) {
 void BM_CleanDenseScan(benchmark::State& state) { run(state, dense().scan.points); }
 
 void BM_CleanDenseFloorOutliers(benchmark::State& state) {
-  sf::DegradeOptions o;
-  o.floor = true;
-  o.outlierShare = 0.02;
-  static const std::vector<sf::Vec3> points = degraded(o);
+  static const std::vector<sf::Vec3> points = withFloor(0.02, 0.0);
   run(state, points);
 }
 
 void BM_CleanDenseNoisy(benchmark::State& state) {
-  sf::DegradeOptions o;
-  o.floor = true;
-  o.extraNoiseMm = 1.0;
-  static const std::vector<sf::Vec3> points = degraded(o);
+  static const std::vector<sf::Vec3> points = withFloor(0.0, 1.0);
   run(state, points);
 }
 
