@@ -114,9 +114,11 @@ void compare(const std::string& name, const Saved& a, const Saved& b, double ms)
       maxMove = std::max(maxMove, d);
       sumMove += d;
     }
-  std::printf("%-22s %7.1f ms | causes %zu differ%s | floor %s normal %.1e offset %.2e mm | noise %.4f vs %.4f "
+  const bool exact = causes == 0 && a.cause.size() == b.cause.size() && a.hasFloor == b.hasFloor && normal == 0 &&
+                     offset == 0 && a.noise == b.noise && a.spacing == b.spacing && sameMoved && maxMove == 0;
+  std::printf("%-22s %7.1f ms | %s | causes %zu differ%s | floor %s normal %.1e offset %.2e mm | noise %.4f vs %.4f "
               "(%+.2f%%) | spacing %+.2f%% | denoised %zu%s max %.3f mean %.4f mm\n",
-              name.c_str(), ms, causes, a.cause.size() == b.cause.size() ? "" : " (sizes differ)",
+              name.c_str(), ms, exact ? "identical" : "DIFFERENT", causes, a.cause.size() == b.cause.size() ? "" : " (sizes differ)",
               a.hasFloor == b.hasFloor ? (a.hasFloor ? "both" : "none") : "ONE", normal, offset, b.noise, a.noise,
               a.noise > 0 ? 100 * (b.noise / a.noise - 1) : 0.0,
               a.spacing > 0 ? 100 * (b.spacing / a.spacing - 1) : 0.0, b.moved.size(),
