@@ -49,10 +49,9 @@ SurfacePlane fitLocalPlane(const std::vector<Vec3>& points, const std::vector<ui
           near.size()};
 }
 
-std::vector<uint32_t> neighboursOf(const std::vector<Vec3>& points, const PointGrid& grid,
-                                   const Vec3& q, uint32_t self, float radius,
-                                   const std::vector<uint8_t>& mask) {
-  std::vector<uint32_t> near = grid.within(q, radius, mask);
+std::vector<uint32_t> neighboursOf(const PointGrid& grid, const Vec3& q, uint32_t self, float radius,
+                                   const std::vector<uint8_t>& mask, NearCells& last) {
+  std::vector<uint32_t> near = grid.within(q, radius, mask, last);
   near.erase(std::remove(near.begin(), near.end(), self), near.end());
   return near;
 }
@@ -77,12 +76,19 @@ double medianSpacing(const std::vector<Vec3>& points, const PointGrid& grid, siz
 
 std::optional<SurfacePlane> surfacePlaneAt(const std::vector<Vec3>& points, const PointGrid& grid,
                                            uint32_t i, float radiusMm, const std::vector<uint8_t>& mask) {
-  std::vector<uint32_t> near = neighboursOf(points, grid, points[i], i, radiusMm, mask);
+  NearCells last;
+  return surfacePlaneAt(points, grid, i, radiusMm, mask, last);
+}
+
+std::optional<SurfacePlane> surfacePlaneAt(const std::vector<Vec3>& points, const PointGrid& grid,
+                                           uint32_t i, float radiusMm, const std::vector<uint8_t>& mask,
+                                           NearCells& last) {
+  std::vector<uint32_t> near = neighboursOf(grid, points[i], i, radiusMm, mask, last);
   if (near.size() < 6) return std::nullopt;
   const SurfacePlane first = fitLocalPlane(points, near);
   const Vec3d p = points[i].cast<double>();
   const Vec3 foot = (p - first.normal * first.normal.dot(p - first.centre)).cast<float>();
-  near = neighboursOf(points, grid, foot, i, radiusMm, mask);
+  near = neighboursOf(grid, foot, i, radiusMm, mask, last);
   if (near.size() < 6) return std::nullopt;
   return fitLocalPlane(points, near);
 }

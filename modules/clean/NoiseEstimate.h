@@ -19,6 +19,10 @@ struct SurfacePlane {
 std::optional<SurfacePlane> surfacePlaneAt(const std::vector<Vec3>& points, const PointGrid& grid,
                                            uint32_t i, float radiusMm,
                                            const std::vector<uint8_t>& mask = {});
+// The same, its queries' cells kept in (and taken from) last.
+std::optional<SurfacePlane> surfacePlaneAt(const std::vector<Vec3>& points, const PointGrid& grid,
+                                           uint32_t i, float radiusMm, const std::vector<uint8_t>& mask,
+                                           NearCells& last);
 
 // Median distance from a point to its nearest neighbour, over an evenly
 // spread sample of the grid's points; 0 when no sampled point has a

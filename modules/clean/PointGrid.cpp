@@ -197,13 +197,21 @@ float PointGrid::nearestOtherSquared(uint32_t i) const {
 
 std::vector<uint32_t> PointGrid::within(const Vec3& q, float radiusMm,
                                         const std::vector<uint8_t>& mask) const {
+  NearCells none;
+  return within(q, radiusMm, mask, none);
+}
+
+std::vector<uint32_t> PointGrid::within(const Vec3& q, float radiusMm, const std::vector<uint8_t>& mask,
+                                        NearCells& last) const {
+  const Coord at = coordOf(q);
+  if (at.x != last.x || at.y != last.y || at.z != last.z) last = {at.x, at.y, at.z, cellsAround(at)};
   const float r2 = radiusMm * radiusMm;
   std::vector<uint32_t> out;
   const uint8_t* use = mask.empty() ? nullptr : mask.data();
-  for (uint32_t c : cellsAround(coordOf(q))) {
-    const Vec3* at = cellPositions(c);
-    for (const uint32_t *p = cellBegin(c), *end = cellEnd(c); p != end; ++p, ++at)
-      if ((*at - q).squaredNorm() <= r2 && (!use || use[*p])) out.push_back(*p);
+  for (uint32_t c : last.cells) {
+    const Vec3* p3 = cellPositions(c);
+    for (const uint32_t *p = cellBegin(c), *end = cellEnd(c); p != end; ++p, ++p3)
+      if ((*p3 - q).squaredNorm() <= r2 && (!use || use[*p])) out.push_back(*p);
   }
   return out;
 }

@@ -18,6 +18,14 @@ struct CellList {
   const uint32_t* end() const { return cell + count; }
 };
 
+// The cells round the last query's cell, kept for the next query: a plane fit
+// asks at a point and then at its foot on the surface, most often in the same
+// cell (each fit its own, on its own thread).
+struct NearCells {
+  int64_t x = -1, y = -1, z = -1;  // the cell's coordinates; -1: none yet
+  CellList cells;
+};
+
 class PointGrid {
 public:
   // Only the finite points with use[i] != 0 are inserted (all finite ones
@@ -52,6 +60,9 @@ public:
   // (dx, dy, dz) order of their cells; with a mask, only those with mask[i] != 0.
   std::vector<uint32_t> within(const Vec3& q, float radiusMm,
                                const std::vector<uint8_t>& mask = {}) const;
+  // The same, the cells looked up only when q lies in another cell than the last query's.
+  std::vector<uint32_t> within(const Vec3& q, float radiusMm, const std::vector<uint8_t>& mask,
+                               NearCells& last) const;
   // The squared distance from inserted point i to the nearest other point in
   // its cell and the 26 around it; infinity when there is none.
   float nearestOtherSquared(uint32_t i) const;

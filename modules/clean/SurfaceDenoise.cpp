@@ -19,7 +19,7 @@ struct SurfacePatch {
 
 std::optional<SurfacePatch> fitPatch(const std::vector<Vec3>& points, const PointGrid& grid,
                                      uint32_t i, float radiusMm, const std::vector<uint8_t>& mask,
-                                     const SurfacePlane& surface) {
+                                     const SurfacePlane& surface, NearCells& last) {
   const SurfacePlane* plane = &surface;
   const Vec3d p = points[i].cast<double>();
   const Vec3d foot = p - plane->distance(points[i]) * plane->normal;
@@ -31,7 +31,7 @@ std::optional<SurfacePatch> fitPatch(const std::vector<Vec3>& points, const Poin
     const double a = d.dot(u), b = d.dot(v);
     return Eigen::Matrix<double, 6, 1>(1.0, a, b, a * a, a * b, b * b);
   };
-  std::vector<uint32_t> near = grid.within(foot.cast<float>(), radiusMm, mask);
+  std::vector<uint32_t> near = grid.within(foot.cast<float>(), radiusMm, mask, last);
   // Six coefficients need a few dozen neighbours, not thousands (a mesh's
   // repeated vertices, a dense patch): an even subset bounds the cost.
   constexpr size_t kMaxNeighbours = 96;
@@ -120,11 +120,11 @@ std::vector<Vec3> bringNoiseTo(const std::vector<Vec3>& points, const PointGrid&
   if (stride > 1) thin.emplace(points, grid.cellSize(), thinned(grid, mask, stride));
   const PointGrid& near = thin ? *thin : grid;
   // Every point's patch is fitted to the unmoved points (out is written, points read).
-  auto bring = [&](uint32_t i) {
+  auto bring = [&](uint32_t i, NearCells& last) {
     if (!mask.empty() && !mask[i]) return;
-    const auto plane = surfacePlaneAt(points, near, i, radiusMm, mask);
+    const auto plane = surfacePlaneAt(points, near, i, radiusMm, mask, last);
     if (!plane) return;
-    const auto patch = fitPatch(points, near, i, radiusMm, mask, *plane);
+    const auto patch = fitPatch(points, near, i, radiusMm, mask, *plane, last);
     if (!patch || patch->rms > maxSpread) return;
     out[i] = (points[i].cast<double>() - (1.0 - keep) * patch->offset * plane->normal).cast<float>();
   };
@@ -134,8 +134,9 @@ std::vector<Vec3> bringNoiseTo(const std::vector<Vec3>& points, const PointGrid&
   constexpr size_t kRanges = 64;
   const size_t cells = grid.cellCount();
   parallelFor(kRanges, [&](size_t r) {
+    NearCells last;  // a point's three queries, and its cell's next point's, mostly share their cell
     for (size_t c = cells * r / kRanges; c < cells * (r + 1) / kRanges; ++c)
-      for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p) bring(*p);
+      for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p) bring(*p, last);
   });
   return out;
 }
