@@ -92,9 +92,9 @@ fs::path MemoryBound::dir_;
 TEST_F(MemoryBound, FiveMillionPointsAreProcessedUnderTwoGigabytes) {
   // The scan repeats one body with 1 mm of jitter, so its noise (about 1 mm) starts the clean
   // step's noise reduction on all 5M points, hundreds of neighbours each within the clamped 4 mm
-  // radius: it thins them (docs/cleaning.md "Speed"), 54 s in release instead of 153 s. Under
-  // AddressSanitizer (about 10x slower: some 9 minutes against this test's 800 s) it stays off;
-  // memory is what this test holds, and test_clean runs the reduction under the sanitizers.
+  // radius: it thins them (docs/cleaning.md "Speed"), 38 s in release instead of 153 s. Under
+  // AddressSanitizer (about 10x slower: some 6-7 minutes against this test's 800 s, not measured)
+  // it stays off; memory is what this test holds, and test_clean runs the reduction there.
   std::vector<std::string> args = {"process", (dir_ / "dense.ply").string(), "--out", (dir_ / "out").string()};
 #ifdef __SANITIZE_ADDRESS__
   args.push_back("--clean.target_noise_mm=0");
