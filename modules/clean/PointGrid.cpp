@@ -51,10 +51,11 @@ constexpr uint64_t kEmpty = ~uint64_t(0);
 inline PointGrid::Coord PointGrid::coordOf(const Vec3& p) const {
   const Vec3 g = (p - origin_) / cell_;
   // Clamped, then floored (the same as floored, then clamped: the bounds are
-  // whole), without a call to floorf; +1: a free border round the occupied
-  // cells, so that neighbours never wrap.
+  // whole), without a call to floorf; a NaN (a query from a degenerate fit)
+  // takes the lowest border. +1: a free border round the occupied cells, so
+  // that neighbours never wrap.
   auto axis = [](float v) {
-    const float c = std::min(std::max(v, -2.f), float(kMaxCells));
+    const float c = v > -2.f ? std::min(v, float(kMaxCells)) : -2.f;
     const int64_t t = int64_t(c);
     return t - (float(t) > c) + 1;
   };
