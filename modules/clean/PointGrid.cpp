@@ -1,4 +1,5 @@
 #include "clean/PointGrid.h"
+#include "core/ParallelFor.h"
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -47,25 +48,51 @@ constexpr uint64_t kEmpty = ~uint64_t(0);
 
 }  // namespace
 
-PointGrid::Coord PointGrid::coordOf(const Vec3& p) const {
+inline PointGrid::Coord PointGrid::coordOf(const Vec3& p) const {
   const Vec3 g = (p - origin_) / cell_;
-  // +1: a free border round the occupied cells, so that neighbours never wrap.
-  auto axis = [](float v) { return std::clamp(int64_t(std::floor(v)), int64_t(-2), kMaxCells) + 1; };
+  // Clamped, then floored (the same as floored, then clamped: the bounds are
+  // whole), without a call to floorf; a NaN (a query from a degenerate fit)
+  // takes the lowest border. +1: a free border round the occupied cells, so
+  // that neighbours never wrap.
+  auto axis = [](float v) {
+    const float c = v > -2.f ? std::min(v, float(kMaxCells)) : -2.f;
+    const int64_t t = int64_t(c);
+    return t - (float(t) > c) + 1;
+  };
   return {axis(g.x()), axis(g.y()), axis(g.z())};
 }
 
-uint64_t PointGrid::keyOf(const Coord& c) const { return uint64_t((c.x * ny_ + c.y) * nz_ + c.z); }
+inline uint64_t PointGrid::keyOf(const Coord& c) const { return uint64_t((c.x * ny_ + c.y) * nz_ + c.z); }
 
 PointGrid::PointGrid(const std::vector<Vec3>& points, float cellMm, const std::vector<uint8_t>& use)
     : points_(points), cell_(cellMm), origin_(Vec3::Zero()), pointCell_(points.size(), -1) {
-  auto inserted = [&](size_t i) { return (use.empty() || use[i]) && points[i].allFinite(); };
+  build([&](auto&& f) {
+    for (size_t i = 0; i < points.size(); ++i)
+      if ((use.empty() || use[i]) && points[i].allFinite()) f(i);
+  });
+}
+
+PointGrid::PointGrid(const std::vector<Vec3>& points, float cellMm, const std::vector<uint32_t>& indices)
+    : points_(points), cell_(cellMm), origin_(Vec3::Zero()), pointCell_(points.size(), -1) {
+  build([&](auto&& f) {
+    for (uint32_t i : indices)
+      if (points[i].allFinite()) f(size_t(i));
+  });
+}
+
+// forEachInserted(f) calls f(i) for the points to insert, ascending.
+template <class ForEachIndex>
+void PointGrid::build(ForEachIndex&& forEachInserted) {
+  const std::vector<Vec3>& points = points_;
   size_t count = 0;
-  Vec3 top = Vec3::Zero();
-  for (size_t i = 0; i < points.size(); ++i)
-    if (inserted(i)) {
-      origin_ = count ? origin_.cwiseMin(points[i]) : points[i];
-      top = count++ ? top.cwiseMax(points[i]) : points[i];
-    }
+  Vec3 lo = Vec3::Constant(INFINITY), top = Vec3::Constant(-INFINITY);
+  forEachInserted([&](size_t i) {
+    lo = lo.cwiseMin(points[i]);
+    top = top.cwiseMax(points[i]);
+    ++count;
+  });
+  if (count == 0) lo = top = Vec3::Zero();
+  origin_ = lo;
   // floor is monotonic: the box's top corner has the largest coordinates.
   const Coord hi = coordOf(top);
   ny_ = hi.y + 2;
@@ -81,37 +108,45 @@ PointGrid::PointGrid(const std::vector<Vec3>& points, float cellMm, const std::v
       cellKey_.push_back(key);
       cellStart_.push_back(uint32_t(order_.size()));
     }
-    pointCell_[i] = int32_t(cellKey_.size() - 1);
     order_.push_back(i);
   };
   if (indexBits + keyBits <= 64) {
     std::vector<uint64_t> packed;
     packed.reserve(count);
-    for (size_t i = 0; i < points.size(); ++i)
-      if (inserted(i)) packed.push_back(keyOf(coordOf(points[i])) << indexBits | i);
+    forEachInserted([&](size_t i) { packed.push_back(keyOf(coordOf(points[i])) << indexBits | i); });
     radixSort(packed, indexBits, indexBits + keyBits);
     const uint64_t indexMask = (uint64_t(1) << indexBits) - 1;
     for (uint64_t v : packed) append(v >> indexBits, uint32_t(v & indexMask));
   } else {  // a cloud spread over billions of cells
     std::vector<std::pair<uint64_t, uint32_t>> keyed;
     keyed.reserve(count);
-    for (size_t i = 0; i < points.size(); ++i)
-      if (inserted(i)) keyed.emplace_back(keyOf(coordOf(points[i])), uint32_t(i));
+    forEachInserted([&](size_t i) { keyed.emplace_back(keyOf(coordOf(points[i])), uint32_t(i)); });
     std::sort(keyed.begin(), keyed.end());
     for (const auto& [key, i] : keyed) append(key, i);
   }
   cellStart_.push_back(uint32_t(order_.size()));
   position_.resize(order_.size());
-  for (size_t k = 0; k < order_.size(); ++k) position_[k] = points[order_[k]];
   slotBits_ = 4;
   while ((size_t(1) << slotBits_) < 2 * cellKey_.size()) ++slotBits_;
-  slots_.assign(size_t(1) << slotBits_, Slot{kEmpty, 0});
-  const size_t mask = slots_.size() - 1;
-  for (size_t c = 0; c < cellKey_.size(); ++c) {
-    size_t s = hashSlot(cellKey_[c], slotBits_);
-    while (slots_[s].key != kEmpty) s = (s + 1) & mask;
-    slots_[s] = {cellKey_[c], uint32_t(c)};
-  }
+  // The rest is random memory access, four independent parts on both cores:
+  // the positions (two halves), each point's cell, the hash table.
+  const size_t n = order_.size();
+  parallelFor(4, [&](size_t part) {
+    if (part < 2) {
+      for (size_t k = n * part / 2; k < n * (part + 1) / 2; ++k) position_[k] = points[order_[k]];
+    } else if (part == 2) {
+      for (size_t c = 0; c < cellKey_.size(); ++c)
+        for (uint32_t k = cellStart_[c]; k < cellStart_[c + 1]; ++k) pointCell_[order_[k]] = int32_t(c);
+    } else {
+      slots_.assign(size_t(1) << slotBits_, Slot{kEmpty, 0});
+      const size_t mask = slots_.size() - 1;
+      for (size_t c = 0; c < cellKey_.size(); ++c) {
+        size_t s = hashSlot(cellKey_[c], slotBits_);
+        while (slots_[s].key != kEmpty) s = (s + 1) & mask;
+        slots_[s] = {cellKey_[c], uint32_t(c)};
+      }
+    }
+  });
 }
 
 int64_t PointGrid::findCell(uint64_t key) const {
@@ -155,7 +190,7 @@ float PointGrid::nearestOtherSquared(uint32_t i) const {
   const Vec3 q = points_[i];
   for (uint32_t c : cellsAround(coordOf(q))) {
     const Vec3* at = cellPositions(c);
-    for (const uint32_t* p = cellBegin(c); p != cellEnd(c); ++p, ++at)
+    for (const uint32_t *p = cellBegin(c), *end = cellEnd(c); p != end; ++p, ++at)
       if (*p != i) best = std::min(best, (*at - q).squaredNorm());
   }
   return best;
@@ -163,12 +198,21 @@ float PointGrid::nearestOtherSquared(uint32_t i) const {
 
 std::vector<uint32_t> PointGrid::within(const Vec3& q, float radiusMm,
                                         const std::vector<uint8_t>& mask) const {
+  NearCells none;
+  return within(q, radiusMm, mask, none);
+}
+
+std::vector<uint32_t> PointGrid::within(const Vec3& q, float radiusMm, const std::vector<uint8_t>& mask,
+                                        NearCells& last) const {
+  const Coord at = coordOf(q);
+  if (at.x != last.x || at.y != last.y || at.z != last.z) last = {at.x, at.y, at.z, cellsAround(at)};
   const float r2 = radiusMm * radiusMm;
   std::vector<uint32_t> out;
-  for (uint32_t c : cellsAround(coordOf(q))) {
-    const Vec3* at = cellPositions(c);
-    for (const uint32_t* p = cellBegin(c); p != cellEnd(c); ++p, ++at)
-      if ((*at - q).squaredNorm() <= r2 && (mask.empty() || mask[*p])) out.push_back(*p);
+  const uint8_t* use = mask.empty() ? nullptr : mask.data();
+  for (uint32_t c : last.cells) {
+    const Vec3* p3 = cellPositions(c);
+    for (const uint32_t *p = cellBegin(c), *end = cellEnd(c); p != end; ++p, ++p3)
+      if ((*p3 - q).squaredNorm() <= r2 && (!use || use[*p])) out.push_back(*p);
   }
   return out;
 }

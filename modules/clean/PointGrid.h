@@ -18,12 +18,23 @@ struct CellList {
   const uint32_t* end() const { return cell + count; }
 };
 
+// The cells round the last query's cell, kept for the next query: a plane fit
+// asks at a point and then at its foot on the surface, most often in the same
+// cell (each fit its own, on its own thread).
+struct NearCells {
+  int64_t x = -1, y = -1, z = -1;  // the cell's coordinates; -1: none yet
+  CellList cells;
+};
+
 class PointGrid {
 public:
   // Only the finite points with use[i] != 0 are inserted (all finite ones
   // when use is empty). Cells are numbered in (x, y, z) order of their
   // position, and each cell lists its points in ascending index.
   PointGrid(const std::vector<Vec3>& points, float cellMm, const std::vector<uint8_t>& use = {});
+  // Only the finite points of the list (ascending indices): the same grid as
+  // with the mask of those points, at the cost of the list, not of all points.
+  PointGrid(const std::vector<Vec3>& points, float cellMm, const std::vector<uint32_t>& indices);
 
   size_t cellCount() const { return cellStart_.size() - 1; }
   // The points of cell c (indices into the constructor's points).
@@ -49,6 +60,9 @@ public:
   // (dx, dy, dz) order of their cells; with a mask, only those with mask[i] != 0.
   std::vector<uint32_t> within(const Vec3& q, float radiusMm,
                                const std::vector<uint8_t>& mask = {}) const;
+  // The same, the cells looked up only when q lies in another cell than the last query's.
+  std::vector<uint32_t> within(const Vec3& q, float radiusMm, const std::vector<uint8_t>& mask,
+                               NearCells& last) const;
   // The squared distance from inserted point i to the nearest other point in
   // its cell and the 26 around it; infinity when there is none.
   float nearestOtherSquared(uint32_t i) const;
@@ -60,6 +74,8 @@ private:
   struct Coord {
     int64_t x, y, z;
   };
+  template <class ForEachIndex>
+  void build(ForEachIndex&& forEachInserted);
   Coord coordOf(const Vec3& p) const;
   uint64_t keyOf(const Coord& c) const;
   CellList cellsAround(const Coord& c) const;
@@ -96,20 +112,21 @@ void PointGrid::forEachCell(size_t first, size_t last, bool forwardOnly, F&& f) 
       if (!forwardOnly || dx > 0 || (dx == 0 && dy >= 0)) offset[columns++] = (dx * ny_ + dy) * nz_;
   const size_t n = cellKey_.size();
   if (first >= last || last > n) return;
+  const uint64_t* keys = cellKey_.data();  // locals: the cursors stay in registers
   size_t cursor[9];
   for (int k = 0; k < columns; ++k)
-    cursor[k] = size_t(std::lower_bound(cellKey_.begin(), cellKey_.end(),
-                                        uint64_t(int64_t(cellKey_[first]) + offset[k]) - 1) -
-                       cellKey_.begin());
+    cursor[k] = size_t(std::lower_bound(keys, keys + n, uint64_t(int64_t(keys[first]) + offset[k]) - 1) - keys);
   for (size_t c = first; c < last; ++c) {
     CellList list;
+    const int64_t key = int64_t(keys[c]);
     for (int k = 0; k < columns; ++k) {
-      const uint64_t centre = uint64_t(int64_t(cellKey_[c]) + offset[k]);
+      const uint64_t centre = uint64_t(key + offset[k]);
       // own column, forward: only the cell above
       const uint64_t lo = forwardOnly && offset[k] == 0 ? centre + 1 : centre - 1;
-      size_t& j = cursor[k];
-      while (j < n && cellKey_[j] < lo) ++j;
-      for (size_t i = j; i < n && cellKey_[i] <= centre + 1; ++i) list.cell[list.count++] = uint32_t(i);
+      size_t j = cursor[k];
+      while (j < n && keys[j] < lo) ++j;
+      cursor[k] = j;
+      for (size_t i = j; i < n && keys[i] <= centre + 1; ++i) list.cell[list.count++] = uint32_t(i);
     }
     f(c, list);
   }

@@ -36,16 +36,33 @@ PointGrid neighbourGrid(const std::vector<Vec3>& pts, const CleanOptions& opt, d
 // minNeighbours others within the radius among the points of the given cells.
 bool hasNeighbours(const PointGrid& grid, const Vec3& q, float r2, int minNeighbours,
                    const uint32_t* cellsBegin, const uint32_t* cellsEnd, int& count) {
+  int found = count;  // a local: the count through a reference was reloaded and stored on every point
   for (const uint32_t* n = cellsBegin; n != cellsEnd; ++n) {
-    for (const Vec3* at = grid.cellPositions(*n); at != grid.cellPositions(*n + 1) && count < minNeighbours; ++at)
-      count += (*at - q).squaredNorm() <= r2;
-    if (count >= minNeighbours) return true;
+    const Vec3 *at = grid.cellPositions(*n), *end = grid.cellPositions(*n + 1);
+    for (; at != end && found < minNeighbours; ++at) found += (*at - q).squaredNorm() <= r2;
+    if (found >= minNeighbours) {
+      count = found;
+      return true;
+    }
   }
+  count = found;
   return false;
 }
 
+// The cells of around but own, those next to own in the cell order (its
+// column's) first.
+CellList othersNearFirst(const CellList& around, uint32_t own) {
+  CellList out;
+  for (uint32_t c : around)
+    if (c != own && c + 1 >= own && c <= own + 1) out.cell[out.count++] = c;
+  for (uint32_t c : around)
+    if (c + 1 < own || c > own + 1) out.cell[out.count++] = c;
+  return out;
+}
+
 // Points with fewer than minNeighbours others within the cell size; most
-// find them in their own cell, the others in the neighbouring cells.
+// find them in their own cell, the others in the neighbouring cells (those of
+// their own column first: they lie next to it in memory).
 void markStrayPoints(const std::vector<Vec3>& pts, const PointGrid& grid, float radius,
                      int minNeighbours, std::vector<uint8_t>& cause) {
   const float r2 = radius * radius;
@@ -54,11 +71,11 @@ void markStrayPoints(const std::vector<Vec3>& pts, const PointGrid& grid, float 
   auto markCell = [&](size_t c, const CellList& around) {
     const uint32_t own = uint32_t(c);
     const Vec3* at = grid.cellPositions(c);
+    CellList others;  // built when a point needs them
     for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p, ++at) {
       int count = -1;  // the point finds itself
       if (hasNeighbours(grid, *at, r2, minNeighbours, &own, &own + 1, count)) continue;
-      CellList others = around;  // its own cell is counted already
-      others.count = int(std::remove(others.cell, others.cell + others.count, own) - others.cell);
+      if (others.count == 0) others = othersNearFirst(around, own);
       if (!hasNeighbours(grid, *at, r2, minNeighbours, others.begin(), others.end(), count))
         cause[*p] = uint8_t(PointCause::Outlier);
     }
@@ -76,111 +93,160 @@ struct UnionFind {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
   }
-  void unite(uint32_t a, uint32_t b) { parent[find(a)] = find(b); }
+  // The later root under the earlier: the cells are united in order, so the
+  // roots stay at the parts' first cells and the paths short.
+  void unite(uint32_t a, uint32_t b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
 };
 
+// A connected part of the body points, as the grid cells it is made of (a
+// cell belongs to one part; its body points are the part's).
 struct Component {
-  std::vector<uint32_t> points;
+  std::vector<uint32_t> cells;
+  size_t pointCount = 0;
   Vec3 lo = Vec3::Constant(1e30f), hi = Vec3::Constant(-1e30f);
   double size() const { return double((hi - lo).norm()); }
+  // f(i, position) for each of its points.
+  template <class F>
+  void forEachPoint(const PointGrid& grid, const std::vector<uint8_t>& cause, F&& f) const {
+    for (uint32_t c : cells) {
+      const Vec3* at = grid.cellPositions(c);
+      for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p, ++at)
+        if (cause[*p] == kBody) f(*p, *at);
+    }
+  }
 };
 
-// Connected components of the body points: grid cells that touch (26-neighbours).
-std::vector<Component> components(const std::vector<Vec3>& pts, const std::vector<uint8_t>& cause,
-                                  const PointGrid& grid) {
-  std::vector<uint8_t> active(grid.cellCount(), 0);  // cells holding a body point
-  for (size_t c = 0; c < grid.cellCount(); ++c)
-    for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c) && !active[c]; ++p)
-      active[c] = cause[*p] == kBody;
+// Per cell: how many body points it holds and their box.
+struct CellBody {
+  uint32_t count = 0;
+  Vec3 lo = Vec3::Constant(1e30f), hi = Vec3::Constant(-1e30f);
+};
+
+std::vector<CellBody> bodyPerCell(const std::vector<uint8_t>& cause, const PointGrid& grid) {
+  std::vector<CellBody> out(grid.cellCount());
+  parallelFor(8, [&](size_t r) {  // cells write only their own slot
+    const size_t n = grid.cellCount();
+    for (size_t c = n * r / 8; c < n * (r + 1) / 8; ++c) {
+      CellBody& b = out[c];
+      const Vec3* at = grid.cellPositions(c);
+      for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p, ++at)
+        if (cause[*p] == kBody) {
+          ++b.count;
+          b.lo = b.lo.cwiseMin(*at);
+          b.hi = b.hi.cwiseMax(*at);
+        }
+    }
+  });
+  return out;
+}
+
+// Connected components of the body points: grid cells that touch (26-neighbours),
+// in the order of their first cell.
+std::vector<Component> components(const std::vector<uint8_t>& cause, const PointGrid& grid) {
+  const std::vector<CellBody> body = bodyPerCell(cause, grid);
   UnionFind uf(grid.cellCount());
   grid.forEachCell(true, [&](size_t c, const CellList& after) {  // each touching pair once
-    if (active[c])
+    if (body[c].count)
       for (uint32_t n : after)
-        if (active[n]) uf.unite(uint32_t(c), n);
+        if (body[n].count) uf.unite(uint32_t(c), n);
   });
   std::vector<int> slot(grid.cellCount(), -1);
   std::vector<Component> out;
   for (size_t c = 0; c < grid.cellCount(); ++c) {
-    if (!active[c]) continue;
+    if (!body[c].count) continue;
     const uint32_t root = uf.find(uint32_t(c));
     if (slot[root] < 0) {
       slot[root] = int(out.size());
       out.emplace_back();
     }
     Component& comp = out[size_t(slot[root])];
-    const Vec3* at = grid.cellPositions(c);
-    for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p, ++at) {
-      if (cause[*p] != kBody) continue;
-      comp.points.push_back(*p);
-      comp.lo = comp.lo.cwiseMin(*at);
-      comp.hi = comp.hi.cwiseMax(*at);
-    }
+    comp.cells.push_back(uint32_t(c));
+    comp.pointCount += body[c].count;
+    comp.lo = comp.lo.cwiseMin(body[c].lo);
+    comp.hi = comp.hi.cwiseMax(body[c].hi);
   }
   return out;
 }
 
-bool nearFloor(const std::vector<Vec3>& pts, const Component& comp,
+bool nearFloor(const PointGrid& grid, const std::vector<uint8_t>& cause, const Component& comp,
                const std::optional<FloorPlane>& floor, double heightMm) {
   if (!floor) return false;
-  for (uint32_t i : comp.points)
-    if (floor->height(pts[i]) > heightMm) return false;
-  return true;
+  bool near = true;
+  comp.forEachPoint(grid, cause, [&](uint32_t, const Vec3& p) { near = near && floor->height(p) <= heightMm; });
+  return near;
 }
 
 // A small part within attachDistanceMm of the body is the body seen sparsely
 // (the crotch and armpit vaults, where the scanner reaches few points), not a
 // separate object: removing it moved the demo's phantom07 crotch 17 mm up.
-bool attachedToBody(const std::vector<Vec3>& pts, const Component& part, const PointGrid& bodyGrid,
-                    const CleanOptions& opt) {
-  for (uint32_t i : part.points)
-    if (bodyGrid.anyWithin(pts[i], float(opt.attachDistanceMm))) return true;
-  return false;
+bool attachedToBody(const PointGrid& grid, const std::vector<uint8_t>& cause, const Component& part,
+                    const PointGrid& bodyGrid, const CleanOptions& opt) {
+  bool attached = false;
+  part.forEachPoint(grid, cause, [&](uint32_t, const Vec3& p) {
+    attached = attached || bodyGrid.anyWithin(p, float(opt.attachDistanceMm));
+  });
+  return attached;
 }
 
 bool mayAttach(const Component& part, const Component& body, const CleanOptions& opt) {
-  return &part != &body && part.points.size() <= size_t(opt.maxAttachedPoints);
+  return &part != &body && part.pointCount <= size_t(opt.maxAttachedPoints);
+}
+
+bool inBox(const Vec3& p, const Vec3& lo, const Vec3& hi) {
+  return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
 }
 
 // The body's points that can lie within attachDistanceMm of a small part: those
 // in the parts' boxes grown by that distance (a grid of all of them cost as
-// much as the rest of the step when one stray cluster was near).
-std::vector<uint8_t> bodyNearSmallParts(const std::vector<Vec3>& pts, const std::vector<Component>& comps,
-                                        const Component& body, const CleanOptions& opt) {
+// much as the rest of the step when one stray cluster was near), ascending.
+// The body's cells whose box misses them all are passed over.
+std::vector<uint32_t> bodyNearSmallParts(const PointGrid& grid, const std::vector<uint8_t>& cause,
+                                         const std::vector<Component>& comps, const Component& body,
+                                         const CleanOptions& opt) {
   std::vector<std::pair<Vec3, Vec3>> boxes;
   const Vec3 grow = Vec3::Constant(float(opt.attachDistanceMm));
   for (const Component& c : comps)
     if (mayAttach(c, body, opt)) boxes.emplace_back(c.lo - grow, c.hi + grow);
-  std::vector<uint8_t> near(pts.size(), 0);
-  for (uint32_t i : body.points)
-    for (const auto& [lo, hi] : boxes)
-      if ((pts[i].array() >= lo.array()).all() && (pts[i].array() <= hi.array()).all()) {
-        near[i] = 1;
-        break;
-      }
+  std::vector<uint32_t> near;
+  for (uint32_t c : body.cells) {
+    const Vec3* at = grid.cellPositions(c);
+    for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p, ++at)
+      if (cause[*p] == kBody)
+        for (const auto& [lo, hi] : boxes)
+          if (inBox(*at, lo, hi)) {
+            near.push_back(*p);
+            break;
+          }
+  }
+  std::sort(near.begin(), near.end());
   return near;
 }
 
 void markObjects(const std::vector<Vec3>& pts, const PointGrid& grid,
                  const std::optional<FloorPlane>& floor, const CleanOptions& opt,
                  std::vector<uint8_t>& cause) {
-  const std::vector<Component> comps = components(pts, cause, grid);
+  const std::vector<Component> comps = components(cause, grid);
   const Component* body = nullptr;
   for (const Component& c : comps)
     if (c.size() >= opt.minBodySizeMm && c.size() <= opt.maxBodySizeMm &&
-        (!body || c.points.size() > body->points.size()))
+        (!body || c.pointCount > body->pointCount))
       body = &c;
   if (!body) return;
   std::optional<PointGrid> bodyGrid;  // made only when a small part needs it
   for (const Component& c : comps) {
     if (&c == body) continue;
     if (mayAttach(c, *body, opt)) {
-      if (!bodyGrid) bodyGrid.emplace(pts, float(opt.attachDistanceMm), bodyNearSmallParts(pts, comps, *body, opt));
-      if (attachedToBody(pts, c, *bodyGrid, opt)) continue;
+      if (!bodyGrid)
+        bodyGrid.emplace(pts, float(opt.attachDistanceMm), bodyNearSmallParts(grid, cause, comps, *body, opt));
+      if (attachedToBody(grid, cause, c, *bodyGrid, opt)) continue;
     }
-    const PointCause why = nearFloor(pts, c, floor, opt.platformHeightMm) ? PointCause::Floor
-                           : c.points.size() < size_t(opt.minObjectPoints) ? PointCause::Outlier
-                                                                            : PointCause::Object;
-    for (uint32_t i : c.points) cause[i] = uint8_t(why);
+    const PointCause why = nearFloor(grid, cause, c, floor, opt.platformHeightMm) ? PointCause::Floor
+                           : c.pointCount < size_t(opt.minObjectPoints)          ? PointCause::Outlier
+                                                                                  : PointCause::Object;
+    c.forEachPoint(grid, cause, [&](uint32_t i, const Vec3&) { cause[i] = uint8_t(why); });
   }
 }
 

@@ -90,12 +90,16 @@ fs::path MemoryBound::dir_;
 }  // namespace
 
 TEST_F(MemoryBound, FiveMillionPointsAreProcessedUnderTwoGigabytes) {
-  // The scan repeats one body with 1 mm of jitter, so its noise (about 1 mm) would start the clean
-  // step's noise reduction on 5M points of a clamped 4 mm radius: minutes in release and over
-  // this test's limit under the sanitizers (docs/cleaning.md). Memory is what this test holds.
-  const Measured m = runMeasured({"process", (dir_ / "dense.ply").string(), "--out", (dir_ / "out").string(),
-                                  "--clean.target_noise_mm=0"},
-                                 800);
+  // The scan repeats one body with 1 mm of jitter, so its noise (about 1 mm) starts the clean
+  // step's noise reduction on all 5M points, hundreds of neighbours each within the clamped 4 mm
+  // radius: it thins them (docs/cleaning.md "Speed"), 38 s in release instead of 153 s. Under
+  // AddressSanitizer (about 10x slower: some 6-7 minutes against this test's 800 s, not measured)
+  // it stays off; memory is what this test holds, and test_clean runs the reduction there.
+  std::vector<std::string> args = {"process", (dir_ / "dense.ply").string(), "--out", (dir_ / "out").string()};
+#ifdef __SANITIZE_ADDRESS__
+  args.push_back("--clean.target_noise_mm=0");
+#endif
+  const Measured m = runMeasured(args, 800);
   std::cout << "[memory] 5M points: exit " << m.exitCode << ", peak RSS " << m.peakRssKb / 1024 << " MB\n"
             << m.err;
   ASSERT_TRUE(m.finished) << "killed or crashed\n" << m.err;
