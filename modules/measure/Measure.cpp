@@ -62,6 +62,7 @@ Measurements measureMesh(const std::vector<Vec3>& vertices, const std::vector<Tr
     const MeshSections body(vertices, faces, vertexPart, options.armRule, MeshSections::InputChecked{});
     Measurements m = BodyMeasurer(body, options).measure(landmarks);
     mesh.addVolume(mesh.volumeLitres(), m);
+    addBustRingDeficit(options, m);
     return m;
   }
   const Vec3& left = landmarks->leftArmpit.position;
@@ -95,7 +96,28 @@ Measurements measureMesh(const std::vector<Vec3>& vertices, const std::vector<Tr
   mesh.addShoulders(shoulders, m);
   mesh.addLimbSizes(limbs, m);
   mesh.addVolume(litres, m);
+  addBustRingDeficit(options, m);
   return m;
+}
+
+MeasureOptions bodyMeshOptions() {
+  MeasureOptions o;
+  o.buttockPlateau = 1.5;
+  o.buttockPlateauShare = 0.7;
+  o.bustPlateau = 0.5;
+  o.bustPlateauShare = 0.7;
+  // The rings carry the scan's noise (a few tenths of a mm from ring to
+  // ring): the fold search smooths the front profile as on scan points.
+  o.profileSmoothing = o.cloudProfileSmoothing;
+  o.bustRingDeficit = kBustRingDeficitMm;
+  return o;
+}
+
+void addBustRingDeficit(const MeasureOptions& options, Measurements& m) {
+  const auto bust = m.get("bust");
+  const auto level = m.levels.find("bust");
+  if (!bust || level == m.levels.end() || options.bustRingDeficit == 0) return;
+  m.set("bust", *bust + options.bustRingDeficit, level->second);
 }
 
 Measurements measureCloud(const std::vector<Vec3>& points, const std::vector<uint8_t>& labels,

@@ -117,7 +117,26 @@ struct MeasureOptions {
   std::map<std::string, Vec3> givenLandmarks;
   // body_mass_kg = body_volume_l * density (kg/L).
   double density = 1.04;
+  // Added to the bust girth, mm: kBustRingDeficitMm for the ring meshes this
+  // project builds (a processed body, a morph), 0 for any other surface.
+  double bustRingDeficit = 0.0;
 };
+
+// The body meshes built of 72-ray rings (processed bodies and the morphs made
+// of them) round the breast apexes a tape touches off: their bust girth reads
+// about this much short (5.6 mm mean, sd 1.0 mm, at the true level on the 30
+// public scans, whatever the noise; docs/measurements.md). Morphs inherit it
+// from the bodies they are made of, so they get it back the same way.
+constexpr double kBustRingDeficitMm = 5.5;
+
+// The options the measure step takes a body mesh with by default (its
+// parameters' defaults): the plateau levels, the rings' profile smoothing and
+// the bust's ring deficit. measureBodyFile reads body files with them, so
+// `measure` of a body reads what `process` reported.
+MeasureOptions bodyMeshOptions();
+
+// Adds options.bustRingDeficit to m's bust, when m has one (measureMesh does).
+void addBustRingDeficit(const MeasureOptions& options, Measurements& m);
 
 // The landmarks MeasureOptions::givenLandmarks may hold.
 inline const std::vector<std::string>& givenLandmarkNames() {

@@ -22,7 +22,7 @@ std::map<std::string, Vec3> landmarkMap(const Landmarks& landmarks);
 // Every size of the body: measureMesh with the carried levels and landmarks,
 // then the sizes the scan gave as they were taken.
 // The body's density (process --density) replaces options.density.
-Measurements measureBodyFile(const BodyFile& body, const std::string& file, MeasureOptions options = {});
+Measurements measureBodyFile(const BodyFile& body, const std::string& file, MeasureOptions options = bodyMeshOptions());
 
 // The morph in the model's body frame, with its levels and landmarks.
 void writeMorphFile(const std::string& path, const Model& model, const MorphedBody& body);

@@ -27,7 +27,7 @@ struct FitOptions {
   // linear part J is folded into the factors (R <- R J^-1), the rest is kept
   // for Model::inputsFor.
   bool calibrateSizes = true;
-  MeasureOptions measure;
+  MeasureOptions measure = bodyMeshOptions();
 };
 
 class FitAccumulator {

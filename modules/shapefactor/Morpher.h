@@ -18,7 +18,7 @@ struct MorphOptions {
   double tolerance = 0.1;     // closed loop: stop when every gap is below this, mm
   int maxIterations = 16;     // closed loop: Newton steps after the Jacobian
   double jacobianStep = 10.0; // closed loop: finite-difference step, mm
-  MeasureOptions measure;
+  MeasureOptions measure = bodyMeshOptions();
 };
 
 struct MorphOutcome {
@@ -39,7 +39,7 @@ MorphOutcome morphToSizes(const Model& model, const std::map<std::string, double
 // The sizes of a morph: girths at its own carried levels, heights from its
 // landmarks (measureAtLevels, quick path when the model sizes allow it).
 // At the model's density (ModelData::density), whatever options.density says.
-Measurements measureMorph(const Model& model, const MorphedBody& body, MeasureOptions options = {});
+Measurements measureMorph(const Model& model, const MorphedBody& body, MeasureOptions options = bodyMeshOptions());
 
 // "bust=1200 mm is outside the population's range 820.1..1050.3 mm" per size.
 std::vector<std::string> rangeWarnings(const Model& model, const std::map<std::string, double>& requested);

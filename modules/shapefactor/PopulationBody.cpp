@@ -97,6 +97,7 @@ Measurements measureAtLevels(const std::vector<Vec3>& vertices, const BodyMesh& 
   m.set("waist_navel", sections.girth(navel), navel);
   for (int i = 0; i < kLevelCount; ++i)
     m.set(kLevelNames[size_t(i)], sections.girth(levels[size_t(i)]), levels[size_t(i)]);
+  addBustRingDeficit(measure, m);
   return m;
 }
 

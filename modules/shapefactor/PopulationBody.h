@@ -49,21 +49,23 @@ GirthLevels levelsFromPoints(const std::vector<Vec3>& points, size_t vertexCount
 // Reads a body file (shapefactor/BodyFile.h) into the body frame and measures
 // it as `measure` does. Throws sf::Error(BadInput) naming the file that is
 // missing, malformed or not a body file.
-PopulationBody loadPopulationBody(const std::string& path, const MeasureOptions& measure = {});
+PopulationBody loadPopulationBody(const std::string& path, const MeasureOptions& measure = bodyMeshOptions());
 
 // A model's bodies weigh at one density (ModelData::density): throws BadInput
 // naming `file` when `body` was measured with another than `density`.
 void checkSameDensity(double density, const PopulationBody& body, const std::string& file);
 
-// Measures a body-frame mesh (vertices, faces, parts) with its landmarks.
+// Measures a body-frame mesh (vertices, faces, parts) with its landmarks: one
+// of this project's ring meshes (a processed body, a morph, a fit's sample),
+// by default as the measure step does (bodyMeshOptions).
 Measurements measureBody(const std::vector<Vec3>& vertices, const BodyMesh& layout,
-                         const Landmarks& landmarks, const MeasureOptions& measure = {});
+                         const Landmarks& landmarks, const MeasureOptions& measure = bodyMeshOptions());
 
 // measureBody, with the carried girths taken at the given levels (a morph's).
 // If every size in `wanted` comes from the levels, landmarks and height range
 // alone, only those are measured (no level searches: a few times faster).
 Measurements measureAtLevels(const std::vector<Vec3>& vertices, const BodyMesh& layout,
                              const Landmarks& landmarks, const GirthLevels& levels,
-                             const MeasureOptions& measure = {}, const std::vector<std::string>& wanted = {});
+                             const MeasureOptions& measure = bodyMeshOptions(), const std::vector<std::string>& wanted = {});
 
 }  // namespace sf::shapefactor

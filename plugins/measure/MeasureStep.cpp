@@ -18,19 +18,6 @@ void retakeBustOnPoints(const BodyState& s, Measurements& m) {
   m.fromScan.insert("bust");
 }
 
-// The body mesh's rings round the breast apexes off (a parabola per ray over
-// 10 degrees): its bust girth reads a nearly constant amount short (5.6 mm
-// mean, sd 1.0 mm, at the true level on the 30 public scans), whatever the
-// noise, where the points' hull grows with it. The sum is carried like a
-// size taken on the scan: the mesh alone does not give it back.
-void addRingDeficitToBust(double deficit, Measurements& m) {
-  const auto bust = m.get("bust");
-  const auto level = m.levels.find("bust");
-  if (!bust || level == m.levels.end()) return;
-  m.set("bust", *bust + deficit, level->second);
-  m.fromScan.insert("bust");
-}
-
 // The landmarks the sizes were found at join the landmark step's (a
 // landmark the user placed by hand stays where it is).
 void keepMeasuredLandmarks(const Measurements& m, Landmarks& landmarks) {
@@ -52,6 +39,7 @@ public:
             "(docs/measurements.md)."};
   }
   ParameterSchema parameters() const override {
+    const MeasureOptions d = bodyMeshOptions();  // the defaults body files are read with
     return {{"source", ParameterType::Choice, std::string("mesh"), 0, 0, "",
              "Measure the body mesh (smooth, hole-free) or the labelled scan points",
              {"mesh", "cloud"}},
@@ -59,21 +47,21 @@ public:
              "Bust girth from the scan points at the mesh's bust level instead of the mesh's "
              "girth plus bust_ring_deficit (the points' hull grows with noise; "
              "docs/measurements.md)"},
-            {"bust_ring_deficit", ParameterType::Double, 5.5, 0, 20, "mm",
+            {"bust_ring_deficit", ParameterType::Double, d.bustRingDeficit, 0, 20, "mm",
              "Added to the body mesh's bust girth: its rings round off the breast apexes a tape "
              "touches (5.6 mm mean, sd 1.0, at the true level on the 30 public scans)"},
-            {"buttock_plateau", ParameterType::Double, 1.5, 0, 5, "mm",
+            {"buttock_plateau", ParameterType::Double, d.buttockPlateau, 0, 5, "mm",
              "Body mesh: hip level in the run of heights whose back lies within this of the most "
              "posterior point (noise moves the single maximum along the flat back); 0 = that "
              "point itself (docs/measurements.md)"},
-            {"buttock_plateau_share", ParameterType::Double, 0.7, 0, 1, "",
+            {"buttock_plateau_share", ParameterType::Double, d.buttockPlateauShare, 0, 1, "",
              "Where in that run the hip level is: 0 its lower end, 1 its upper end"},
-            {"bust_plateau", ParameterType::Double, 0.5, 0, 5, "mm",
+            {"bust_plateau", ParameterType::Double, d.bustPlateau, 0, 5, "mm",
              "Body mesh: bust level in the run of heights whose breast front lies within this of "
              "the most anterior point; 0 = that point itself (docs/measurements.md)"},
-            {"bust_plateau_share", ParameterType::Double, 0.7, 0, 1, "",
+            {"bust_plateau_share", ParameterType::Double, d.bustPlateauShare, 0, 1, "",
              "Where in that run the bust level is: 0 its lower end, 1 its upper end"},
-            {"density", ParameterType::Double, 1.04, 0.5, 2.0, "kg/L",
+            {"density", ParameterType::Double, d.density, 0.5, 2.0, "kg/L",
              "Body density for body_mass_kg = body_volume_l x density"}};
   }
 
@@ -84,22 +72,24 @@ protected:
   void execute(BodyState& s, const ParameterSet& p) const override {
     const bool useMesh = s.mesh && p.getString(parameters(), "source") == "mesh";
     const Landmarks* lm = s.landmarks ? &*s.landmarks : nullptr;
-    MeasureOptions meshOptions;
+    MeasureOptions meshOptions = bodyMeshOptions();
     meshOptions.buttockPlateau = p.getDouble(parameters(), "buttock_plateau");
     meshOptions.buttockPlateauShare = p.getDouble(parameters(), "buttock_plateau_share");
     meshOptions.bustPlateau = p.getDouble(parameters(), "bust_plateau");
     meshOptions.bustPlateauShare = p.getDouble(parameters(), "bust_plateau_share");
     meshOptions.density = p.getDouble(parameters(), "density");
-    // The rings carry the scan's noise (a few tenths of a mm from ring to
-    // ring): the fold search smooths the front profile as on scan points.
-    meshOptions.profileSmoothing = meshOptions.cloudProfileSmoothing;
+    const bool bustFromPoints = p.getBool(parameters(), "bust_from_points");
+    meshOptions.bustRingDeficit = bustFromPoints ? 0.0 : p.getDouble(parameters(), "bust_ring_deficit");
     if (const auto floor = floorHeight(s)) meshOptions.floorZ = *floor;  // heights from the floor plane
     Measurements m = useMesh
                          ? measureMesh(s.mesh->vertices, s.mesh->faces, s.mesh->part, lm, meshOptions)
                          : measureCloud(s.bodyPoints, s.labels->labels, lm);
-    const bool bustFromPoints = p.getBool(parameters(), "bust_from_points");
     if (useMesh && s.labels && bustFromPoints) retakeBustOnPoints(s, m);
-    if (useMesh && !bustFromPoints) addRingDeficitToBust(p.getDouble(parameters(), "bust_ring_deficit"), m);
+    // measureBodyFile adds the default deficit itself; another one travels as
+    // a size taken here.
+    if (useMesh && !bustFromPoints && meshOptions.bustRingDeficit != bodyMeshOptions().bustRingDeficit &&
+        m.get("bust"))
+      m.fromScan.insert("bust");
     // The mesh's top cap sits below the crown the scanner missed; align restored it.
     if (s.frame && s.frame->stature > 0) {
       m.set("stature", s.frame->stature, s.frame->stature);

@@ -155,7 +155,7 @@ TEST_F(ModelPopulation, QuickMorphMeasurementMatchesTheFullOne) {
   const BodyMesh& layout = model.referenceMesh();
   const std::vector<std::string> sizes = {"stature", "crotch_height", "bust", "underbust", "waist", "hip",
                                          "waist_navel"};
-  const Measurements quick = measureAtLevels(body.vertices, layout, body.landmarks, body.levels, {}, sizes);
+  const Measurements quick = measureAtLevels(body.vertices, layout, body.landmarks, body.levels, bodyMeshOptions(), sizes);
   const Measurements full = measureAtLevels(body.vertices, layout, body.landmarks, body.levels);
   for (const std::string& size : sizes) {
     ASSERT_TRUE(quick.get(size) && full.get(size)) << size;
