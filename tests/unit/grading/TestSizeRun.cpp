@@ -4,6 +4,7 @@
 #include "grading/SizeRun.h"
 #include "GradingTestModel.h"
 #include "measure/ConvexHull.h"
+#include "measure/Measure.h"
 #include "shapefactor/Morpher.h"
 #include <gtest/gtest.h>
 #include <cmath>
@@ -65,8 +66,10 @@ TEST(SizeRun, EveryRowBecomesABodyWhoseTapeLinesMeasureItsGirths) {
     ASSERT_EQ(body.vertices.size(), t.model->vertexCount());
     ASSERT_EQ(body.contours.size(), 3u);
     // The outline is the tape line: its perimeter is the girth measured on
-    // the body, and it is counter-clockwise (positive area).
-    EXPECT_NEAR(convexHullPerimeter(contourOf(body, "bust").outline), body.row.achieved.at("bust"), 0.01);
+    // the body (the bust's with the rings' deficit added back,
+    // kBustRingDeficitMm), and it is counter-clockwise (positive area).
+    EXPECT_NEAR(convexHullPerimeter(contourOf(body, "bust").outline) + kBustRingDeficitMm,
+                body.row.achieved.at("bust"), 0.01);
     const shapefactor::MorphedBody morph = t.model->morph(body.row.requested);
     const Measurements measured = shapefactor::measureMorph(*t.model, morph);
     for (const char* girth : {"waist", "hip"}) {
