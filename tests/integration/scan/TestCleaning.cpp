@@ -11,6 +11,7 @@
 #include "report/BodyReport.h"
 #include "shapefactor/BodyFile.h"
 #include <gtest/gtest.h>
+#include <cstdlib>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -62,6 +63,7 @@ struct Result {
   double noise = 0;
   double hipLevel = 0;  // measured minus true hip height, mm
   double bodyFileGap = 0;  // largest |measure of the written body file - the report's size|
+  std::string failure;     // the pipeline's error on this body; empty when it ran
 };
 
 // One number per size (issue 11): the body file `process` writes measures
@@ -131,7 +133,15 @@ double maxAbs(const std::vector<double>& v) {
 }
 
 // Six of the thirty public scans keep the test's time down.
-const std::vector<std::string> kIds = {"f001", "f006", "f011", "f016", "f021", "f026"};
+// SF_CLEANING_ALL_SCANS=1 takes all thirty (a few minutes; for the figures of
+// docs/cleaning.md, where the landmark medians are the issue's over 30 scans).
+const std::vector<std::string> kIds = [] {
+  if (!std::getenv("SF_CLEANING_ALL_SCANS"))
+    return std::vector<std::string>{"f001", "f006", "f011", "f016", "f021", "f026"};
+  std::vector<std::string> all;
+  for (int i = 1; i <= 30; ++i) all.push_back((i < 10 ? "f00" : "f0") + std::to_string(i));
+  return all;
+}();
 
 }  // namespace
 
@@ -143,11 +153,19 @@ TEST_P(CleaningOnPublicScans, FiguresHoldAndAddedPointsAreRemoved) {
   std::vector<Result> results(kIds.size());
   std::atomic<size_t> next{0};
   auto work = [&] {
-    for (size_t i = next++; i < kIds.size(); i = next++) results[i] = evaluate(runner, kIds[i], v);
+    for (size_t i = next++; i < kIds.size(); i = next++) {
+      try {
+        results[i] = evaluate(runner, kIds[i], v);
+      } catch (const std::exception& e) {  // reported below, not thrown out of the helper thread
+        results[i].failure = e.what();
+      }
+    }
   };
   std::thread helper(work);
   work();
   helper.join();
+  for (size_t i = 0; i < kIds.size(); ++i)
+    ASSERT_TRUE(results[i].failure.empty()) << v.name << " " << kIds[i] << ": " << results[i].failure;
 
   std::vector<double> crotch, left, right;
   std::map<std::string, std::vector<double>> sizes;
