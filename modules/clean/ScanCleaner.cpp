@@ -1,6 +1,7 @@
 #include "clean/ScanCleaner.h"
 #include "clean/NoiseEstimate.h"
 #include "clean/PointGrid.h"
+#include "clean/PoleFinder.h"
 #include "core/ParallelFor.h"
 #include <algorithm>
 #include <cmath>
@@ -248,6 +249,11 @@ void markObjects(const std::vector<Vec3>& pts, const PointGrid& grid,
                                                                                   : PointCause::Object;
     c.forEachPoint(grid, cause, [&](uint32_t i, const Vec3&) { cause[i] = uint8_t(why); });
   }
+  // A column the subject touches (a hand on it) is in the body's component.
+  std::vector<uint32_t> bodyPoints;
+  bodyPoints.reserve(body->pointCount);
+  body->forEachPoint(grid, cause, [&](uint32_t i, const Vec3&) { bodyPoints.push_back(i); });
+  for (uint32_t i : polePoints(pts, bodyPoints, opt.pole)) cause[i] = uint8_t(PointCause::Object);
 }
 
 void removeFloor(const std::vector<Vec3>& pts, const CleanOptions& opt, ScanCleaning& out) {

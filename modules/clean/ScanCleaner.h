@@ -12,6 +12,7 @@
 // Also measures the point spacing and the noise of the body's points, and
 // brings a noisier body to the reference noise (SurfaceDenoise).
 #include "clean/FloorFinder.h"
+#include "clean/PoleFinder.h"
 #include "clean/SurfaceDenoise.h"
 #include "core/ScanCleaning.h"
 #include <vector>
@@ -31,6 +32,7 @@ struct CleanOptions {
   double minBodySizeMm = 900.0;     // a human's bounding-box diagonal, at least
   double maxBodySizeMm = 3000.0;    // ... and at most
   FloorOptions floor;
+  PoleOptions pole;                 // columns and poles the body touches
   DenoiseOptions denoise;           // noisier scans: body points brought to the reference noise
 };
 

@@ -131,3 +131,41 @@ TEST(ScanCleaner, APlaneAloneIsNotTakenForAFloor) {
   EXPECT_FALSE(c.floor.has_value());
   EXPECT_EQ(c.count(PointCause::Body), plane.size());
 }
+
+TEST(ScanCleaner, AColumnTheHandTouchesIsAnObject) {
+  // A column where the phantom's hand reaches (public f009's right hand
+  // touches the degrader's column): connectivity puts it in the body's
+  // component; it must go all the same, and the hand stay.
+  const sf::PhantomScan& p = phantom();
+  const sf::Mat4d toScan = p.truth.bodyToScan;
+  const sf::Mat4d toBody = toScan.inverse();
+  sf::Vec3d hand = sf::Vec3d::Zero();
+  for (size_t i = 0; i < p.cloud.size(); ++i)
+    if (p.truth.labels.labels[i] == uint8_t(sf::Part::LeftArm)) {
+      const sf::Vec3d b = (toBody * p.cloud.points[i].cast<double>().homogeneous()).head<3>();
+      if (b.x() > hand.x()) hand = b;
+    }
+  ASSERT_GT(hand.x(), 250.0);
+  constexpr double kRadius = 40.0;
+  const sf::Vec3d axis(hand.x() + kRadius + 2.0, hand.y(), 0.0);  // the wall 2 mm from the fingertips
+  std::vector<sf::Vec3> points = p.cloud.points;
+  const size_t bodyCount = points.size();
+  for (double z = 0; z <= 2100; z += 4)
+    for (int k = 0; k < 62; ++k) {
+      const double a = 2 * M_PI * k / 62;
+      const sf::Vec3d b = axis + sf::Vec3d(kRadius * std::cos(a), kRadius * std::sin(a), z);
+      points.push_back((toScan * b.homogeneous()).head<3>().cast<float>());
+    }
+  const sf::ScanCleaning c = sf::cleanScan(points);
+  size_t columnRemoved = 0, bodyRemoved = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const bool removed = c.cause[i] != uint8_t(PointCause::Body);
+    (i < bodyCount ? bodyRemoved : columnRemoved) += removed;
+  }
+  std::printf("column touching the hand: %zu of %zu column points removed, %zu of %zu body points\n",
+              columnRemoved, points.size() - bodyCount, bodyRemoved, bodyCount);
+  EXPECT_GE(double(columnRemoved), 0.95 * double(points.size() - bodyCount));
+  EXPECT_LE(double(bodyRemoved), 0.005 * double(bodyCount)) << "the hand stays";
+  // Without the column the search finds nothing in the body.
+  EXPECT_EQ(sf::cleanScan(p.cloud.points).count(PointCause::Object), 0u);
+}
