@@ -6,30 +6,39 @@
 namespace sf {
 namespace {
 
-// Positions along the candidates' long axis (t) and across it (x, y), mm.
+// Positions along the candidates' long axis (t) and across it (x, y), mm, of
+// a sample of them (the search needs cells occupied, not every point).
 struct AxisCoordinates {
+  Eigen::Vector3d mean, axis, u, v;
   std::vector<double> t, x, y;
   double tMin = 0, xMin = 0, yMin = 0, tMax = 0, xMax = 0, yMax = 0;
+  void at(const Vec3& p, double& pt, double& px, double& py) const {
+    const Eigen::Vector3d d = p.cast<double>() - mean;
+    pt = d.dot(axis), px = d.dot(u), py = d.dot(v);
+  }
 };
 
-AxisCoordinates alongLongAxis(const std::vector<Vec3>& points, const std::vector<uint32_t>& candidates) {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (uint32_t i : candidates) mean += points[i].cast<double>();
-  mean /= double(candidates.size());
+AxisCoordinates alongLongAxis(const std::vector<Vec3>& points, const std::vector<uint32_t>& candidates,
+                              size_t stride) {
+  AxisCoordinates c;
+  c.mean = Eigen::Vector3d::Zero();
+  size_t n = 0;
+  for (size_t k = 0; k < candidates.size(); k += stride, ++n) c.mean += points[candidates[k]].cast<double>();
+  c.mean /= double(n);
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (uint32_t i : candidates) {
-    const Eigen::Vector3d d = points[i].cast<double>() - mean;
+  for (size_t k = 0; k < candidates.size(); k += stride) {
+    const Eigen::Vector3d d = points[candidates[k]].cast<double>() - c.mean;
     cov += d * d.transpose();
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(cov);
-  const Eigen::Vector3d axis = eigen.eigenvectors().col(2);
-  const Eigen::Vector3d u = axis.unitOrthogonal(), v = axis.cross(u);
-  AxisCoordinates c;
-  for (uint32_t i : candidates) {
-    const Eigen::Vector3d d = points[i].cast<double>() - mean;
-    c.t.push_back(d.dot(axis));
-    c.x.push_back(d.dot(u));
-    c.y.push_back(d.dot(v));
+  c.axis = eigen.eigenvectors().col(2);
+  c.u = c.axis.unitOrthogonal();
+  c.v = c.axis.cross(c.u);
+  c.t.reserve(n), c.x.reserve(n), c.y.reserve(n);
+  for (size_t k = 0; k < candidates.size(); k += stride) {
+    double t, x, y;
+    c.at(points[candidates[k]], t, x, y);
+    c.t.push_back(t), c.x.push_back(x), c.y.push_back(y);
   }
   const auto range = [](const std::vector<double>& values, double& lo, double& hi) {
     const auto [a, b] = std::minmax_element(values.begin(), values.end());
@@ -138,7 +147,8 @@ PoleLine fitLine(const std::vector<Section>& track, const PoleOptions& o) {
 std::vector<uint32_t> polePoints(const std::vector<Vec3>& points, const std::vector<uint32_t>& candidates,
                                  const PoleOptions& o) {
   if (candidates.size() < 100) return {};
-  const AxisCoordinates c = alongLongAxis(points, candidates);
+  constexpr size_t kSample = 40000;  // about 1 point in 8 of a dense scan: every 20 mm cell still seen
+  const AxisCoordinates c = alongLongAxis(points, candidates, std::max<size_t>(1, candidates.size() / kSample));
   const int slabs = int((c.tMax - c.tMin) / o.slabMm) + 1, nx = int((c.xMax - c.xMin) / o.cellMm) + 1,
             ny = int((c.yMax - c.yMin) / o.cellMm) + 1;
   if (double(slabs) * nx * ny > 5e7) return {};  // not a body's size: nothing to follow
@@ -161,12 +171,14 @@ std::vector<uint32_t> polePoints(const std::vector<Vec3>& points, const std::vec
       }
   std::vector<uint32_t> out;
   if (poles.empty()) return out;
-  for (size_t k = 0; k < candidates.size(); ++k) {
-    const double slab = (c.t[k] - c.tMin) / o.slabMm - 0.5;  // in slab-centre units
+  for (uint32_t i : candidates) {
+    double t, x, y;
+    c.at(points[i], t, x, y);
+    const double slab = (t - c.tMin) / o.slabMm - 0.5;  // in slab-centre units
     for (const PoleLine& p : poles) {
       if (slab < p.firstSlab - 1 || slab > p.lastSlab + 1) continue;
-      if (std::hypot(c.x[k] - (p.x0 + p.dx * slab), c.y[k] - (p.y0 + p.dy * slab)) <= p.radius) {
-        out.push_back(candidates[k]);
+      if (std::hypot(x - (p.x0 + p.dx * slab), y - (p.y0 + p.dy * slab)) <= p.radius) {
+        out.push_back(i);
         break;
       }
     }
