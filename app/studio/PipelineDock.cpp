@@ -178,6 +178,7 @@ void PipelineDock::setRunning(bool running) {
   for (QPushButton* button : {runStep_, runFromHere_, runAll_, runAllScans_})
     button->setEnabled(!running);
   cancel_->setEnabled(running);
+  if (running) runTime_.start();
   if (!running) {
     progress_->setRange(0, 1);
     progress_->setValue(0);
@@ -187,6 +188,10 @@ void PipelineDock::setRunning(bool running) {
 
 void PipelineDock::showProgress(int position, int scanCount, const QString& kind, int stepIndex,
                                 int stepCount) {
+  // Each update repaints the window, which llvmpipe composes whole: a rerun
+  // shorter than this (a landmark drop, ~0.2 s) is not slowed by its own progress.
+  constexpr qint64 kQuietMs = 300;
+  if (runTime_.isValid() && runTime_.elapsed() < kQuietMs) return;
   progress_->setRange(0, scanCount * stepCount);
   progress_->setValue(position * stepCount + stepIndex);
   progressText_->setText(

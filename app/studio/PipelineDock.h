@@ -2,6 +2,7 @@
 // The pipeline panel: the steps in pipeline order with a plugin chooser where
 // several plugins offer a kind, the parameter form of the selected step, run
 // buttons, progress and cancel.
+#include <QElapsedTimer>
 #include <QWidget>
 #include <string>
 
@@ -49,6 +50,7 @@ private:
   ParameterForm* form_;
   QPushButton *runStep_, *runFromHere_, *runAll_, *runAllScans_, *cancel_;
   QProgressBar* progress_;
+  QElapsedTimer runTime_;  // since setRunning(true): short runs (a landmark drop) show no progress
   QLabel* progressText_;
   int formRow_ = -1;
 };

@@ -25,6 +25,7 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QMouseEvent>
+#include <QProgressBar>
 #include <QSettings>
 #include <QSpinBox>
 #include <QTableWidget>
@@ -110,6 +111,23 @@ TEST_F(StudioWindow, TheFitErrorHeatmapShowsHowCloseTheMeshFollowsTheScan) {
   const float median = covered[covered.size() / 2];
   EXPECT_GT(median, 0.1f);
   EXPECT_LT(median, 2.0f);
+}
+
+TEST_F(StudioWindow, ARunAsShortAsALandmarkDropShowsNoProgress) {
+  // Each progress update repaints the window (llvmpipe composes it whole):
+  // the first 0.3 s of a run show none, a longer run shows where it is.
+  auto* dock = window_->findChild<PipelineDock*>();
+  ASSERT_NE(dock, nullptr);
+  auto* bar = dock->findChild<QProgressBar*>();
+  ASSERT_NE(bar, nullptr);
+  dock->setRunning(true);
+  dock->showProgress(0, 1, "segment", 4, 9);
+  EXPECT_EQ(bar->value(), 0);
+  QTest::qWait(350);
+  dock->showProgress(0, 1, "resample", 6, 9);
+  EXPECT_EQ(bar->value(), 6);
+  dock->setRunning(false);
+  EXPECT_EQ(bar->value(), 0);
 }
 
 TEST_F(StudioWindow, EveryViewShowsItsScene) {
