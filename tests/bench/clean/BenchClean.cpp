@@ -6,7 +6,7 @@
 #include "GroundTruth.h"
 #include "clean/PointGrid.h"
 #include "clean/ScanCleaner.h"
-#include "core/HeapReuse.h"
+#include "../HeapReuseMain.h"
 #include "phantom/ScanDegrader.h"
 #include <benchmark/benchmark.h>
 
@@ -72,12 +72,5 @@ BENCHMARK(BM_CleanDenseScan)->MeasureProcessCPUTime()->UseRealTime()->Unit(bench
 BENCHMARK(BM_CleanDenseFloorOutliers)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CleanDenseNoisy)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 
-// BENCHMARK_MAIN with the CLI's heap settings (core/HeapReuse.h).
-int main(int argc, char** argv) {
-  sf::keepFreedHeapForReuse();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+// Timed with the heap settings of the CLI.
+int main(int argc, char** argv) { return sf::bench::runWithHeapReuse(argc, argv); }

@@ -5,9 +5,11 @@
 // body points. A change made for speed must keep them (docs/performance.md).
 //   clean_eval save DIR       results of this build to DIR
 //   clean_eval compare DIR    this build's results against DIR's
+#include "DegradedVariants.h"
 #include "GroundTruth.h"
 #include "clean/ScanCleaner.h"
 #include "phantom/ScanDegrader.h"
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,33 +18,6 @@
 #include <string>
 
 namespace {
-
-struct Case {
-  std::string id, variant;
-  sf::DegradeOptions options;
-};
-
-std::vector<std::pair<std::string, sf::DegradeOptions>> variants() {
-  sf::DegradeOptions floor;
-  floor.floor = true;
-  sf::DegradeOptions turntable = floor;
-  turntable.turntable = true;
-  sf::DegradeOptions outliers;
-  outliers.outlierShare = 0.02;
-  sf::DegradeOptions objects;
-  objects.column = objects.secondCluster = true;
-  sf::DegradeOptions all = turntable;
-  all.outlierShare = 0.02;
-  all.column = all.secondCluster = true;
-  sf::DegradeOptions noisy = floor;
-  noisy.extraNoiseMm = 1.0;
-  noisy.addedNoiseMm = 1.22;
-  sf::DegradeOptions noisiest = all;
-  noisiest.extraNoiseMm = 1.87;
-  noisiest.addedNoiseMm = 2.0;
-  return {{"none", {}},          {"floor", floor}, {"turntable", turntable},       {"outliers", outliers},
-          {"objects", objects},  {"all", all},     {"floor-noise1.2", noisy},     {"all-noise2.0", noisiest}};
-}
 
 struct Saved {
   std::vector<uint8_t> cause;
@@ -141,13 +116,15 @@ int main(int argc, char** argv) {
           id == "dense" ? sf::test::loadGroundTruth(id, std::string(SF_SHARED_DATA_DIR) + "/bench")
                         : sf::test::loadGroundTruth(id);
       const sf::Vec3d floorPoint = sf::test::canonicalToScan(gt, sf::Vec3::Zero()).cast<double>();
-      for (const auto& [variant, options] : variants()) {
+      for (const sf::test::DegradedVariant& variant : sf::test::degradedVariants()) {
         const std::vector<sf::Vec3> points =
-            sf::degradeScan(gt.scan, gt.upInScan.cast<double>(), floorPoint, options).cloud.points;
+            sf::degradeScan(gt.scan, gt.upInScan.cast<double>(), floorPoint, variant.options).cloud.points;
         const auto start = std::chrono::steady_clock::now();
         const Saved now = fromCleaning(sf::cleanScan(points));
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        const std::string name = id + "-" + variant;
+        std::string name = id + "-" + variant.name;
+        for (char& ch : name)  // a file name
+          if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '-') ch = '_';
         if (saving) {
           save(dir / (name + ".clean"), now);
           std::printf("%-22s %7.1f ms saved\n", name.c_str(), ms);

@@ -2,7 +2,7 @@
 // Budget: the whole pipeline has 1.5 s for a 320k-point scan; these three steps
 // aim at <= 300 ms together.
 #include "PopulationData.h"
-#include "core/HeapReuse.h"
+#include "../HeapReuseMain.h"
 #include "measure/Measure.h"
 #include "mesh/BuildMesh.h"
 #include "resample/Resample.h"
@@ -88,13 +88,6 @@ BENCHMARK(BM_Mesh)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SliceResampleMesh)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LandmarkDragRerunDense320k)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SliceResampleMeshDense320k)->Unit(benchmark::kMillisecond);
-// BENCHMARK_MAIN with the heap settings of the Studio and the CLI (core/HeapReuse.h),
-// so the landmark-drag rerun is timed as the Studio runs it.
-int main(int argc, char** argv) {
-  sf::keepFreedHeapForReuse();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+
+// Timed with the heap settings of the CLI and the Studio.
+int main(int argc, char** argv) { return sf::bench::runWithHeapReuse(argc, argv); }

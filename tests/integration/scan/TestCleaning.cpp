@@ -2,6 +2,7 @@
 // (floor, turntable, flying pixels, a column, more noise): landmarks, parts
 // and sizes must stay within the clean-scan figures, and the added points
 // must be the ones removed (docs/cleaning.md, issue figures).
+#include "DegradedVariants.h"
 #include "GroundTruth.h"
 #include "NoisyPhantom.h"
 #include "PipelineRunner.h"
@@ -24,37 +25,8 @@ namespace {
 
 using sf::PointCause;
 
-struct Variant {
-  const char* name;
-  sf::DegradeOptions options;
-};
-
-std::vector<Variant> variants() {
-  sf::DegradeOptions floor;
-  floor.floor = true;
-  sf::DegradeOptions turntable;
-  turntable.floor = turntable.turntable = true;
-  sf::DegradeOptions outliers;
-  outliers.outlierShare = 0.02;
-  sf::DegradeOptions objects;
-  objects.column = objects.secondCluster = true;
-  sf::DegradeOptions all = turntable;
-  all.outlierShare = 0.02;
-  all.column = all.secondCluster = true;
-  sf::DegradeOptions noisy = floor;
-  noisy.extraNoiseMm = 1.0;  // 0.7 on the scan: 1.22 in all
-  noisy.addedNoiseMm = 1.22;
-  sf::DegradeOptions middle = turntable;
-  middle.outlierShare = 0.02;
-  middle.extraNoiseMm = 1.44;  // 1.6 in all
-  middle.addedNoiseMm = 1.6;
-  sf::DegradeOptions noisiest = all;
-  noisiest.extraNoiseMm = 1.87;  // 2.0 in all
-  noisiest.addedNoiseMm = 2.0;
-  return {{"none", {}},              {"floor", floor},         {"turntable", turntable}, {"outliers 2%", outliers},
-          {"column+cluster", objects}, {"all", all},          {"floor, noise 1.2", noisy},
-          {"turntable, outliers, noise 1.6", middle}, {"all, noise 2.0", noisiest}};
-}
+using Variant = sf::test::DegradedVariant;
+const auto variants = sf::test::degradedVariants;
 
 struct Result {
   double crotch = 0, left = 0, right = 0, parts = 0;
