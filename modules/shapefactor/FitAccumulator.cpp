@@ -293,6 +293,7 @@ Model FitAccumulator::solve(const FitOptions& options) const {
   d.reference = options.reference;
   d.ridge = options.ridge;
   d.density = options.measure.density;
+  d.bustRingDeficit = options.measure.bustRingDeficit;
   d.members = members_;
   d.layout = layout_;
   d.population.count = n_;

@@ -39,6 +39,10 @@ struct ModelData {
   // kg/L of body_mass_kg: the density the bodies were measured with, so the
   // model's morphs weigh what its bodies weighed.
   double density = MeasureOptions{}.density;
+  // mm its morphs' bust girth gets back for the rings' rounding, as its bodies'
+  // did (MeasureOptions::bustRingDeficit); 0 in models fit before it travelled,
+  // whose sizes were taken without it.
+  double bustRingDeficit = kBustRingDeficitMm;
   PopulationSizes population;
   std::vector<std::string> members;    // names of the fitted bodies
   BodyMesh layout;                     // faces, part, rings; vertices = reference body

@@ -99,6 +99,7 @@ std::string sidecarJson(const Model& model, const std::string& plyName) {
       {"reference", q(d.reference)},
       {"ridge", d.ridge},
       {"density_kg_per_l", d.density},
+      {"bust_ring_deficit_mm", d.bustRingDeficit},
       {"population", QJsonObject{{"n", d.population.count},
                                  {"members", stringsJson(d.members)},
                                  {"mean", toJson(d.population.mean)},
@@ -216,6 +217,10 @@ void readSizes(const SidecarReader& reader, ModelData& d) {
   d.density = root.value("density_kg_per_l").toDouble(MeasureOptions{}.density);
   if (!(d.density >= 0.5 && d.density <= 2.0))
     throwBadInput(reader.name(), "density_kg_per_l outside 0.5..2 kg/L");
+  // Models written before it travelled measured their morphs without it.
+  d.bustRingDeficit = root.value("bust_ring_deficit_mm").toDouble(0.0);
+  if (!(d.bustRingDeficit >= 0.0 && d.bustRingDeficit <= 20.0))
+    throwBadInput(reader.name(), "bust_ring_deficit_mm outside 0..20 mm");
   if (root.contains("size_jacobian")) d.sizeJacobian = reader.numbers(root, "size_jacobian", m * m);
   if (root.contains("size_calibration")) {
     const QJsonObject c = root.value("size_calibration").toObject();

@@ -93,6 +93,7 @@ int closeLoop(MorphProbe& probe, std::vector<double>& g, const std::vector<int>&
 
 Measurements measureMorph(const Model& model, const MorphedBody& body, MeasureOptions options) {
   options.density = model.data().density;
+  options.bustRingDeficit = model.data().bustRingDeficit;  // as the model's sizes were taken
   const BodyMesh& layout = model.referenceMesh();
   return measureAtLevels(body.vertices, layout, body.landmarks, body.levels, options, model.sizes());
 }

@@ -224,5 +224,20 @@ TEST_F(ModelFileTest, PlyWithoutFactorsIsRejected) {
   expectBadInput("model.ply", "no vertex property 'r_bust_x'");
 }
 
+TEST_F(ModelFileTest, TheBustRingDeficitTravelsAndOldModelsKeepTheirs) {
+  // Morphs are measured as the model's sizes were: a model fit before the
+  // deficit travelled took its sizes without it.
+  EXPECT_EQ(readModel(path_).data().bustRingDeficit, kBustRingDeficitMm);
+  std::string json = readText(modelSidecarPath(path_));
+  const size_t at = json.find("\"bust_ring_deficit_mm\"");
+  ASSERT_NE(at, std::string::npos);
+  json.erase(at, json.find('\n', at) - at + 1);  // a sidecar written before it travelled
+  writeText(modelSidecarPath(path_), json);
+  EXPECT_EQ(readModel(path_).data().bustRingDeficit, 0.0);
+  writeModel(path_, *model_);
+  setSidecarNumber("bust_ring_deficit_mm", "-3");
+  expectBadInput("model.json", "bust_ring_deficit_mm");
+}
+
 }  // namespace
 }  // namespace sf::shapefactor
