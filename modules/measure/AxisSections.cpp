@@ -103,13 +103,34 @@ double AxisSections::girth(double t) const {
   return convexHullPerimeter(points);
 }
 
+namespace {
+
+// The centroid of a convex polygon's area. The mean of its corners would
+// jump as a nearly straight corner joins or leaves the hull (an arm's axis
+// swung 1.5 mrad between a mesh and its copy 1e-4 mm off).
+Eigen::Vector2d areaCentroid(const std::vector<Vec2>& hull) {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero(), mean = Eigen::Vector2d::Zero();
+  double twiceArea = 0;
+  const Eigen::Vector2d origin = hull[0].cast<double>();
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d a = hull[i].cast<double>() - origin;
+    const Eigen::Vector2d b = hull[(i + 1) % hull.size()].cast<double>() - origin;
+    const double cross = a.x() * b.y() - a.y() * b.x();
+    twiceArea += cross;
+    sum += cross * (a + b);
+    mean += hull[i].cast<double>();
+  }
+  if (!(std::abs(twiceArea) > 1e-9)) return mean / double(hull.size());  // a segment or a point
+  return origin + sum / (3.0 * twiceArea);
+}
+
+}  // namespace
+
 Vec3d AxisSections::centreOfPoints(const std::vector<Vec2>& points, double t) const {
   const std::vector<Vec2> hull = convexHull(points);
   if (hull.empty()) return Vec3d::Zero();
-  Vec2 mean = Vec2::Zero();
-  for (const Vec2& p : hull) mean += p;
-  mean /= float(hull.size());
-  return double(mean.x()) * u_ + double(mean.y()) * v_ + t * axis_;
+  const Eigen::Vector2d c = areaCentroid(hull);
+  return c.x() * u_ + c.y() * v_ + t * axis_;
 }
 
 Vec3d AxisSections::centre(double t) const { return centreOfPoints(section(t), t); }

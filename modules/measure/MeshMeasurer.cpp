@@ -220,11 +220,16 @@ Vec3 MeshMeasurer::acromion(Part side, const Vec3& armpit, double midX,
     if (above && !left && !right) tris.push_back(t);
   }
   const AxisSections vertical(vertices_, tris, Vec3d::UnitX());
-  // Least-squares line z = a + b x through the outline's tops every 1 mm.
+  // Least-squares line z = a + b x through the outline's tops at a fixed
+  // number of even steps (about 1 mm apart): a count set by the stretch's
+  // length would add or drop its end sample as the length crosses a whole
+  // mm, and the shoulder width of one mesh moved 0.4 mm with 1e-4 mm of noise.
+  constexpr int kSamples = 41;
   auto fitLine = [&](double from, double to) {
     double n = 0, sx = 0, sz = 0, sxx = 0, sxz = 0;
     const double lo = std::min(from, to), hi = std::max(from, to);
-    for (double x = lo; x <= hi + 1e-9; x += 1.0) {
+    for (int k = 0; k < kSamples; ++k) {
+      const double x = lo + (hi - lo) * k / (kSamples - 1);
       const Vec3 top = extremeCrossing(vertical, x, Vec3d::UnitZ());
       if (!(top.z() > armpit.z())) continue;  // no triangle there
       n += 1, sx += x, sz += top.z(), sxx += x * x, sxz += x * top.z();

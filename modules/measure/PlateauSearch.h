@@ -14,7 +14,9 @@ struct PlateauLevel {
   double extreme = 0;  // the extreme sample's value
 };
 
-// f sampled at low, low + step, ..., high; smallest: minimum, else maximum.
+// f sampled at low, low + step, ... and at high; smallest: minimum, else maximum.
+// The run's ends are interpolated where f leaves the tolerance band, so the
+// centre moves continuously with f except where a second extreme joins the run.
 // Empty samples (f = 0, no section) are skipped. Returns value 0 when every
 // sample is empty.
 PlateauLevel plateauExtreme(const std::function<double(double)>& f, double low, double high,

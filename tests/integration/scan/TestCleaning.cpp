@@ -192,7 +192,7 @@ TEST_P(CleaningOnPublicScans, FiguresHoldAndAddedPointsAreRemoved) {
   EXPECT_LE(meanAbs(sizes["crotch_height"]), 3.0);
   EXPECT_GE(addedShare, 0.90);
   EXPECT_LE(bodyShare, 0.005);
-  for (size_t i = 0; i < kIds.size(); ++i) EXPECT_LE(results[i].bodyFileGap, 0.5) << kIds[i];
+  for (size_t i = 0; i < kIds.size(); ++i) EXPECT_LE(results[i].bodyFileGap, 0.01) << kIds[i];  // float round-off only
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, CleaningOnPublicScans, ::testing::Range<size_t>(0, variants().size()),

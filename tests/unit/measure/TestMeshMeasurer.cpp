@@ -122,6 +122,45 @@ TEST(PlateauSearch, FlatExtremeIsTakenAtThePlateauCentre) {
   EXPECT_NEAR(q.value, 100.0, 1e-9);
 }
 
+// One number per size: a body file read back is its mesh 1e-4 mm off (float
+// round-off of the frame change). The plateau's centre must move that little
+// too, when a sample crosses the band's edge or the search range gains a sample.
+TEST(PlateauSearch, TheCentreMovesContinuouslyWithTheCurveAndTheRange) {
+  // A flat maximum of 10 from 40 to 60 with sloping sides; tolerance 1 puts
+  // the run's ends where the slopes are 1 below, a sample just inside or outside.
+  auto profile = [](double offset) {
+    return [offset](double t) { return 10 - std::max(0.0, 39.0 + offset - t) - std::max(0.0, t - 61.0); };
+  };
+  const double in = plateauExtreme(profile(-1e-6), 0, 100, 2.0, 1.0, false).t;
+  const double out = plateauExtreme(profile(+1e-6), 0, 100, 2.0, 1.0, false).t;
+  EXPECT_NEAR(in, out, 1e-4);
+  EXPECT_NEAR(in, 50.0, 0.01);
+  // The range's last grid sample coming and going (100 - 1e-6 vs 100 + 1e-6
+  // on a 2 mm grid from 0) at a maximum at the range's end.
+  auto rising = [](double t) { return t; };
+  const double shorter = plateauExtreme(rising, 0, 100 - 1e-6, 2.0, 3.0, false).t;
+  const double longer = plateauExtreme(rising, 0, 100 + 1e-6, 2.0, 3.0, false).t;
+  EXPECT_NEAR(shorter, longer, 1e-4);
+  EXPECT_NEAR(shorter, 98.5, 1e-4);
+}
+
+TEST(AxisSections, ASectionsCentreIsItsAreaCentroid) {
+  // An elliptic tube's sections, then with one side flattened: the mean of
+  // the hull's corners would run 9 mm off as 16 corners merge into 2.
+  test::PartMesh tube;
+  test::addEllipticTube(tube, Vec3(0, 0, 0), 40, 20, 0, 100, 11, 72, Part::LeftArm);
+  const AxisSections s(tube.vertices, tube.faces, Vec3d::UnitZ());
+  const Vec3d c = s.centre(50);
+  EXPECT_NEAR(c.x(), 0.0, 1e-3);
+  EXPECT_NEAR(c.y(), 0.0, 1e-3);
+  // The centre of the area moves by the area's change only.
+  for (Vec3& p : tube.vertices)
+    if (p.x() > 30) p.x() = 30;
+  const Vec3d squashed = AxisSections(tube.vertices, tube.faces, Vec3d::UnitZ()).centre(50);
+  EXPECT_LT(squashed.x(), 0.0);  // the area lost on +x
+  EXPECT_GT(squashed.x(), -3.0);
+}
+
 TEST(AxisSections, TiltedTubeSectionsPerpendicularToItsAxisAreItsRings) {
   // A circular tube of radius 30 along a 45-degree axis (an abducted arm):
   // sections perpendicular to the axis are its circles, horizontal ones ellipses.
