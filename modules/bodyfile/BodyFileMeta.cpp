@@ -58,6 +58,7 @@ std::string encodeBodyMeta(const BodyFileMeta& meta) {
                          {"from_scan", numbersJson(meta.fromScan)}};
   if (meta.density > 0) root["density_kg_per_l"] = meta.density;
   if (meta.floorZ) root["floor_z"] = *meta.floorZ;
+  if (meta.bustRingDeficit) root["bust_ring_deficit_mm"] = *meta.bustRingDeficit;
   return std::string(kBodyMetaMarker) + " " +
          QJsonDocument(root).toJson(QJsonDocument::Compact).toStdString();
 }
@@ -101,6 +102,11 @@ std::optional<BodyFileMeta> decodeBodyMeta(const std::string& line, const std::s
       throwBadInput(file, "body metadata: density_kg_per_l outside 0.5..2 kg/L");
   }
   if (root.contains("floor_z")) meta.floorZ = finiteNumber(root.value("floor_z"), "floor_z", file);
+  if (root.contains("bust_ring_deficit_mm")) {
+    meta.bustRingDeficit = finiteNumber(root.value("bust_ring_deficit_mm"), "bust_ring_deficit_mm", file);
+    if (*meta.bustRingDeficit < 0 || *meta.bustRingDeficit > 20)
+      throwBadInput(file, "body metadata: bust_ring_deficit_mm outside 0..20 mm");
+  }
   return meta;
 }
 

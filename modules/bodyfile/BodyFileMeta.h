@@ -24,6 +24,9 @@ struct BodyFileMeta {
   // Body-frame z of the floor plane the heights were taken from (the clean
   // step found one; MeasureOptions::floorZ); none: the body's lowest point.
   std::optional<double> floorZ;
+  // mm the bust girth adds to the mesh's (MeasureOptions::bustRingDeficit);
+  // none: files written before it travelled, read with the default.
+  std::optional<double> bustRingDeficit;
 };
 
 constexpr const char* kBodyMetaMarker = "shapefactor-body";

@@ -37,6 +37,9 @@ struct Measurements {
   // Landmarks found while measuring (Landmarks::kNames names), body frame, mm.
   std::map<std::string, Vec3> points;
   double density = 0;  // kg/L used for body_mass_kg (0: not computed)
+  // mm added to the mesh's bust girth (MeasureOptions::bustRingDeficit):
+  // body files carry it so that measuring one adds the same.
+  double bustRingDeficit = 0;
 
   std::optional<double> get(const std::string& name) const {
     auto it = values.find(name);

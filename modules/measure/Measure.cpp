@@ -118,6 +118,7 @@ void addBustRingDeficit(const MeasureOptions& options, Measurements& m) {
   const auto level = m.levels.find("bust");
   if (!bust || level == m.levels.end() || options.bustRingDeficit == 0) return;
   m.set("bust", *bust + options.bustRingDeficit, level->second);
+  m.bustRingDeficit = options.bustRingDeficit;
 }
 
 Measurements measureCloud(const std::vector<Vec3>& points, const std::vector<uint8_t>& labels,

@@ -93,6 +93,7 @@ BodyFileMeta bodyFileMeta(const BodyState& s) {
   for (const std::string& name : s.measurements->fromScan) meta.fromScan[name] = s.measurements->values.at(name);
   meta.density = s.measurements->density;
   meta.floorZ = floorHeight(s);
+  meta.bustRingDeficit = s.measurements->bustRingDeficit;
   return meta;
 }
 

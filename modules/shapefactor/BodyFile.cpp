@@ -36,6 +36,7 @@ std::map<std::string, Vec3> landmarkMap(const Landmarks& landmarks) {
 Measurements measureBodyFile(const BodyFile& body, const std::string& file, MeasureOptions options) {
   if (body.meta.density > 0) options.density = body.meta.density;
   if (body.meta.floorZ) options.floorZ = *body.meta.floorZ;
+  if (body.meta.bustRingDeficit) options.bustRingDeficit = *body.meta.bustRingDeficit;
   const Landmarks landmarks = landmarksOf(body.meta, file);
   GirthLevels levels{};
   bool carried = true;
@@ -65,6 +66,7 @@ void writeMorphFile(const std::string& path, const Model& model, const MorphedBo
   meta.landmarks = landmarkMap(body.landmarks);
   for (int i = 0; i < kLevelCount; ++i) meta.levels[kLevelNames[size_t(i)]] = body.levels[size_t(i)];
   meta.density = model.data().density;
+  meta.bustRingDeficit = model.data().bustRingDeficit;  // as the model's sizes were taken
   writeBodyFile(path, mesh, meta);
 }
 

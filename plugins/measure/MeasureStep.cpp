@@ -85,11 +85,6 @@ protected:
                          ? measureMesh(s.mesh->vertices, s.mesh->faces, s.mesh->part, lm, meshOptions)
                          : measureCloud(s.bodyPoints, s.labels->labels, lm);
     if (useMesh && s.labels && bustFromPoints) retakeBustOnPoints(s, m);
-    // measureBodyFile adds the default deficit itself; another one travels as
-    // a size taken here.
-    if (useMesh && !bustFromPoints && meshOptions.bustRingDeficit != bodyMeshOptions().bustRingDeficit &&
-        m.get("bust"))
-      m.fromScan.insert("bust");
     // The mesh's top cap sits below the crown the scanner missed; align restored it.
     if (s.frame && s.frame->stature > 0) {
       m.set("stature", s.frame->stature, s.frame->stature);

@@ -41,6 +41,7 @@ BodyFileMeta someMeta() {
   meta.fromScan = {{"stature", 1642.7}, {"bust", 931.4}};
   meta.density = 1.07;
   meta.floorZ = -0.25;
+  meta.bustRingDeficit = 2.5;
   return meta;
 }
 
@@ -68,6 +69,7 @@ TEST_P(BodyFileFormats, RoundTripKeepsTheBodyAndItsMetadata) {
   EXPECT_EQ(read->meta.fromScan, meta.fromScan);
   EXPECT_EQ(read->meta.density, 1.07);
   EXPECT_EQ(read->meta.floorZ, std::optional<double>(-0.25));
+  EXPECT_EQ(read->meta.bustRingDeficit, std::optional<double>(2.5));
   ASSERT_EQ(read->meta.landmarks.size(), 2u);
   EXPECT_TRUE(read->meta.landmarks.at("crotch").isApprox(Vec3(1, 2, 780)));
 }
@@ -109,10 +111,12 @@ TEST(BodyFile, DamagedMetadataIsRefusedNamingTheFile) {
   const std::string path = dir.file("damaged.obj");
   writeBodyFile(path, smallBody(), someMeta());
   std::string text = test::readBytes(path);
-  const std::string damaged[] = {"\"from_scan\":{", "\"rays\":8", "\"file_to_body\":[", "\"crotch\":[1,2"};
-  const std::string replacement[] = {"\"from_scan\":{{", "\"rays\":1", "\"file_to_body\":[2,", "\"crotch\":[1e308,2"};
-  const std::string fragments[] = {"JSON", "layout", "file_to_body", "landmark crotch"};
-  for (int i = 0; i < 4; ++i) {
+  const std::string damaged[] = {"\"from_scan\":{", "\"rays\":8", "\"file_to_body\":[", "\"crotch\":[1,2",
+                                 "\"bust_ring_deficit_mm\":2.5"};
+  const std::string replacement[] = {"\"from_scan\":{{", "\"rays\":1", "\"file_to_body\":[2,", "\"crotch\":[1e308,2",
+                                     "\"bust_ring_deficit_mm\":-1"};
+  const std::string fragments[] = {"JSON", "layout", "file_to_body", "landmark crotch", "bust_ring_deficit_mm"};
+  for (int i = 0; i < 5; ++i) {
     std::string bad = text;
     const size_t at = bad.find(damaged[i]);
     ASSERT_NE(at, std::string::npos) << damaged[i];

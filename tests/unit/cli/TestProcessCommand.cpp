@@ -109,6 +109,21 @@ TEST_F(ProcessCommand, ManualLandmarksFileOverridesDetection) {
   EXPECT_NEAR(crotch[2].toDouble(), t.crotch.position.z(), 0.01);
 }
 
+// One number per size: a body file processed with another bust ring deficit
+// says so, and `measure` of it reads the report's bust.
+TEST_F(ProcessCommand, MeasureReadsTheBustABodyWasProcessedWith) {
+  auto bust = [](const QJsonObject& o) { return o["measurements"].toObject()["bust"].toDouble(); };
+  ASSERT_EQ(runCli({"process", path("good.scan.ply"), "--out", path("deficit-default")}).exitCode, 0);
+  const auto r = runCli({"process", path("good.scan.ply"), "--out", path("deficit-2"),
+                         "--measure.bust_ring_deficit=2"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const double reported = bust(report("deficit-2/good.scan.report.json"));
+  EXPECT_NEAR(reported, bust(report("deficit-default/good.scan.report.json")) - 3.5, 0.01);
+  const auto m = runCli({"measure", path("deficit-2/good.scan.body.ply"), "--json"});
+  ASSERT_EQ(m.exitCode, 0) << m.err;
+  EXPECT_NEAR(bust(QJsonDocument::fromJson(QByteArray::fromStdString(m.out)).object()), reported, 0.01);
+}
+
 TEST_F(ProcessCommand, UsageErrorsExit2) {
   EXPECT_EQ(runCli({"process", path("good.scan.ply")}).exitCode, 2) << "no --out";
   EXPECT_EQ(runCli({"process", "--out", path("x")}).exitCode, 2) << "no scan";

@@ -6,6 +6,7 @@
 #include "grading/GradeTable.h"
 #include "shapefactor/BodyFile.h"
 #include "shapefactor/ModelFile.h"
+#include "shapefactor/Morpher.h"
 #include <gtest/gtest.h>
 #include <filesystem>
 #include <fstream>
@@ -118,6 +119,20 @@ TEST_F(GradeRun, BodiesAreWrittenPerGradedRowNamedAfterTheId) {
   request_.force = true;
   run();
   EXPECT_TRUE(fs::exists(request_.outDir + "/M.body.stl"));
+}
+
+// A model fit before the bust's ring deficit travelled (0 mm) writes morph
+// files that say so: `measure` of one reads the bust the morph reported, not
+// 5.5 mm more.
+TEST_F(GradeRun, AMorphFileCarriesItsModelsBustRingDeficit) {
+  shapefactor::ModelData old = gradingTestModel().model->data();
+  old.bustRingDeficit = 0.0;
+  const shapefactor::Model model(std::move(old));
+  const shapefactor::MorphedBody body = model.morph({});
+  const std::string path = dir_ + "/old-model-morph.body.ply";
+  shapefactor::writeMorphFile(path, model, body);
+  const Measurements fromFile = shapefactor::measureBodyFile(*readBodyFile(path), path);
+  EXPECT_NEAR(*fromFile.get("bust"), *shapefactor::measureMorph(model, body).get("bust"), 0.002);
 }
 
 TEST_F(GradeRun, ASecondRunResumesAndForceRegrades) {
