@@ -30,7 +30,7 @@ CloudTab::CloudTab(QWidget* parent) : ViewTab(render::ViewKind::Cloud, parent) {
   depthShading_ = new QCheckBox(tr("Depth shading"));
   depthShading_->setObjectName("cloudDepthShading");
   depthShading_->setToolTip(tr("Eye-dome lighting: darkens points behind their neighbours so the "
-                               "surface of a raw cloud shows. Off while the camera moves."));
+                               "surface of a raw cloud shows."));
   removed_ = new QCheckBox(tr("Removed points"));
   removed_->setObjectName("cloudRemoved");
   removed_->setChecked(true);
@@ -99,7 +99,7 @@ void CloudTab::buildScene(vtkRenderer* renderer) const {
   // The view's own renderer keeps what a rebuild leaves unchanged (the cloud
   // after a drag's rerun, every landmark but the dragged one in its preview).
   render::addCloudView(renderer, input, options, renderer == view()->renderer() ? &cache_ : nullptr);
-  // Depth shading in the view (still frames only) and in its figures.
+  // Depth shading in the view (still and moving) and in its figures.
   if (renderer == view()->renderer()) view()->setDepthShading(depthShading_->isChecked());
   else render::setEyeDomeLighting(renderer, depthShading_->isChecked());
 }

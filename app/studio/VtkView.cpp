@@ -114,14 +114,13 @@ void VtkView::installInteractionObservers(vtkObject* style) {
 }
 
 void VtkView::setDepthShading(bool on) {
-  depthShading_ = on;
-  render::setEyeDomeLighting(renderer_, on && !cameraMoving_);
+  // Computed on the CPU from the cloud's depth (a few ms), so kept while the camera moves.
+  render::setEyeDomeLighting(renderer_, on);
 }
 
 void VtkView::setCameraMoving(bool moving) {
   cameraMoving_ = moving;
   // No render request here: the style renders right after EndInteractionEvent.
-  render::setEyeDomeLighting(renderer_, depthShading_ && !moving);
   if (!moving) emit cameraChanged();
 }
 

@@ -33,8 +33,7 @@ public:
   // Whether a camera drag (rotate, pan, zoom) is going on. Every prop stays
   // drawn while it does: the cloud keeps all its points (issue 13).
   bool cameraMoving() const { return cameraMoving_; }
-  // Eye-dome lighting for the still view (render/EyeDomeLighting.h); dropped
-  // while the camera moves, so rotation keeps its pace.
+  // Eye-dome lighting of the cloud (render/EyeDomeLighting.h), still or moving.
   void setDepthShading(bool on);
   // Schedules a redraw after the scene or camera changed.
   void requestRender();
@@ -88,7 +87,6 @@ private:
   QPoint pressPosition_;
   bool dragged_ = false;
   bool cameraMoving_ = false;
-  bool depthShading_ = false;
 };
 
 }  // namespace sf::studio

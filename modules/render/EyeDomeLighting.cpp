@@ -1,33 +1,114 @@
 #include "render/EyeDomeLighting.h"
 
-#include <vtkEDLShading.h>
-#include <vtkNew.h>
-#include <vtkOpenGLRenderer.h>
-#include <vtkRenderStepsPass.h>
-#include <vtkRenderWindow.h>
+#include "core/ParallelFor.h"
+
+#include <vtkCamera.h>
+#include <vtkInformation.h>
+#include <vtkInformationIntegerKey.h>
+#include <vtkMatrix4x4.h>
+#include <vtkRenderer.h>
+
+#include <algorithm>
+#include <cmath>
 
 namespace sf::render {
 
-void setEyeDomeLighting(vtkRenderer* renderer, bool on) {
-  auto* gl = vtkOpenGLRenderer::SafeDownCast(renderer);
-  if (!gl || on == eyeDomeLightingOn(renderer)) return;
-  if (!on) {
-    // The pass owns framebuffers and textures of the window's context: free
-    // them before dropping it (VTK reports them as leaked otherwise).
-    if (gl->GetRenderWindow()) gl->GetPass()->ReleaseGraphicsResources(gl->GetRenderWindow());
-    gl->SetPass(nullptr);  // back to the default passes
-    return;
+namespace {
+
+// The renderer's switch, kept in its information object (VTK keys are
+// registered once and freed by VTK at exit).
+vtkInformationIntegerKey* eyeDomeKey() {
+  static vtkInformationIntegerKey* key = new vtkInformationIntegerKey("EyeDomeLighting", "sf::render");
+  return key;
+}
+
+// Per unit of response (mean relative nearness of the 8 neighbours): an arm
+// 10 % nearer than the torso behind it darkens the torso's edge to about a
+// third, a surface seen at a grazing angle a few percent.
+constexpr float kDarkening = 300.f;
+
+// exp(-kDarkening * strength * response) as a factor of 256, tabulated by
+// the response: an exp per pixel was a third of the pass.
+struct ShadeTable {
+  static constexpr int kSteps = 1024;
+  float scale = 0;  // response -> step
+  uint32_t factor[kSteps + 1];
+  explicit ShadeTable(float strength) {
+    const float k = kDarkening * std::max(strength, 0.f);
+    const float top = k > 0.f ? 8.f / k : 1.f;  // beyond: a factor of exp(-8), black
+    scale = float(kSteps) / top;
+    for (int i = 0; i <= kSteps; ++i)
+      factor[i] = uint32_t(std::lround(256.f * std::exp(-k * top * float(i) / float(kSteps))));
   }
-  // EDL post-processes the image of the usual passes (opaque, translucent, overlay).
-  vtkNew<vtkRenderStepsPass> steps;
-  vtkNew<vtkEDLShading> edl;
-  edl->SetDelegatePass(steps);
-  gl->SetPass(edl);
+  uint32_t operator()(float response) const { return factor[int(std::min(response * scale, float(kSteps)))]; }
+};
+
+uint32_t darken(uint32_t rgba, uint32_t factor) {
+  uint32_t out = rgba & 0xff000000u;
+  for (int k = 0; k < 3; ++k) out |= ((((rgba >> (8 * k)) & 0xffu) * factor) >> 8) << (8 * k);
+  return out;
+}
+
+}  // namespace
+
+void setEyeDomeLighting(vtkRenderer* renderer, bool on) {
+  if (!renderer || !renderer->GetInformation()) return;
+  if (on) renderer->GetInformation()->Set(eyeDomeKey(), 1);
+  else renderer->GetInformation()->Remove(eyeDomeKey());
 }
 
 bool eyeDomeLightingOn(vtkRenderer* renderer) {
-  auto* gl = vtkOpenGLRenderer::SafeDownCast(renderer);
-  return gl && vtkEDLShading::SafeDownCast(gl->GetPass()) != nullptr;
+  vtkInformation* info = renderer ? renderer->GetInformation() : nullptr;
+  return info && info->Has(eyeDomeKey()) && info->Get(eyeDomeKey()) != 0;
+}
+
+EyeDome eyeDomeFor(vtkRenderer* renderer, int pointSize) {
+  vtkMatrix4x4* p =
+      renderer->GetActiveCamera()->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1);
+  EyeDome shading;
+  shading.a = p->GetElement(2, 2);
+  shading.b = p->GetElement(2, 3);
+  shading.c = p->GetElement(3, 2);
+  shading.d = p->GetElement(3, 3);
+  // Neighbours one point away: within a point's own square they are the same depth.
+  shading.radius = std::max(pointSize, 1) + 1;
+  return shading;
+}
+
+void shadeEyeDome(uint32_t* rgba, const float* depth, int width, int height, const EyeDome& shading,
+                  std::vector<float>& scratch) {
+  if (width <= 0 || height <= 0) return;
+  const int r = std::max(shading.radius, 1);
+  // Distances with a border of r empty pixels (infinity): the neighbours need no bounds checks.
+  const size_t w = size_t(width), stride = w + 2 * size_t(r);
+  scratch.assign(stride * (size_t(height) + 2 * size_t(r)), INFINITY);
+  float* distance = scratch.data() + size_t(r) * stride + size_t(r);
+  const float a = float(shading.a), b = float(shading.b), c = float(shading.c), d = float(shading.d);
+  parallelFor(size_t(height), [&](size_t row) {
+    const float* in = depth + row * w;
+    float* out = distance + row * stride;
+    for (size_t x = 0; x < w; ++x) {
+      if (!(in[x] < 1.f)) continue;
+      const float ndc = 2.f * in[x] - 1.f;
+      out[x] = (ndc * d - b) / (ndc * c - a);  // one division a pixel, not one a neighbour
+    }
+  });
+  const ptrdiff_t s = ptrdiff_t(stride), o = ptrdiff_t(r);
+  const ptrdiff_t offsets[8] = {-o, o, -o * s, o * s, -o * s - o, -o * s + o, o * s - o, o * s + o};
+  const ShadeTable shade(shading.strength);
+  parallelFor(size_t(height), [&](size_t row) {
+    const float* line = distance + row * stride;
+    uint32_t* colours = rgba + row * w;
+    for (size_t x = 0; x < w; ++x) {
+      const float here = line[x];
+      if (!(here < INFINITY) || !(here > 0.f)) continue;
+      const float inverse = 1.f / here;
+      float response = 0.f;
+      // The share by which each neighbour is nearer (0 when farther or empty).
+      for (const ptrdiff_t offset : offsets) response += std::max(0.f, 1.f - line[ptrdiff_t(x) + offset] * inverse);
+      if (response > 0.f) colours[x] = darken(colours[x], shade(response * 0.125f));
+    }
+  });
 }
 
 }  // namespace sf::render

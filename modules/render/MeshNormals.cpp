@@ -1,6 +1,7 @@
 #include "render/MeshNormals.h"
 
 #include "core/Error.h"
+#include "core/ParallelFor.h"
 
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
@@ -11,6 +12,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <thread>
+#include <vector>
 
 namespace sf::render {
 namespace {
@@ -46,29 +50,81 @@ void forEachTriangle(vtkCellArray* polys, Visit&& visit) {
     run(polys->GetOffsetsArray32()->GetPointer(0), polys->GetConnectivityArray32()->GetPointer(0));
 }
 
-// Adds each triangle's cross product (twice its area along its normal) to its
-// three vertices.
-void accumulateFaceNormals(vtkCellArray* polys, const float* p, float* n) {
+// The triangles of a cell array and, per vertex, the triangles using it (in
+// triangle order): the normals are then gathered per vertex, so both cores
+// can share the work with no two writing the same vertex.
+struct VertexTriangles {
+  const vtkCellArray* polys = nullptr;
+  vtkMTimeType time = 0;
+  vtkIdType vertexCount = 0;
+  std::vector<uint32_t> corners;    // 3 vertex indices per triangle
+  std::vector<uint32_t> first;      // per vertex: its first entry in `triangles` (vertexCount + 1)
+  std::vector<uint32_t> triangles;  // triangle indices, grouped by vertex
+};
+
+// Kept for the last mesh seen by this thread: a morph moves the vertices of
+// the same faces frame after frame (the MTime is VTK's global counter, so a
+// new cell array at the same address does not match).
+const VertexTriangles& vertexTriangles(vtkCellArray* polys, vtkIdType vertexCount) {
+  thread_local VertexTriangles cache;
+  if (cache.polys == polys && cache.time == polys->GetMTime() && cache.vertexCount == vertexCount) return cache;
+  cache.corners.clear();
   forEachTriangle(polys, [&](vtkIdType i, vtkIdType j, vtkIdType k) {
-    const float *a = p + 3 * i, *b = p + 3 * j, *d = p + 3 * k;
-    const float u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    const float v[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-    const float cross[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-                            u[0] * v[1] - u[1] * v[0]};
-    for (const vtkIdType vertex : {i, j, k})
-      for (int axis = 0; axis < 3; ++axis) n[3 * vertex + axis] += cross[axis];
+    for (const vtkIdType v : {i, j, k}) {
+      if (v < 0 || v >= vertexCount) throw Error(ErrorKind::Internal, "render: a face refers to a missing vertex");
+      cache.corners.push_back(uint32_t(v));
+    }
+  });
+  cache.first.assign(size_t(vertexCount) + 1, 0);
+  for (const uint32_t v : cache.corners) ++cache.first[v + 1];
+  for (size_t v = 0; v < size_t(vertexCount); ++v) cache.first[v + 1] += cache.first[v];
+  cache.triangles.resize(cache.corners.size());
+  std::vector<uint32_t> next(cache.first.begin(), cache.first.end() - 1);
+  for (size_t c = 0; c < cache.corners.size(); ++c) cache.triangles[next[cache.corners[c]]++] = uint32_t(c / 3);
+  cache.polys = polys;
+  cache.time = polys->GetMTime();
+  cache.vertexCount = vertexCount;
+  return cache;
+}
+
+// Each triangle's cross product (twice its area along its normal).
+void faceCrossProducts(const VertexTriangles& mesh, const float* p, std::vector<float>& cross) {
+  const size_t count = mesh.corners.size() / 3;
+  cross.resize(3 * count);
+  const size_t threads = std::max(1u, std::thread::hardware_concurrency());
+  parallelFor(threads, [&](size_t thread) {
+    for (size_t t = count * thread / threads, end = count * (thread + 1) / threads; t < end; ++t) {
+      const float *a = p + 3 * mesh.corners[3 * t], *b = p + 3 * mesh.corners[3 * t + 1],
+                  *d = p + 3 * mesh.corners[3 * t + 2];
+      const float u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+      const float v[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+      float* c = &cross[3 * t];
+      c[0] = u[1] * v[2] - u[2] * v[1];
+      c[1] = u[2] * v[0] - u[0] * v[2];
+      c[2] = u[0] * v[1] - u[1] * v[0];
+    }
   });
 }
 
-void normalise(float* n, vtkIdType vertexCount) {
-  for (vtkIdType i = 0; i < vertexCount; ++i, n += 3) {
-    const float length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (length > 0.f) {
-      n[0] /= length, n[1] /= length, n[2] /= length;
-    } else {
-      n[0] = 0.f, n[1] = 0.f, n[2] = 1.f;
+// Per vertex, the sum of its triangles' cross products, normalised; +Z
+// without a face of non-zero area.
+void gatherNormals(const VertexTriangles& mesh, const std::vector<float>& cross, float* n) {
+  const size_t count = size_t(mesh.vertexCount);
+  const size_t threads = std::max(1u, std::thread::hardware_concurrency());
+  parallelFor(threads, [&](size_t thread) {
+    for (size_t v = count * thread / threads, end = count * (thread + 1) / threads; v < end; ++v) {
+      float sum[3] = {0.f, 0.f, 0.f};
+      for (uint32_t k = mesh.first[v]; k < mesh.first[v + 1]; ++k)
+        for (int axis = 0; axis < 3; ++axis) sum[axis] += cross[3 * size_t(mesh.triangles[k]) + size_t(axis)];
+      const float length = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
+      float* out = n + 3 * v;
+      if (length > 0.f) {
+        out[0] = sum[0] / length, out[1] = sum[1] / length, out[2] = sum[2] / length;
+      } else {
+        out[0] = 0.f, out[1] = 0.f, out[2] = 1.f;
+      }
     }
-  }
+  });
 }
 
 }  // namespace
@@ -80,10 +136,10 @@ void updateVertexNormals(vtkPolyData* mesh) {
   if (!points) throw Error(ErrorKind::Internal, "render: mesh points are not float");
   const vtkIdType vertexCount = mesh->GetNumberOfPoints();
   vtkFloatArray* normals = normalsArray(mesh, vertexCount);
-  float* n = normals->GetPointer(0);
-  std::fill(n, n + 3 * vertexCount, 0.f);
-  accumulateFaceNormals(mesh->GetPolys(), points->GetPointer(0), n);
-  normalise(n, vertexCount);
+  const VertexTriangles& triangles = vertexTriangles(mesh->GetPolys(), vertexCount);
+  thread_local std::vector<float> cross;  // per triangle; kept between the frames of a morph
+  faceCrossProducts(triangles, points->GetPointer(0), cross);
+  gatherNormals(triangles, cross, normals->GetPointer(0));
   normals->Modified();
 }
 

@@ -1,6 +1,7 @@
 #include "render/PointSplatMapper.h"
 
 #include "core/ParallelFor.h"
+#include "render/EyeDomeLighting.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -8,7 +9,8 @@
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
-#include <vtkOpenGLQuadHelper.h>
+#include <vtkOpenGLBufferObject.h>
+#include <vtkOpenGLVertexArrayObject.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLShaderCache.h>
 #include <vtkOpenGLState.h>
@@ -33,34 +35,68 @@ namespace sf::render {
 
 namespace {
 
-// The quad covers the splatted rectangle (`rect`, normalized device
-// coordinates); the textures are the viewport's size, one texel a pixel.
+// The covered tiles (rectangles in viewport pixels, two triangles each); the
+// textures are the viewport's size, one texel a pixel.
 const char* kVertexShader = R"(//VTK::System::Dec
-in vec4 ndCoordIn;
-in vec2 texCoordIn;
-out vec2 texCoord;
-uniform vec4 rect;
+in vec2 pixelIn;
+out vec2 pixel;
+uniform vec2 viewportSize;
 void main() {
-  gl_Position = vec4(mix(rect.xy, rect.zw, ndCoordIn.xy * 0.5 + 0.5), 0.0, 1.0);
-  texCoord = texCoordIn;
+  gl_Position = vec4(pixelIn / viewportSize * 2.0 - 1.0, 0.0, 1.0);
+  pixel = pixelIn;
 }
 )";
 
 // Depth 1 marks a pixel no point covers: the scene behind shows through.
 const char* kFragmentShader = R"(//VTK::System::Dec
-in vec2 texCoord;
+in vec2 pixel;
 uniform sampler2D colours;
 uniform sampler2D depths;
-uniform vec4 texels;  // the rectangle's first texel and its size
 //VTK::Output::Dec
 void main() {
-  ivec2 texel = ivec2(floor(texels.xy + texCoord * texels.zw));
+  ivec2 texel = ivec2(floor(pixel));
   float depth = texelFetch(depths, texel, 0).r;
   if (depth >= 1.0) discard;
   gl_FragData[0] = texelFetch(colours, texel, 0);
   gl_FragDepth = depth;
 }
 )";
+
+// Tiles of the covered rectangle (8 rows, the splatter's bands, by 16
+// columns) drawn when a pixel of theirs is covered: llvmpipe's shading of
+// the whole rectangle was a quarter of a morph frame, and a body covers
+// about half of its bounding box.
+constexpr int kTileRows = 8, kTileColumns = 16;
+
+// Two triangles (x, y pairs) per run of covered tiles in a row of tiles, in
+// viewport pixels; depth: the rectangle's (1 where nothing is).
+void coveredTiles(const std::vector<float>& depth, const PointSplatter::Rect& r, std::vector<uint8_t>& flags,
+                  std::vector<float>& vertices) {
+  const int w = r.width(), h = r.height();
+  const int tilesX = (w + kTileColumns - 1) / kTileColumns, tilesY = (h + kTileRows - 1) / kTileRows;
+  flags.assign(size_t(tilesX) * size_t(tilesY), 0);
+  parallelFor(size_t(tilesY), [&](size_t band) {
+    uint8_t* row = &flags[band * size_t(tilesX)];
+    for (int y = int(band) * kTileRows, end = std::min(y + kTileRows, h); y < end; ++y) {
+      const float* line = &depth[size_t(y) * size_t(w)];
+      for (int x = 0; x < w; ++x)
+        if (line[x] < 1.f) row[x / kTileColumns] = 1;
+    }
+  });
+  vertices.clear();
+  for (int ty = 0; ty < tilesY; ++ty)
+    for (int tx = 0; tx < tilesX;) {
+      if (!flags[size_t(ty) * size_t(tilesX) + size_t(tx)]) {
+        ++tx;
+        continue;
+      }
+      const int first = tx;
+      while (tx < tilesX && flags[size_t(ty) * size_t(tilesX) + size_t(tx)]) ++tx;
+      const float x0 = float(r.x0 + first * kTileColumns), x1 = float(r.x0 + std::min(tx * kTileColumns, w));
+      const float y0 = float(r.y0 + ty * kTileRows), y1 = float(r.y0 + std::min((ty + 1) * kTileRows, h));
+      vertices.insert(vertices.end(), {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1});
+    }
+}
 
 uint32_t floatBits(float f) {
   uint32_t u;
@@ -180,6 +216,26 @@ void PointSplatter::mergeBoxes(const std::array<Rect, kMaxThreads>& boxes, size_
   if (!all.empty()) covered_ = all;
 }
 
+// The colour for each of kShadeSteps values of n.z (0..1, the normal's cosine
+// to the headlight), premultiplied as MeshShading says: the per-pixel
+// shading is one lookup (the specular power and byte rounding per pixel were
+// a fifth of the triangle loop). Steps of 1/4095 change a channel by under
+// one level at the views' specular power.
+const std::vector<uint32_t>& PointSplatter::shadingTable(const MeshShading& shading) {
+  const auto toByte = [](float c) { return uint32_t(std::clamp(c, 0.f, 1.f) * 255.f + 0.5f); };
+  const uint32_t alpha = toByte(shading.opacity) << 24;
+  shades_.resize(kShadeSteps);
+  for (size_t i = 0; i < kShadeSteps; ++i) {
+    const float df = float(i) / float(kShadeSteps - 1);
+    const float sf = df > 0.f ? std::pow(df, shading.specularPower) : 0.f;
+    uint32_t rgba = alpha;
+    for (int k = 0; k < 3; ++k)
+      rgba |= toByte(shading.ambient[k] + df * shading.diffuse[k] + sf * shading.specular[k]) << (8 * k);
+    shades_[i] = rgba;
+  }
+  return shades_;
+}
+
 void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_t vertexCount,
                                    const uint32_t* triangles, size_t triangleCount, const double worldToClip[16],
                                    const double worldToView[16], const MeshShading& shading, int width,
@@ -212,18 +268,8 @@ void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_
       for (int r = 0; r < 3; ++r) n[r] = v[4 * r] * nx + v[4 * r + 1] * ny + v[4 * r + 2] * nz;
     }
   });
-  const auto toByte = [](float c) { return uint32_t(std::clamp(c, 0.f, 1.f) * 255.f + 0.5f); };
-  // df^power; whole powers (VTK's usual 20 and the views' own) by squaring: powf was a fifth of a frame.
-  const float power = shading.specularPower;
-  const bool wholePower = power >= 0.f && power <= 256.f && power == std::floor(power);
-  const auto specularFactor = [power, wholePower](float df) {
-    if (!wholePower) return std::pow(df, power);
-    float result = 1.f, base = df;
-    for (unsigned e = unsigned(power); e; e >>= 1, base *= base)
-      if (e & 1u) result *= base;
-    return result;
-  };
-  const uint32_t alpha = toByte(shading.opacity) << 24;
+  const std::vector<uint32_t>& shades = shadingTable(shading);
+  const float shadeScale = float(kShadeSteps - 1);
   std::array<Rect, kMaxThreads> boxes;
   uint64_t* pixels = pixels_;
   const uint8_t* owner = rowOwner_.data();
@@ -291,12 +337,8 @@ void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_
           float n[3];
           for (int r = 0; r < 3; ++r) n[r] = wa * na[r] + wb * nb[r] + wc * nc[r];
           const float length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-          const float df = length > 0.f ? std::max(0.f, flip * n[2] / length) : 0.f;
-          const float sf = df > 0.f ? specularFactor(df) : 0.f;
-          uint32_t rgba = alpha;
-          for (int k = 0; k < 3; ++k)
-            rgba |= toByte(shading.ambient[k] + df * shading.diffuse[k] + sf * shading.specular[k]) << (8 * k);
-          line[col] = depthKey | rgba;
+          const float df = length > 0.f ? std::min(std::max(0.f, flip * n[2] / length), 1.f) : 0.f;
+          line[col] = depthKey | shades[size_t(df * shadeScale + 0.5f)];
           box = {std::min(box.x0, col), std::min(box.y0, row), std::max(box.x1, col + 1),
                  std::max(box.y1, row + 1)};
         }
@@ -391,9 +433,12 @@ void PointSplatMapper::RenderPiece(vtkRenderer* renderer, vtkActor* actor) {
   cameraMatrices(renderer, actor, worldToClip, worldToView);
   uint32_t uniform = 0;
   const uint32_t* colours = pointColours(actor, uniform);
+  const int pointSize = int(std::lround(actor->GetProperty()->GetPointSize()));
   splatter_.splat(points->GetPointer(0), size_t(points->GetNumberOfTuples()), colours, uniform, worldToClip,
-                  viewport[2], viewport[3], int(std::lround(actor->GetProperty()->GetPointSize())));
-  drawer_.draw(renderer, splatter_, viewport);
+                  viewport[2], viewport[3], pointSize);
+  if (!eyeDomeLightingOn(renderer)) return drawer_.draw(renderer, splatter_, viewport);
+  const EyeDome eyeDome = eyeDomeFor(renderer, pointSize);
+  drawer_.draw(renderer, splatter_, viewport, &eyeDome);
 }
 
 SplatDrawer::SplatDrawer() = default;
@@ -401,7 +446,10 @@ SplatDrawer::SplatDrawer() = default;
 SplatDrawer::~SplatDrawer() = default;
 
 void SplatDrawer::release(vtkWindow* window) {
-  quad_.reset();
+  if (vertexArray_) vertexArray_->ReleaseGraphicsResources();
+  if (vertexBuffer_) vertexBuffer_->ReleaseGraphicsResources();
+  vertexArray_ = nullptr;
+  vertexBuffer_ = nullptr;
   if (colourTexture_) colourTexture_->ReleaseGraphicsResources(window);
   if (depthTexture_) depthTexture_->ReleaseGraphicsResources(window);
   colourTexture_ = nullptr;
@@ -409,11 +457,13 @@ void SplatDrawer::release(vtkWindow* window) {
   textureSize_ = {0, 0};
 }
 
-void SplatDrawer::draw(vtkRenderer* renderer, PointSplatter& splatter, const int viewport[4]) {
+void SplatDrawer::draw(vtkRenderer* renderer, PointSplatter& splatter, const int viewport[4],
+                       const EyeDome* eyeDome) {
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   const PointSplatter::Rect r = splatter.covered();
   if (r.empty()) return;
   splatter.takeCovered(rgba_, depth_);
+  if (eyeDome) shadeEyeDome(rgba_.data(), depth_.data(), r.width(), r.height(), *eyeDome, distances_);
   const bool resized = !colourTexture_ || textureSize_[0] != viewport[2] || textureSize_[1] != viewport[3];
   if (resized) {
     for (vtkSmartPointer<vtkTextureObject>* texture : {&colourTexture_, &depthTexture_}) {
@@ -429,25 +479,30 @@ void SplatDrawer::draw(vtkRenderer* renderer, PointSplatter& splatter, const int
     depthTexture_->Allocate2D(unsigned(viewport[2]), unsigned(viewport[3]), 1, VTK_FLOAT);
     textureSize_ = {viewport[2], viewport[3]};
   }
-  if (!quad_) quad_ = std::make_unique<vtkOpenGLQuadHelper>(window, kVertexShader, kFragmentShader, "");
-  else window->GetShaderCache()->ReadyShaderProgram(quad_->Program);
-  if (!quad_->Program || !quad_->Program->GetCompiled()) {
+  vtkShaderProgram* program = window->GetShaderCache()->ReadyShaderProgram(kVertexShader, kFragmentShader, "");
+  if (!program || !program->GetCompiled()) {
     vtkGenericWarningMacro("render: the point splat shaders did not compile");
     return;
   }
+  coveredTiles(depth_, r, tileFlags_, vertices_);
+  if (vertices_.empty()) return;
   colourTexture_->Activate();
   glTexSubImage2D(GL_TEXTURE_2D, 0, r.x0, r.y0, r.width(), r.height(), GL_RGBA, GL_UNSIGNED_BYTE, rgba_.data());
   depthTexture_->Activate();
   glTexSubImage2D(GL_TEXTURE_2D, 0, r.x0, r.y0, r.width(), r.height(), GL_RED, GL_FLOAT, depth_.data());
-  quad_->Program->SetUniformi("colours", colourTexture_->GetTextureUnit());
-  quad_->Program->SetUniformi("depths", depthTexture_->GetTextureUnit());
-  const float texels[4] = {float(r.x0), float(r.y0), float(r.width()), float(r.height())};
-  quad_->Program->SetUniform4f("texels", texels);
-  const auto ndc = [](int pixel, int size) { return 2.f * float(pixel) / float(size) - 1.f; };
-  const float rect[4] = {ndc(r.x0, viewport[2]), ndc(r.y0, viewport[3]), ndc(r.x1, viewport[2]),
-                         ndc(r.y1, viewport[3])};
-  quad_->Program->SetUniform4f("rect", rect);
-  quad_->Render();
+  program->SetUniformi("colours", colourTexture_->GetTextureUnit());
+  program->SetUniformi("depths", depthTexture_->GetTextureUnit());
+  const float size[2] = {float(viewport[2]), float(viewport[3])};
+  program->SetUniform2f("viewportSize", size);
+  if (!vertexArray_) {
+    vertexArray_ = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+    vertexBuffer_ = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+  }
+  vertexArray_->Bind();
+  vertexBuffer_->Upload(vertices_, vtkOpenGLBufferObject::ArrayBuffer);
+  vertexArray_->AddAttributeArray(program, vertexBuffer_, "pixelIn", 0, 2 * sizeof(float), VTK_FLOAT, 2, false);
+  glDrawArrays(GL_TRIANGLES, 0, GLsizei(vertices_.size() / 2));
+  vertexArray_->Release();
   colourTexture_->Deactivate();
   depthTexture_->Deactivate();
 }

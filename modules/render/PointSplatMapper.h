@@ -7,7 +7,8 @@
 // writes gl_FragDepth, so landmark glyphs, other actors and the eye-dome
 // lighting compose with the points as with GL points. Every point of the
 // input is drawn (as a square of the actor's point size, unlit), in every
-// frame. Hardware selection (picking) falls back to VTK's GL points.
+// frame. Hardware selection (picking) falls back to VTK's GL points. The
+// renderer's eye-dome lighting (render/EyeDomeLighting.h) shades them here.
 // The same image and drawer serve MovingMeshMapper's CPU-drawn meshes.
 #include <vtkOpenGLPolyDataMapper.h>
 #include <vtkSmartPointer.h>
@@ -17,10 +18,13 @@
 #include <memory>
 #include <vector>
 
-class vtkOpenGLQuadHelper;
+class vtkOpenGLBufferObject;
+class vtkOpenGLVertexArrayObject;
 class vtkTextureObject;
 
 namespace sf::render {
+
+struct EyeDome;
 
 // The CPU half: a depth-tested image of points (or triangles), in the
 // viewport's pixels. Each thread writes only its own bands of rows.
@@ -81,6 +85,9 @@ private:
   // Per vertex of the last splatTriangles: window x, y, depth; view normal.
   std::vector<float> screen_, viewNormals_;
   std::vector<uint16_t> triangleOwners_;  // per triangle: a bit per thread whose rows it touches
+  static constexpr size_t kShadeSteps = 4096;
+  std::vector<uint32_t> shades_;  // colour per step of the normal's z (splatTriangles)
+  const std::vector<uint32_t>& shadingTable(const MeshShading& shading);
 
   size_t prepare(int width, int height);  // buffer and row owners; returns the thread count
   void mergeBoxes(const std::array<Rect, 16>& boxes, size_t threads);
@@ -88,19 +95,25 @@ private:
 
 // Draws a splatter's covered pixels into the frame being rendered: uploads
 // them into viewport-sized textures (allocated once per size: fresh textures
-// every frame cost Mesa fresh pages) and draws one rectangle whose fragment
-// shader writes their colour and depth.
+// every frame cost Mesa fresh pages) and draws the covered tiles with a
+// fragment shader that writes their colour and depth; with `eyeDome`, the colours are
+// shaded by the depth first (render/EyeDomeLighting.h).
 class SplatDrawer {
 public:
   SplatDrawer();
   ~SplatDrawer();
-  void draw(vtkRenderer* renderer, PointSplatter& splatter, const int viewport[4]);
+  void draw(vtkRenderer* renderer, PointSplatter& splatter, const int viewport[4],
+            const EyeDome* eyeDome = nullptr);
   void release(vtkWindow* window);
 
 private:
   std::vector<uint32_t> rgba_;
   std::vector<float> depth_;
-  std::unique_ptr<vtkOpenGLQuadHelper> quad_;
+  std::vector<float> distances_;  // the eye-dome shading's scratch
+  std::vector<uint8_t> tileFlags_;  // covered tiles of the rectangle
+  std::vector<float> vertices_;     // their triangles
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> vertexArray_;
+  vtkSmartPointer<vtkOpenGLBufferObject> vertexBuffer_;
   vtkSmartPointer<vtkTextureObject> colourTexture_, depthTexture_;
   std::array<int, 2> textureSize_{0, 0};
 };

@@ -148,8 +148,8 @@ TEST_F(StudioViews, DepthShadingToggleShadesTheCloud) {
   const QImage shaded = tab->view()->screenshot();
   shaded.save(test::outputPath("cloud_depth_shading.png"));
   EXPECT_GT(differingShare(plain, shaded), 0.02) << "the points are shaded";
-  // While the camera moves the shading is dropped, then back; every point
-  // stays drawn. The drag starts beside the body, away from the landmark spheres.
+  // While the camera moves the shading stays (it is the CPU's, a few ms a
+  // frame) and every point stays drawn. The drag starts beside the body, away from the landmark spheres.
   VtkView* view = tab->view();
   const vtkIdType stillPoints = drawnCloudPoints(view->renderer());
   EXPECT_GT(stillPoints, 10000);
@@ -161,7 +161,7 @@ TEST_F(StudioViews, DepthShadingToggleShadesTheCloud) {
                    Qt::NoModifier);
   QApplication::sendEvent(view, &move);
   EXPECT_TRUE(view->cameraMoving());
-  EXPECT_FALSE(render::eyeDomeLightingOn(view->renderer()));
+  EXPECT_TRUE(render::eyeDomeLightingOn(view->renderer())) << "the depth shading was dropped while moving";
   EXPECT_EQ(drawnCloudPoints(view->renderer()), stillPoints) << "the cloud thinned while moving";
   QMouseEvent release(QEvent::MouseButtonRelease, end, view->mapToGlobal(end), Qt::LeftButton,
                       Qt::NoButton, Qt::NoModifier);

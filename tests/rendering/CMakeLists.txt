@@ -14,7 +14,7 @@ if(NOT EXISTS "${SF_SHARED_DATA_DIR}/population/f001.scan.ply")
   message(WARNING "No population scans at ${SF_SHARED_DATA_DIR}: view baseline tests not built")
   return()
 endif()
-sf_add_test(test_render_views SOURCES TestRenderViews.cpp TestSizeRunViews.cpp TestPointSplat.cpp RenderFixture.h RenderFixture.cpp
+sf_add_test(test_render_views SOURCES TestRenderViews.cpp TestSizeRunViews.cpp TestPointSplat.cpp TestEyeDome.cpp RenderFixture.h RenderFixture.cpp
   DEPS sf::render sf::mesh sf::pipeline sf_test_support LABELS rendering TIMEOUT 600)
 vtk_module_autoinit(TARGETS test_render_views MODULES ${VTK_LIBRARIES})
 # The views are of a body made by the real step plugins of this build.
