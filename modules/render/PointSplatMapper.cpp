@@ -246,15 +246,15 @@ void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_
   float m[16], v[16];
   for (int k = 0; k < 16; ++k) m[k] = float(worldToClip[k]), v[k] = float(worldToView[k]);
   // Vertices once: window position and depth (NaN behind the camera or
-  // outside the depth range: their triangles are dropped), view-space normal.
-  screen_.resize(3 * vertexCount);
-  viewNormals_.resize(3 * vertexCount);
+  // outside the depth range: their triangles are dropped) and the view
+  // normal, together in 32 bytes (half a cache line) a vertex.
+  screen_.resize(kVertexFloats * vertexCount);
   parallelFor(threads, [&](size_t thread) {
     for (size_t i = vertexCount * thread / threads, end = vertexCount * (thread + 1) / threads; i < end; ++i) {
       const float x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
       const float cw = m[12] * x + m[13] * y + m[14] * z + m[15];
       const float cz = m[8] * x + m[9] * y + m[10] * z + m[11];
-      float* s = &screen_[3 * i];
+      float* s = &screen_[kVertexFloats * i];
       if (!(cw > 0 && std::fabs(cz) <= cw)) {
         s[0] = s[1] = s[2] = std::numeric_limits<float>::quiet_NaN();
       } else {
@@ -264,8 +264,7 @@ void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_
         s[2] = cz * inv * 0.5f + 0.5f;
       }
       const float nx = normals[3 * i], ny = normals[3 * i + 1], nz = normals[3 * i + 2];
-      float* n = &viewNormals_[3 * i];
-      for (int r = 0; r < 3; ++r) n[r] = v[4 * r] * nx + v[4 * r + 1] * ny + v[4 * r + 2] * nz;
+      for (int r = 0; r < 3; ++r) s[4 + r] = v[4 * r] * nx + v[4 * r + 1] * ny + v[4 * r + 2] * nz;
     }
   });
   const std::vector<uint32_t>& shades = shadingTable(shading);
@@ -274,7 +273,6 @@ void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_
   uint64_t* pixels = pixels_;
   const uint8_t* owner = rowOwner_.data();
   const float* sc = screen_.data();
-  const float* vn = viewNormals_.data();
   // Which threads' rows each triangle touches (bit per thread; 0: culled,
   // degenerate or dropped), found once for all: most triangles are a pixel
   // or two high, within one band.
@@ -283,9 +281,9 @@ void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_
   parallelFor(threads, [&](size_t thread) {
     for (size_t t = triangleCount * thread / threads, end = triangleCount * (thread + 1) / threads; t < end; ++t) {
       const uint32_t* tri = &triangles[3 * t];
-      const float* a = &sc[3 * tri[0]];
-      const float* b = &sc[3 * tri[1]];
-      const float* c = &sc[3 * tri[2]];
+      const float* a = &sc[kVertexFloats * tri[0]];
+      const float* b = &sc[kVertexFloats * tri[1]];
+      const float* c = &sc[kVertexFloats * tri[2]];
       owners[t] = 0;
       const float area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
       if (!(area != 0.f)) continue;  // degenerate, or a vertex dropped (NaN)
@@ -304,9 +302,9 @@ void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_
     for (size_t t = 0; t < triangleCount; ++t) {
       if (!(owners[t] & mine)) continue;
       const uint32_t* tri = &triangles[3 * t];
-      const float* a = &sc[3 * tri[0]];
-      const float* b = &sc[3 * tri[1]];
-      const float* c = &sc[3 * tri[2]];
+      const float* a = &sc[kVertexFloats * tri[0]];
+      const float* b = &sc[kVertexFloats * tri[1]];
+      const float* c = &sc[kVertexFloats * tri[2]];
       const float top = std::max({a[1], b[1], c[1]}), bottom = std::min({a[1], b[1], c[1]});
       const int y0 = std::max(int(std::ceil(bottom - 0.5f)), 0);
       const int y1 = std::min(int(std::floor(top - 0.5f)), height - 1);
@@ -316,10 +314,8 @@ void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_
       const int x1 = std::min(int(std::floor(std::max({a[0], b[0], c[0]}) - 0.5f)), width - 1);
       if (x0 > x1 || y0 > y1) continue;
       const float inv = 1.f / area;
-      const float* na = &vn[3 * tri[0]];
-      const float* nb = &vn[3 * tri[1]];
-      const float* nc = &vn[3 * tri[2]];
       const float flip = back ? -1.f : 1.f;
+      bool wrote = false;
       for (int row = y0; row <= y1; ++row) {
         if (owner[row] != thread) continue;
         const float py = float(row) + 0.5f;
@@ -335,14 +331,15 @@ void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_
           const uint64_t depthKey = uint64_t(floatBits(depth)) << 32;
           if (depthKey >= (line[col] & 0xffffffff00000000ull)) continue;
           float n[3];
-          for (int r = 0; r < 3; ++r) n[r] = wa * na[r] + wb * nb[r] + wc * nc[r];
+          for (int r = 0; r < 3; ++r) n[r] = wa * a[4 + r] + wb * b[4 + r] + wc * c[4 + r];
           const float length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
           const float df = length > 0.f ? std::min(std::max(0.f, flip * n[2] / length), 1.f) : 0.f;
           line[col] = depthKey | shades[size_t(df * shadeScale + 0.5f)];
-          box = {std::min(box.x0, col), std::min(box.y0, row), std::max(box.x1, col + 1),
-                 std::max(box.y1, row + 1)};
+          wrote = true;
         }
       }
+      // The triangle's box (its untouched pixels stay empty: depth 1).
+      if (wrote) box = {std::min(box.x0, x0), std::min(box.y0, y0), std::max(box.x1, x1 + 1), std::max(box.y1, y1 + 1)};
     }
     boxes[thread] = box;
   });

@@ -82,8 +82,9 @@ private:
   int width_ = 0, height_ = 0;
   Rect covered_;
   std::vector<uint8_t> rowOwner_;  // the thread that writes each row
-  // Per vertex of the last splatTriangles: window x, y, depth; view normal.
-  std::vector<float> screen_, viewNormals_;
+  // Per vertex of the last splatTriangles: window x, y, depth, unused; the view normal, unused.
+  static constexpr size_t kVertexFloats = 8;
+  std::vector<float> screen_;
   std::vector<uint16_t> triangleOwners_;  // per triangle: a bit per thread whose rows it touches
   static constexpr size_t kShadeSteps = 4096;
   std::vector<uint32_t> shades_;  // colour per step of the normal's z (splatTriangles)

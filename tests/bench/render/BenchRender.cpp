@@ -5,7 +5,8 @@
 //  - BM_RotateDenseCloud: the 320k-point dense scan, camera turning 5 degrees
 //    per frame, built as the Studio's cloud view builds it (addCloudView):
 //    every point drawn in every frame, still or moving (issue 13). edl:1 adds
-//    the Studio's depth shading (which it drops while the camera moves).
+//    the Studio's depth shading (eye-dome lighting on the CPU, kept while the
+//    camera moves since session 7).
 //  - BM_RebuildDenseCloud: what the Studio's cloud view does once a landmark
 //    drag's rerun is done (and on each move of the drag's preview): clear the
 //    scene, build the cloud view of the dense scan afresh (addCloudView, with
