@@ -1,6 +1,6 @@
 #include "render/EyeDomeLighting.h"
 
-#include "core/ParallelFor.h"
+#include "render/Workers.h"
 
 #include <vtkCamera.h>
 #include <vtkInformation.h>
@@ -84,7 +84,7 @@ void shadeEyeDome(uint32_t* rgba, const float* depth, int width, int height, con
   scratch.assign(stride * (size_t(height) + 2 * size_t(r)), INFINITY);
   float* distance = scratch.data() + size_t(r) * stride + size_t(r);
   const float a = float(shading.a), b = float(shading.b), c = float(shading.c), d = float(shading.d);
-  parallelFor(size_t(height), [&](size_t row) {
+  runOnWorkers(size_t(height), [&](size_t row) {
     const float* in = depth + row * w;
     float* out = distance + row * stride;
     for (size_t x = 0; x < w; ++x) {
@@ -96,7 +96,7 @@ void shadeEyeDome(uint32_t* rgba, const float* depth, int width, int height, con
   const ptrdiff_t s = ptrdiff_t(stride), o = ptrdiff_t(r);
   const ptrdiff_t offsets[8] = {-o, o, -o * s, o * s, -o * s - o, -o * s + o, o * s - o, o * s + o};
   const ShadeTable shade(shading.strength);
-  parallelFor(size_t(height), [&](size_t row) {
+  runOnWorkers(size_t(height), [&](size_t row) {
     const float* line = distance + row * stride;
     uint32_t* colours = rgba + row * w;
     for (size_t x = 0; x < w; ++x) {

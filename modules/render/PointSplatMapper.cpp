@@ -1,7 +1,7 @@
 #include "render/PointSplatMapper.h"
 
-#include "core/ParallelFor.h"
 #include "render/EyeDomeLighting.h"
+#include "render/Workers.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -75,7 +75,7 @@ void coveredTiles(const std::vector<float>& depth, const PointSplatter::Rect& r,
   const int w = r.width(), h = r.height();
   const int tilesX = (w + kTileColumns - 1) / kTileColumns, tilesY = (h + kTileRows - 1) / kTileRows;
   flags.assign(size_t(tilesX) * size_t(tilesY), 0);
-  parallelFor(size_t(tilesY), [&](size_t band) {
+  runOnWorkers(size_t(tilesY), [&](size_t band) {
     uint8_t* row = &flags[band * size_t(tilesX)];
     for (int y = int(band) * kTileRows, end = std::min(y + kTileRows, h); y < end; ++y) {
       const float* line = &depth[size_t(y) * size_t(w)];
@@ -165,7 +165,7 @@ void PointSplatter::splat(const float* xyz, size_t count, const uint32_t* rgba, 
   std::array<Rect, kMaxThreads> boxes;
   uint64_t* pixels = pixels_;
   const uint8_t* owner = rowOwner_.data();
-  parallelFor(threads, [&](size_t thread) {
+  runOnWorkers(threads, [&](size_t thread) {
     Rect box{width, height, 0, 0};
     for (size_t i = 0; i < count; ++i) {
       const float x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
@@ -249,7 +249,7 @@ void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_
   // outside the depth range: their triangles are dropped) and the view
   // normal, together in 32 bytes (half a cache line) a vertex.
   screen_.resize(kVertexFloats * vertexCount);
-  parallelFor(threads, [&](size_t thread) {
+  runOnWorkers(threads, [&](size_t thread) {
     for (size_t i = vertexCount * thread / threads, end = vertexCount * (thread + 1) / threads; i < end; ++i) {
       const float x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
       const float cw = m[12] * x + m[13] * y + m[14] * z + m[15];
@@ -278,7 +278,7 @@ void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_
   // or two high, within one band.
   triangleOwners_.resize(triangleCount);
   uint16_t* owners = triangleOwners_.data();
-  parallelFor(threads, [&](size_t thread) {
+  runOnWorkers(threads, [&](size_t thread) {
     for (size_t t = triangleCount * thread / threads, end = triangleCount * (thread + 1) / threads; t < end; ++t) {
       const uint32_t* tri = &triangles[3 * t];
       const float* a = &sc[kVertexFloats * tri[0]];
@@ -296,7 +296,7 @@ void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_
       owners[t] = mask;
     }
   });
-  parallelFor(threads, [&](size_t thread) {
+  runOnWorkers(threads, [&](size_t thread) {
     Rect box{width, height, 0, 0};
     const uint16_t mine = uint16_t(1u << thread);
     for (size_t t = 0; t < triangleCount; ++t) {
@@ -350,7 +350,7 @@ void PointSplatter::takeCovered(std::vector<uint32_t>& rgba, std::vector<float>&
   const Rect r = covered_;
   rgba.resize(size_t(r.width()) * size_t(r.height()));
   depth.resize(rgba.size());
-  parallelFor(size_t(r.height()), [&](size_t row) {
+  runOnWorkers(size_t(r.height()), [&](size_t row) {
     uint64_t* in = pixels_ + (size_t(r.y0) + row) * size_t(width_) + size_t(r.x0);
     uint32_t* colourOut = &rgba[row * size_t(r.width())];
     float* depthOut = &depth[row * size_t(r.width())];
