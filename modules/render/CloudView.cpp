@@ -420,8 +420,11 @@ vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
   parts.renderer = renderer;
   parts.enabled = cache != nullptr;
   parts.used.clear();
-  auto* actor = vtkActor::SafeDownCast(parts.add(renderer, pointActorInputs(input, options),
-                                                 [&] { addPointActor(renderer, input, options); }));
+  parts.add(renderer, pointActorInputs(input, options), [&] { addPointActor(renderer, input, options); });
+  // The cloud's actor (a Height or Distance colouring adds its scalar bar too, maybe first).
+  vtkActor* actor = nullptr;
+  for (vtkProp* p : parts.used.back().props)
+    if ((actor = vtkActor::SafeDownCast(p))) break;
   if (options.showRemoved && input.removed && !input.removed->empty())
     parts.add(renderer, removedInputs(*input.removed, options.pointSize),
               [&] { addRemovedPoints(renderer, *input.removed, options.pointSize); });

@@ -95,6 +95,22 @@ SceneBuilder partCloud(bool glPoints) {
   };
 }
 
+// The Height and Distance colourings add a scalar bar before the points'
+// actor: the view still returns the cloud's actor (it returned none).
+TEST(PointSplat, CloudViewReturnsTheCloudsActorWhateverTheColouring) {
+  const test::TruthBody& b = test::truthBody();
+  const std::vector<float> distances(b.points.size(), 1.f);
+  for (CloudColoring coloring : {CloudColoring::Part, CloudColoring::Height, CloudColoring::Distance}) {
+    OffscreenView view(64, 64);
+    CloudViewOptions options;
+    options.coloring = coloring;
+    vtkActor* cloud = addCloudView(view.renderer(), {&b.points, &b.parts, &distances, nullptr}, options);
+    ASSERT_NE(cloud, nullptr) << "colouring " << int(coloring);
+    EXPECT_TRUE(PointSplatMapper::SafeDownCast(cloud->GetMapper())) << "colouring " << int(coloring);
+    EXPECT_EQ(cloud->GetMapper()->GetInput()->GetNumberOfPoints(), vtkIdType(b.points.size()));
+  }
+}
+
 // Only pixels on the edge of a point may differ (rounding of its position).
 TEST(PointSplat, CloudLooksAsWithVtksGlPointsFromEverySide) {
   expectSameAsVtksGl(partCloud, 32, 0.002, "cloud");
