@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace sf::render {
 
@@ -43,6 +44,13 @@ struct ShadeTable {
   uint32_t operator()(float response) const { return factor[int(std::min(response * scale, float(kSteps)))]; }
 };
 
+float depthOf(uint64_t key) {
+  const uint32_t bits = uint32_t(key >> 32);
+  float depth;
+  std::memcpy(&depth, &bits, sizeof depth);
+  return depth;
+}
+
 uint32_t darken(uint32_t rgba, uint32_t factor) {
   uint32_t out = rgba & 0xff000000u;
   for (int k = 0; k < 3; ++k) out |= ((((rgba >> (8 * k)) & 0xffu) * factor) >> 8) << (8 * k);
@@ -75,7 +83,7 @@ EyeDome eyeDomeFor(vtkRenderer* renderer, int pointSize) {
   return shading;
 }
 
-void shadeEyeDome(uint32_t* rgba, const float* depth, int width, int height, const EyeDome& shading,
+void shadeEyeDome(uint64_t* keys, size_t keyStride, int width, int height, const EyeDome& shading,
                   std::vector<float>& scratch) {
   if (width <= 0 || height <= 0) return;
   const int r = std::max(shading.radius, 1);
@@ -85,11 +93,12 @@ void shadeEyeDome(uint32_t* rgba, const float* depth, int width, int height, con
   float* distance = scratch.data() + size_t(r) * stride + size_t(r);
   const float a = float(shading.a), b = float(shading.b), c = float(shading.c), d = float(shading.d);
   runOnWorkers(size_t(height), [&](size_t row) {
-    const float* in = depth + row * w;
+    const uint64_t* in = keys + row * keyStride;
     float* out = distance + row * stride;
     for (size_t x = 0; x < w; ++x) {
-      if (!(in[x] < 1.f)) continue;
-      const float ndc = 2.f * in[x] - 1.f;
+      const float depth = depthOf(in[x]);
+      if (!(depth < 1.f)) continue;  // no point (all ones: NaN)
+      const float ndc = 2.f * depth - 1.f;
       out[x] = (ndc * d - b) / (ndc * c - a);  // one division a pixel, not one a neighbour
     }
   });
@@ -98,7 +107,7 @@ void shadeEyeDome(uint32_t* rgba, const float* depth, int width, int height, con
   const ShadeTable shade(shading.strength);
   runOnWorkers(size_t(height), [&](size_t row) {
     const float* line = distance + row * stride;
-    uint32_t* colours = rgba + row * w;
+    uint64_t* pixels = keys + row * keyStride;
     for (size_t x = 0; x < w; ++x) {
       const float here = line[x];
       if (!(here < INFINITY) || !(here > 0.f)) continue;
@@ -106,7 +115,8 @@ void shadeEyeDome(uint32_t* rgba, const float* depth, int width, int height, con
       float response = 0.f;
       // The share by which each neighbour is nearer (0 when farther or empty).
       for (const ptrdiff_t offset : offsets) response += std::max(0.f, 1.f - line[ptrdiff_t(x) + offset] * inverse);
-      if (response > 0.f) colours[x] = darken(colours[x], shade(response * 0.125f));
+      if (response > 0.f)
+        pixels[x] = (pixels[x] & 0xffffffff00000000ull) | darken(uint32_t(pixels[x]), shade(response * 0.125f));
     }
   });
 }

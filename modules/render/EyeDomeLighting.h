@@ -9,6 +9,7 @@
 // same with several full-screen GL passes, about 130 ms a frame under Mesa
 // llvmpipe. Only the splatted clouds are shaded; meshes and glyphs are lit
 // as they are.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -33,12 +34,13 @@ struct EyeDome {
 // The shading for `renderer`'s camera; radius from the points' size.
 EyeDome eyeDomeFor(vtkRenderer* renderer, int pointSize);
 
-// Shades a width x height image in place: each pixel with depth < 1 (1: no
-// point) is darkened by the share its 8 neighbours at `radius` pixels are
-// nearer (relative to its distance); neighbours outside the image or without
-// a point add nothing. Rows run on the machine's cores; `scratch` holds the
-// distances (width * height floats, resized here).
-void shadeEyeDome(uint32_t* rgba, const float* depth, int width, int height, const EyeDome& shading,
+// Shades a width x height image of point splatter keys in place (depth's
+// float bits in the high 32 bits, RGBA in the low ones; row y at
+// keys + y * stride): each pixel with a point (depth < 1) is darkened by the
+// share its 8 neighbours at `radius` pixels are nearer (relative to its
+// distance); neighbours outside the image or without a point add nothing.
+// Rows run on the machine's cores; `scratch` holds the distances.
+void shadeEyeDome(uint64_t* keys, size_t stride, int width, int height, const EyeDome& shading,
                   std::vector<float>& scratch);
 
 }  // namespace sf::render

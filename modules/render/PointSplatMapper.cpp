@@ -47,55 +47,45 @@ void main() {
 }
 )";
 
-// Depth 1 marks a pixel no point covers: the scene behind shows through.
+// The texel is the splatter's key: RGBA in the low 32 bits, the depth's
+// float bits in the high ones (>= 1.0's, or all ones: no point there, the
+// scene behind shows through).
 const char* kFragmentShader = R"(//VTK::System::Dec
+#extension GL_ARB_shader_bit_encoding : require
 in vec2 pixel;
-uniform sampler2D colours;
-uniform sampler2D depths;
+uniform usampler2D keys;
 //VTK::Output::Dec
 void main() {
-  ivec2 texel = ivec2(floor(pixel));
-  float depth = texelFetch(depths, texel, 0).r;
-  if (depth >= 1.0) discard;
-  gl_FragData[0] = texelFetch(colours, texel, 0);
-  gl_FragDepth = depth;
+  uvec2 key = texelFetch(keys, ivec2(floor(pixel)), 0).rg;
+  if (key.g >= 0x3f800000u) discard;
+  gl_FragData[0] = vec4(uvec4(key.r, key.r >> 8u, key.r >> 16u, key.r >> 24u) & 0xffu) / 255.0;
+  gl_FragDepth = uintBitsToFloat(key.g);
 }
 )";
 
-// Tiles of the covered rectangle (8 rows, the splatter's bands, by 16
-// columns) drawn when a pixel of theirs is covered: llvmpipe's shading of
-// the whole rectangle was a quarter of a morph frame, and a body covers
-// about half of its bounding box.
-constexpr int kTileRows = 8, kTileColumns = 16;
-
-// Two triangles (x, y pairs) per run of covered tiles in a row of tiles, in
-// viewport pixels; depth: the rectangle's (1 where nothing is).
-void coveredTiles(const std::vector<float>& depth, const PointSplatter::Rect& r, std::vector<uint8_t>& flags,
-                  std::vector<float>& vertices) {
-  const int w = r.width(), h = r.height();
-  const int tilesX = (w + kTileColumns - 1) / kTileColumns, tilesY = (h + kTileRows - 1) / kTileRows;
-  flags.assign(size_t(tilesX) * size_t(tilesY), 0);
-  runOnWorkers(size_t(tilesY), [&](size_t band) {
-    uint8_t* row = &flags[band * size_t(tilesX)];
-    for (int y = int(band) * kTileRows, end = std::min(y + kTileRows, h); y < end; ++y) {
-      const float* line = &depth[size_t(y) * size_t(w)];
-      for (int x = 0; x < w; ++x)
-        if (line[x] < 1.f) row[x / kTileColumns] = 1;
-    }
-  });
+// Two triangles (x, y pairs, viewport pixels) per run of written tiles in a
+// row of tiles: llvmpipe's shading of the whole covered rectangle was a
+// quarter of a morph frame, and a body fills about half of its bounding box.
+void tileTriangles(const PointSplatter& splatter, int width, int height, std::vector<float>& vertices) {
+  const std::vector<uint8_t>& tiles = splatter.tiles();
+  const int across = splatter.tilesAcross(), rows = across ? int(tiles.size()) / across : 0;
   vertices.clear();
-  for (int ty = 0; ty < tilesY; ++ty)
-    for (int tx = 0; tx < tilesX;) {
-      if (!flags[size_t(ty) * size_t(tilesX) + size_t(tx)]) {
+  for (int ty = 0; ty < rows; ++ty) {
+    const uint8_t* row = &tiles[size_t(ty) * size_t(across)];
+    for (int tx = 0; tx < across;) {
+      if (!row[tx]) {
         ++tx;
         continue;
       }
       const int first = tx;
-      while (tx < tilesX && flags[size_t(ty) * size_t(tilesX) + size_t(tx)]) ++tx;
-      const float x0 = float(r.x0 + first * kTileColumns), x1 = float(r.x0 + std::min(tx * kTileColumns, w));
-      const float y0 = float(r.y0 + ty * kTileRows), y1 = float(r.y0 + std::min((ty + 1) * kTileRows, h));
+      while (tx < across && row[tx]) ++tx;
+      const float x0 = float(first * PointSplatter::kTileColumns);
+      const float x1 = float(std::min(tx * PointSplatter::kTileColumns, width));
+      const float y0 = float(ty * PointSplatter::kTileRows);
+      const float y1 = float(std::min((ty + 1) * PointSplatter::kTileRows, height));
       vertices.insert(vertices.end(), {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1});
     }
+  }
 }
 
 uint32_t floatBits(float f) {
@@ -165,6 +155,8 @@ void PointSplatter::splat(const float* xyz, size_t count, const uint32_t* rgba, 
   std::array<Rect, kMaxThreads> boxes;
   uint64_t* pixels = pixels_;
   const uint8_t* owner = rowOwner_.data();
+  uint8_t* tiles = tiles_.data();
+  const size_t across = size_t(tilesAcross_);
   runOnWorkers(threads, [&](size_t thread) {
     Rect box{width, height, 0, 0};
     for (size_t i = 0; i < count; ++i) {
@@ -190,6 +182,8 @@ void PointSplatter::splat(const float* xyz, size_t count, const uint32_t* rgba, 
         if (owner[row] != thread) continue;
         uint64_t* line = pixels + size_t(row) * size_t(width);
         for (int col = x0; col < x1; ++col) line[col] = std::min(line[col], key);
+        uint8_t* tileRow = tiles + size_t(row / kTileRows) * across;  // the band is this thread's
+        for (int tx = x0 / kTileColumns; tx <= (x1 - 1) / kTileColumns; ++tx) tileRow[tx] = 1;
         box = {std::min(box.x0, x0), std::min(box.y0, row), std::max(box.x1, x1), std::max(box.y1, row + 1)};
       }
     }
@@ -202,6 +196,8 @@ size_t PointSplatter::prepare(int width, int height) {
   pixels_ = emptyPixels(size_t(width) * size_t(height));
   width_ = width, height_ = height;
   const size_t threads = std::clamp<size_t>(std::thread::hardware_concurrency(), 1, kMaxThreads);
+  tilesAcross_ = (width + kTileColumns - 1) / kTileColumns;
+  tiles_.assign(size_t(tilesAcross_) * size_t((height + kTileRows - 1) / kTileRows), 0);
   rowOwner_.resize(size_t(height));
   for (int row = 0; row < height; ++row) rowOwner_[size_t(row)] = uint8_t(bandOf(row, threads));
   return threads;
@@ -272,6 +268,8 @@ void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_
   std::array<Rect, kMaxThreads> boxes;
   uint64_t* pixels = pixels_;
   const uint8_t* owner = rowOwner_.data();
+  uint8_t* tiles = tiles_.data();
+  const size_t across = size_t(tilesAcross_);
   const float* sc = screen_.data();
   // Which threads' rows each triangle touches (bit per thread; 0: culled,
   // degenerate or dropped), found once for all: most triangles are a pixel
@@ -320,6 +318,7 @@ void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_
         if (owner[row] != thread) continue;
         const float py = float(row) + 0.5f;
         uint64_t* line = pixels + size_t(row) * size_t(width);
+        uint8_t* tileRow = tiles + size_t(row / kTileRows) * across;  // the band is this thread's
         for (int col = x0; col <= x1; ++col) {
           const float px = float(col) + 0.5f;
           // Barycentric weights of a, b, c (edge functions over the area).
@@ -335,6 +334,7 @@ void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_
           const float length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
           const float df = length > 0.f ? std::min(std::max(0.f, flip * n[2] / length), 1.f) : 0.f;
           line[col] = depthKey | shades[size_t(df * shadeScale + 0.5f)];
+          tileRow[col / kTileColumns] = 1;
           wrote = true;
         }
       }
@@ -351,16 +351,36 @@ void PointSplatter::takeCovered(std::vector<uint32_t>& rgba, std::vector<float>&
   rgba.resize(size_t(r.width()) * size_t(r.height()));
   depth.resize(rgba.size());
   runOnWorkers(size_t(r.height()), [&](size_t row) {
-    uint64_t* in = pixels_ + (size_t(r.y0) + row) * size_t(width_) + size_t(r.x0);
+    const uint64_t* in = pixels_ + (size_t(r.y0) + row) * size_t(width_) + size_t(r.x0);
     uint32_t* colourOut = &rgba[row * size_t(r.width())];
     float* depthOut = &depth[row * size_t(r.width())];
     for (int x = 0; x < r.width(); ++x) {
-      const uint64_t key = in[x];
-      in[x] = kEmpty;
-      colourOut[x] = uint32_t(key);
-      depthOut[x] = key == kEmpty ? 1.f : bitsFloat(uint32_t(key >> 32));
+      colourOut[x] = uint32_t(in[x]);
+      depthOut[x] = in[x] == kEmpty ? 1.f : bitsFloat(uint32_t(in[x] >> 32));
     }
   });
+  clearCovered();
+}
+
+// Only the written tiles hold keys: emptying them leaves the buffer empty.
+void PointSplatter::clearCovered() {
+  const size_t across = size_t(tilesAcross_);
+  const size_t bands = across ? tiles_.size() / across : 0;
+  runOnWorkers(bands, [&](size_t band) {
+    const uint8_t* tileRow = &tiles_[band * across];
+    for (size_t tx = 0; tx < across;) {
+      if (!tileRow[tx]) {
+        ++tx;
+        continue;
+      }
+      const size_t first = tx;
+      while (tx < across && tileRow[tx]) ++tx;
+      const size_t x0 = first * kTileColumns, x1 = std::min(tx * kTileColumns, size_t(width_));
+      for (size_t y = band * kTileRows, end = std::min(y + kTileRows, size_t(height_)); y < end; ++y)
+        std::fill(pixels_ + y * size_t(width_) + x0, pixels_ + y * size_t(width_) + x1, kEmpty);
+    }
+  });
+  std::fill(tiles_.begin(), tiles_.end(), 0);
   covered_ = {};
   releaseLargePixels();
 }
@@ -447,33 +467,46 @@ void SplatDrawer::release(vtkWindow* window) {
   if (vertexBuffer_) vertexBuffer_->ReleaseGraphicsResources();
   vertexArray_ = nullptr;
   vertexBuffer_ = nullptr;
-  if (colourTexture_) colourTexture_->ReleaseGraphicsResources(window);
-  if (depthTexture_) depthTexture_->ReleaseGraphicsResources(window);
-  colourTexture_ = nullptr;
-  depthTexture_ = nullptr;
+  if (keyTexture_) keyTexture_->ReleaseGraphicsResources(window);
+  keyTexture_ = nullptr;
   textureSize_ = {0, 0};
 }
 
+namespace {
+
+// A viewport-sized texture of two 32-bit unsigned integers a texel: a key.
+vtkSmartPointer<vtkTextureObject> newKeyTexture(vtkOpenGLRenderWindow* window, const int viewport[4]) {
+  auto texture = vtkSmartPointer<vtkTextureObject>::New();
+  texture->SetContext(window);
+  texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->SetInternalFormat(GL_RG32UI);
+  texture->SetFormat(GL_RG_INTEGER);
+  texture->SetDataType(GL_UNSIGNED_INT);
+  texture->Allocate2D(unsigned(viewport[2]), unsigned(viewport[3]), 2, VTK_UNSIGNED_INT);
+  return texture;
+}
+
+}  // namespace
+
 void SplatDrawer::draw(vtkRenderer* renderer, PointSplatter& splatter, const int viewport[4],
                        const EyeDome* eyeDome) {
-  auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   const PointSplatter::Rect r = splatter.covered();
   if (r.empty()) return;
-  splatter.takeCovered(rgba_, depth_);
-  if (eyeDome) shadeEyeDome(rgba_.data(), depth_.data(), r.width(), r.height(), *eyeDome, distances_);
-  const bool resized = !colourTexture_ || textureSize_[0] != viewport[2] || textureSize_[1] != viewport[3];
-  if (resized) {
-    for (vtkSmartPointer<vtkTextureObject>* texture : {&colourTexture_, &depthTexture_}) {
-      if (*texture) (*texture)->ReleaseGraphicsResources(window);
-      *texture = vtkSmartPointer<vtkTextureObject>::New();
-      (*texture)->SetContext(window);
-      (*texture)->SetMinificationFilter(vtkTextureObject::Nearest);
-      (*texture)->SetMagnificationFilter(vtkTextureObject::Nearest);
-      (*texture)->SetWrapS(vtkTextureObject::ClampToEdge);
-      (*texture)->SetWrapT(vtkTextureObject::ClampToEdge);
-    }
-    colourTexture_->Allocate2D(unsigned(viewport[2]), unsigned(viewport[3]), 4, VTK_UNSIGNED_CHAR);
-    depthTexture_->Allocate2D(unsigned(viewport[2]), unsigned(viewport[3]), 1, VTK_FLOAT);
+  // However this ends, the splatter's buffer is left empty for the next frame.
+  struct Cleared {
+    PointSplatter& splatter;
+    ~Cleared() { splatter.clearCovered(); }
+  } cleared{splatter};
+  auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
+  const size_t stride = size_t(splatter.width());
+  uint64_t* first = splatter.keys() + size_t(r.y0) * stride + size_t(r.x0);
+  if (eyeDome) shadeEyeDome(first, stride, r.width(), r.height(), *eyeDome, distances_);
+  if (!keyTexture_ || textureSize_[0] != viewport[2] || textureSize_[1] != viewport[3]) {
+    if (keyTexture_) keyTexture_->ReleaseGraphicsResources(window);
+    keyTexture_ = newKeyTexture(window, viewport);
     textureSize_ = {viewport[2], viewport[3]};
   }
   vtkShaderProgram* program = window->GetShaderCache()->ReadyShaderProgram(kVertexShader, kFragmentShader, "");
@@ -481,14 +514,14 @@ void SplatDrawer::draw(vtkRenderer* renderer, PointSplatter& splatter, const int
     vtkGenericWarningMacro("render: the point splat shaders did not compile");
     return;
   }
-  coveredTiles(depth_, r, tileFlags_, vertices_);
+  tileTriangles(splatter, viewport[2], viewport[3], vertices_);
   if (vertices_.empty()) return;
-  colourTexture_->Activate();
-  glTexSubImage2D(GL_TEXTURE_2D, 0, r.x0, r.y0, r.width(), r.height(), GL_RGBA, GL_UNSIGNED_BYTE, rgba_.data());
-  depthTexture_->Activate();
-  glTexSubImage2D(GL_TEXTURE_2D, 0, r.x0, r.y0, r.width(), r.height(), GL_RED, GL_FLOAT, depth_.data());
-  program->SetUniformi("colours", colourTexture_->GetTextureUnit());
-  program->SetUniformi("depths", depthTexture_->GetTextureUnit());
+  // The covered rectangle straight from the splatter's rows: no copy of ours.
+  keyTexture_->Activate();
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, GLint(stride));
+  glTexSubImage2D(GL_TEXTURE_2D, 0, r.x0, r.y0, r.width(), r.height(), GL_RG_INTEGER, GL_UNSIGNED_INT, first);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  program->SetUniformi("keys", keyTexture_->GetTextureUnit());
   const float size[2] = {float(viewport[2]), float(viewport[3])};
   program->SetUniform2f("viewportSize", size);
   if (!vertexArray_) {
@@ -500,8 +533,7 @@ void SplatDrawer::draw(vtkRenderer* renderer, PointSplatter& splatter, const int
   vertexArray_->AddAttributeArray(program, vertexBuffer_, "pixelIn", 0, 2 * sizeof(float), VTK_FLOAT, 2, false);
   glDrawArrays(GL_TRIANGLES, 0, GLsizei(vertices_.size() / 2));
   vertexArray_->Release();
-  colourTexture_->Deactivate();
-  depthTexture_->Deactivate();
+  keyTexture_->Deactivate();
 }
 
 }  // namespace sf::render

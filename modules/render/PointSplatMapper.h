@@ -72,6 +72,18 @@ public:
   // The pixels the last splat covered (empty when no point is in view).
   const Rect& covered() const { return covered_; }
 
+  // The tiles the last splat wrote in (kTileRows rows, one thread's band, by
+  // kTileColumns columns of the viewport; row-major, tilesAcross() a row).
+  static constexpr int kTileRows = 8, kTileColumns = 16;
+  const std::vector<uint8_t>& tiles() const { return tiles_; }
+  int tilesAcross() const { return tilesAcross_; }
+
+  // The image in place: pixel (x, y) at keys()[y * width() + x], kEmpty where
+  // no point is; drawn as it is, then cleared with clearCovered().
+  uint64_t* keys() { return pixels_; }
+  int width() const { return width_; }
+  void clearCovered();
+
   // Copies the covered pixels out (row-major, covered().width() a row; depth
   // 1 where no point) and clears them for the next splat.
   void takeCovered(std::vector<uint32_t>& rgba, std::vector<float>& depth);
@@ -81,6 +93,8 @@ private:
   uint64_t* pixels_ = nullptr;  // the rendering thread's buffer, kEmpty between splats
   int width_ = 0, height_ = 0;
   Rect covered_;
+  std::vector<uint8_t> tiles_;
+  int tilesAcross_ = 0;
   std::vector<uint8_t> rowOwner_;  // the thread that writes each row
   // Per vertex of the last splatTriangles: window x, y, depth, unused; the view normal, unused.
   static constexpr size_t kVertexFloats = 8;
@@ -95,10 +109,11 @@ private:
 };
 
 // Draws a splatter's covered pixels into the frame being rendered: uploads
-// them into viewport-sized textures (allocated once per size: fresh textures
-// every frame cost Mesa fresh pages) and draws the covered tiles with a
-// fragment shader that writes their colour and depth; with `eyeDome`, the colours are
-// shaded by the depth first (render/EyeDomeLighting.h).
+// its keys as they are (RGBA and depth bits) into a viewport-sized texture
+// (allocated once per size: fresh textures every frame cost Mesa fresh
+// pages), draws the covered tiles with a fragment shader that writes their
+// colour and depth, and clears the splatter; with `eyeDome`, the colours
+// are shaded by the depth first (render/EyeDomeLighting.h).
 class SplatDrawer {
 public:
   SplatDrawer();
@@ -108,14 +123,11 @@ public:
   void release(vtkWindow* window);
 
 private:
-  std::vector<uint32_t> rgba_;
-  std::vector<float> depth_;
   std::vector<float> distances_;  // the eye-dome shading's scratch
-  std::vector<uint8_t> tileFlags_;  // covered tiles of the rectangle
-  std::vector<float> vertices_;     // their triangles
+  std::vector<float> vertices_;   // the covered tiles' triangles
   vtkSmartPointer<vtkOpenGLVertexArrayObject> vertexArray_;
   vtkSmartPointer<vtkOpenGLBufferObject> vertexBuffer_;
-  vtkSmartPointer<vtkTextureObject> colourTexture_, depthTexture_;
+  vtkSmartPointer<vtkTextureObject> keyTexture_;
   std::array<int, 2> textureSize_{0, 0};
 };
 

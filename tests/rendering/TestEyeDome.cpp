@@ -8,12 +8,14 @@
 #include "render/EyeDomeLighting.h"
 #include "render/FigureExport.h"
 #include "render/ImageCompare.h"
+#include "render/PointSplatMapper.h"
 #include "render/RgbaImage.h"
 #include "core/PartLabels.h"
 #include <gtest/gtest.h>
 #include <vtkRenderer.h>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -41,18 +43,25 @@ float windowDepth(double distance, const EyeDome& s) {
 
 uint32_t grey(uint32_t level) { return 0xff000000u | level << 16 | level << 8 | level; }
 
-// Left half near (500), right half far (600), the last columns empty.
+// A splatter key: the depth's float bits over the colour.
+uint64_t key(float depth, uint32_t rgba) {
+  uint32_t bits;
+  std::memcpy(&bits, &depth, sizeof bits);
+  return uint64_t(bits) << 32 | rgba;
+}
+
+// Left half near (500), right half far (600), the last columns empty; the
+// image is a window into a wider buffer (stride), as the splatter's is.
 TEST(EyeDome, DarkensTheFarSideOfADepthStepOnly) {
-  constexpr int w = 40, h = 10, step = 20, empty = 36;
+  constexpr int w = 40, h = 10, step = 20, empty = 36, stride = 47;
   const EyeDome shading = perspective();
-  std::vector<float> depth(w * h);
-  std::vector<uint32_t> rgba(w * h, grey(200));
+  std::vector<uint64_t> keys(size_t(stride * h), PointSplatter::kEmpty);
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      depth[size_t(y * w + x)] = x >= empty ? 1.f : windowDepth(x < step ? 500 : 600, shading);
+    for (int x = 0; x < empty; ++x) keys[size_t(y * stride + x)] = key(windowDepth(x < step ? 500 : 600, shading), grey(200));
+  const std::vector<uint64_t> before = keys;
   std::vector<float> scratch;
-  shadeEyeDome(rgba.data(), depth.data(), w, h, shading, scratch);
-  const auto at = [&](int x, int y) { return rgba[size_t(y * w + x)]; };
+  shadeEyeDome(keys.data(), stride, w, h, shading, scratch);
+  const auto at = [&](int x, int y) { return uint32_t(keys[size_t(y * stride + x)]); };
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < step; ++x) EXPECT_EQ(at(x, y), grey(200)) << "the near side is shaded at " << x;
     for (int x = step; x < step + shading.radius; ++x) {
@@ -60,7 +69,10 @@ TEST(EyeDome, DarkensTheFarSideOfADepthStepOnly) {
       EXPECT_EQ(at(x, y) >> 24, 0xffu) << "alpha changed";
     }
     // Flat, or only farther and empty neighbours: unchanged.
-    for (int x = step + shading.radius; x < w; ++x) EXPECT_EQ(at(x, y), grey(200)) << "at " << x;
+    for (int x = step + shading.radius; x < empty; ++x) EXPECT_EQ(at(x, y), grey(200)) << "at " << x;
+    for (int x = 0; x < stride; ++x)
+      EXPECT_EQ(keys[size_t(y * stride + x)] >> 32, before[size_t(y * stride + x)] >> 32) << "a depth changed";
+    for (int x = empty; x < stride; ++x) EXPECT_EQ(keys[size_t(y * stride + x)], PointSplatter::kEmpty);
   }
 }
 
