@@ -23,10 +23,14 @@ vtkInformationIntegerKey* eyeDomeKey() {
   return key;
 }
 
-// Per unit of response (mean relative nearness of the 8 neighbours): an arm
-// 10 % nearer than the torso behind it darkens the torso's edge to about a
-// third, a surface seen at a grazing angle a few percent.
+// Per unit of response (the mean relative nearness of the 8 neighbours): an
+// arm 3 % nearer than the torso behind it outlines the torso's edge in black
+// (3 nearer neighbours: exp(-300 * 0.011)), a surface seen at a grazing angle
+// (3 neighbours 0.3 % nearer) is darkened by a quarter.
 constexpr float kDarkening = 300.f;
+
+// A neighbour this much nearer (relative) is another surface, not a slope.
+constexpr float kHoleStep = 0.02f;
 
 // exp(-kDarkening * strength * response) as a factor of 256, tabulated by
 // the response: an exp per pixel was a third of the pass.
@@ -113,8 +117,17 @@ void shadeEyeDome(uint64_t* keys, size_t keyStride, int width, int height, const
       if (!(here < INFINITY) || !(here > 0.f)) continue;
       const float inverse = 1.f / here;
       float response = 0.f;
+      int muchNearer = 0;
       // The share by which each neighbour is nearer (0 when farther or empty).
-      for (const ptrdiff_t offset : offsets) response += std::max(0.f, 1.f - line[ptrdiff_t(x) + offset] * inverse);
+      for (const ptrdiff_t offset : offsets) {
+        const float nearer = std::max(0.f, 1.f - line[ptrdiff_t(x) + offset] * inverse);
+        response += nearer;
+        muchNearer += nearer > kHoleStep;
+      }
+      // Nearer on (nearly) every side: the far side of the body seen through
+      // a gap between the near side's points, not an edge; left as it is
+      // (shaded, such pixels speckled a dense scan with black).
+      if (muchNearer >= 6) continue;
       if (response > 0.f)
         pixels[x] = (pixels[x] & 0xffffffff00000000ull) | darken(uint32_t(pixels[x]), shade(response * 0.125f));
     }

@@ -76,6 +76,19 @@ TEST(EyeDome, DarkensTheFarSideOfADepthStepOnly) {
   }
 }
 
+// A far pixel with nearer points all round is the far side seen through a
+// gap: left unshaded (not a black speck); its neighbours are not darkened.
+TEST(EyeDome, APointSeenThroughAGapIsLeftAsItIs) {
+  constexpr int w = 9, h = 9;
+  const EyeDome shading = perspective();
+  std::vector<uint64_t> keys(size_t(w * h), key(windowDepth(500, shading), grey(200)));
+  keys[size_t(4 * w + 4)] = key(windowDepth(700, shading), grey(100));
+  std::vector<float> scratch;
+  shadeEyeDome(keys.data(), w, w, h, shading, scratch);
+  for (int i = 0; i < w * h; ++i)
+    EXPECT_EQ(uint32_t(keys[size_t(i)]), i == 4 * w + 4 ? grey(100) : grey(200)) << "pixel " << i;
+}
+
 // Points on a regular grid (mm) of the x-z plane at depth y, spacing 3 mm.
 void addGrid(std::vector<Vec3>& points, std::vector<uint8_t>& parts, float halfSide, float y, Part part) {
   for (float x = -halfSide; x <= halfSide; x += 3.f)
