@@ -93,14 +93,19 @@ void shadeEyeDome(uint64_t* keys, size_t keyStride, int width, int height, const
   const int r = std::max(shading.radius, 1);
   // Distances with a border of r empty pixels (infinity): the neighbours need no bounds checks.
   const size_t w = size_t(width), stride = w + 2 * size_t(r);
-  scratch.assign(stride * (size_t(height) + 2 * size_t(r)), INFINITY);
+  scratch.resize(stride * (size_t(height) + 2 * size_t(r)));
+  std::fill_n(scratch.data(), size_t(r) * stride, INFINITY);  // the border above and below
+  std::fill_n(scratch.data() + (size_t(height) + size_t(r)) * stride, size_t(r) * stride, INFINITY);
   float* distance = scratch.data() + size_t(r) * stride + size_t(r);
   const float a = float(shading.a), b = float(shading.b), c = float(shading.c), d = float(shading.d);
   runOnWorkers(size_t(height), [&](size_t row) {
     const uint64_t* in = keys + row * keyStride;
     float* out = distance + row * stride;
+    std::fill_n(out - r, r, INFINITY);  // the border left and right
+    std::fill_n(out + w, r, INFINITY);
     for (size_t x = 0; x < w; ++x) {
       const float depth = depthOf(in[x]);
+      out[x] = INFINITY;
       if (!(depth < 1.f)) continue;  // no point (all ones: NaN)
       const float ndc = 2.f * depth - 1.f;
       out[x] = (ndc * d - b) / (ndc * c - a);  // one division a pixel, not one a neighbour
