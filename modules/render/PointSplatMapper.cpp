@@ -63,6 +63,20 @@ void main() {
 }
 )";
 
+// Calls run(first, end) for each run [first, end) of set flags in row[0, count).
+template <class Run>
+void forEachRun(const uint8_t* row, size_t count, Run&& run) {
+  for (size_t x = 0; x < count;) {
+    if (!row[x]) {
+      ++x;
+      continue;
+    }
+    const size_t first = x;
+    while (x < count && row[x]) ++x;
+    run(first, x);
+  }
+}
+
 // Two triangles (x, y pairs, viewport pixels) per run of written tiles in a
 // row of tiles: llvmpipe's shading of the whole covered rectangle was a
 // quarter of a morph frame, and a body fills about half of its bounding box.
@@ -70,22 +84,14 @@ void tileTriangles(const PointSplatter& splatter, int width, int height, std::ve
   const std::vector<uint8_t>& tiles = splatter.tiles();
   const int across = splatter.tilesAcross(), rows = across ? int(tiles.size()) / across : 0;
   vertices.clear();
-  for (int ty = 0; ty < rows; ++ty) {
-    const uint8_t* row = &tiles[size_t(ty) * size_t(across)];
-    for (int tx = 0; tx < across;) {
-      if (!row[tx]) {
-        ++tx;
-        continue;
-      }
-      const int first = tx;
-      while (tx < across && row[tx]) ++tx;
-      const float x0 = float(first * PointSplatter::kTileColumns);
-      const float x1 = float(std::min(tx * PointSplatter::kTileColumns, width));
+  for (int ty = 0; ty < rows; ++ty)
+    forEachRun(&tiles[size_t(ty) * size_t(across)], size_t(across), [&](size_t first, size_t end) {
+      const float x0 = float(int(first) * PointSplatter::kTileColumns);
+      const float x1 = float(std::min(int(end) * PointSplatter::kTileColumns, width));
       const float y0 = float(ty * PointSplatter::kTileRows);
       const float y1 = float(std::min((ty + 1) * PointSplatter::kTileRows, height));
       vertices.insert(vertices.end(), {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1});
-    }
-  }
+    });
 }
 
 uint32_t floatBits(float f) {
@@ -367,18 +373,11 @@ void PointSplatter::clearCovered() {
   const size_t across = size_t(tilesAcross_);
   const size_t bands = across ? tiles_.size() / across : 0;
   runOnWorkers(bands, [&](size_t band) {
-    const uint8_t* tileRow = &tiles_[band * across];
-    for (size_t tx = 0; tx < across;) {
-      if (!tileRow[tx]) {
-        ++tx;
-        continue;
-      }
-      const size_t first = tx;
-      while (tx < across && tileRow[tx]) ++tx;
-      const size_t x0 = first * kTileColumns, x1 = std::min(tx * kTileColumns, size_t(width_));
-      for (size_t y = band * kTileRows, end = std::min(y + kTileRows, size_t(height_)); y < end; ++y)
+    forEachRun(&tiles_[band * across], across, [&](size_t first, size_t end) {
+      const size_t x0 = first * kTileColumns, x1 = std::min(end * kTileColumns, size_t(width_));
+      for (size_t y = band * kTileRows, last = std::min(y + kTileRows, size_t(height_)); y < last; ++y)
         std::fill(pixels_ + y * size_t(width_) + x0, pixels_ + y * size_t(width_) + x1, kEmpty);
-    }
+    });
   });
   std::fill(tiles_.begin(), tiles_.end(), 0);
   covered_ = {};
