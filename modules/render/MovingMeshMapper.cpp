@@ -77,7 +77,8 @@ bool MovingMeshMapper::drawnByCpu(vtkRenderer* renderer, vtkActor* actor) {
   const bool scalars = poly && this->GetScalarVisibility() &&
                        vtkAbstractMapper::GetScalars(poly, this->ScalarMode, this->ArrayAccessMode, this->ArrayId,
                                                      this->ArrayName, cellFlag) != nullptr;
-  return !renderer->GetSelector() && vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()) &&
+  return !renderer->GetSelector() && drawer_.usable() &&
+         vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()) &&
          poly && poly->GetPoints() && vtkFloatArray::SafeDownCast(poly->GetPoints()->GetData()) &&
          vtkFloatArray::SafeDownCast(poly->GetPointData()->GetNormals()) && !scalars &&
          actor->GetIsIdentity() && !actor->GetTexture() && p->GetRepresentation() == VTK_SURFACE &&
@@ -131,7 +132,9 @@ void MovingMeshMapper::RenderPiece(vtkRenderer* renderer, vtkActor* actor) {
   splatter_.splatTriangles(points->GetPointer(0), normals->GetPointer(0), size_t(points->GetNumberOfTuples()),
                            triangles_.data(), triangles_.size() / 3, worldToClip, worldToView, shading,
                            viewport[2], viewport[3]);
-  drawer_.draw(renderer, splatter_, viewport);
+  if (drawer_.draw(renderer, splatter_, viewport)) return;
+  drewOnCpu_ = false;
+  Superclass::RenderPiece(renderer, actor);
 }
 
 void MovingMeshMapper::ReleaseGraphicsResources(vtkWindow* window) {

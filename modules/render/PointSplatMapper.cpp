@@ -441,7 +441,7 @@ void PointSplatMapper::RenderPiece(vtkRenderer* renderer, vtkActor* actor) {
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
   auto* points = poly && poly->GetPoints() ? vtkFloatArray::SafeDownCast(poly->GetPoints()->GetData()) : nullptr;
   // Picking renders ids, not colours: VTK's own points do that.
-  drewOnCpu_ = !renderer->GetSelector() && window && points;
+  drewOnCpu_ = !renderer->GetSelector() && window && points && drawer_.usable();
   if (!drewOnCpu_) return Superclass::RenderPiece(renderer, actor);
   int viewport[4];
   currentViewport(renderer, viewport);
@@ -452,9 +452,11 @@ void PointSplatMapper::RenderPiece(vtkRenderer* renderer, vtkActor* actor) {
   const int pointSize = int(std::lround(actor->GetProperty()->GetPointSize()));
   splatter_.splat(points->GetPointer(0), size_t(points->GetNumberOfTuples()), colours, uniform, worldToClip,
                   viewport[2], viewport[3], pointSize);
-  if (!eyeDomeLightingOn(renderer)) return drawer_.draw(renderer, splatter_, viewport);
-  const EyeDome eyeDome = eyeDomeFor(renderer, pointSize);
-  drawer_.draw(renderer, splatter_, viewport, &eyeDome);
+  const bool shaded = eyeDomeLightingOn(renderer);
+  const EyeDome eyeDome = shaded ? eyeDomeFor(renderer, pointSize) : EyeDome{};
+  if (drawer_.draw(renderer, splatter_, viewport, shaded ? &eyeDome : nullptr)) return;
+  drewOnCpu_ = false;
+  Superclass::RenderPiece(renderer, actor);
 }
 
 SplatDrawer::SplatDrawer() = default;
@@ -490,10 +492,10 @@ vtkSmartPointer<vtkTextureObject> newKeyTexture(vtkOpenGLRenderWindow* window, c
 
 }  // namespace
 
-void SplatDrawer::draw(vtkRenderer* renderer, PointSplatter& splatter, const int viewport[4],
+bool SplatDrawer::draw(vtkRenderer* renderer, PointSplatter& splatter, const int viewport[4],
                        const EyeDome* eyeDome) {
   const PointSplatter::Rect r = splatter.covered();
-  if (r.empty()) return;
+  if (r.empty()) return true;
   // However this ends, the splatter's buffer is left empty for the next frame.
   struct Cleared {
     PointSplatter& splatter;
@@ -510,11 +512,12 @@ void SplatDrawer::draw(vtkRenderer* renderer, PointSplatter& splatter, const int
   }
   vtkShaderProgram* program = window->GetShaderCache()->ReadyShaderProgram(kVertexShader, kFragmentShader, "");
   if (!program || !program->GetCompiled()) {
-    vtkGenericWarningMacro("render: the point splat shaders did not compile");
-    return;
+    vtkGenericWarningMacro("render: the point splat shaders did not compile; VTK's GL draws the clouds and meshes");
+    failed_ = true;
+    return false;
   }
   tileTriangles(splatter, viewport[2], viewport[3], vertices_);
-  if (vertices_.empty()) return;
+  if (vertices_.empty()) return true;
   // The covered rectangle straight from the splatter's rows: no copy of ours.
   keyTexture_->Activate();
   glPixelStorei(GL_UNPACK_ROW_LENGTH, GLint(stride));
@@ -533,6 +536,7 @@ void SplatDrawer::draw(vtkRenderer* renderer, PointSplatter& splatter, const int
   glDrawArrays(GL_TRIANGLES, 0, GLsizei(vertices_.size() / 2));
   vertexArray_->Release();
   keyTexture_->Deactivate();
+  return true;
 }
 
 }  // namespace sf::render

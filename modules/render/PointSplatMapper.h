@@ -118,8 +118,11 @@ class SplatDrawer {
 public:
   SplatDrawer();
   ~SplatDrawer();
-  void draw(vtkRenderer* renderer, PointSplatter& splatter, const int viewport[4],
+  // False when its shaders do not compile on this OpenGL (then and after:
+  // the mappers draw with VTK's GL instead).
+  bool draw(vtkRenderer* renderer, PointSplatter& splatter, const int viewport[4],
             const EyeDome* eyeDome = nullptr);
+  bool usable() const { return !failed_; }
   void release(vtkWindow* window);
 
 private:
@@ -129,6 +132,7 @@ private:
   vtkSmartPointer<vtkOpenGLBufferObject> vertexBuffer_;
   vtkSmartPointer<vtkTextureObject> keyTexture_;
   std::array<int, 2> textureSize_{0, 0};
+  bool failed_ = false;
 };
 
 // The viewport VTK set for the renderer being drawn (x, y, width, height).
