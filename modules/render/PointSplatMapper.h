@@ -7,7 +7,8 @@
 // writes gl_FragDepth, so landmark glyphs, other actors and the eye-dome
 // lighting compose with the points as with GL points. Every point of the
 // input is drawn (as a square of the actor's point size, unlit), in every
-// frame. Hardware selection (picking) falls back to VTK's GL points.
+// frame. Hardware selection (picking) falls back to VTK's GL points. The
+// renderer's eye-dome lighting (render/EyeDomeLighting.h) shades them here.
 // The same image and drawer serve MovingMeshMapper's CPU-drawn meshes.
 #include <vtkOpenGLPolyDataMapper.h>
 #include <vtkSmartPointer.h>
@@ -17,10 +18,13 @@
 #include <memory>
 #include <vector>
 
-class vtkOpenGLQuadHelper;
+class vtkOpenGLBufferObject;
+class vtkOpenGLVertexArrayObject;
 class vtkTextureObject;
 
 namespace sf::render {
+
+struct EyeDome;
 
 // The CPU half: a depth-tested image of points (or triangles), in the
 // viewport's pixels. Each thread writes only its own bands of rows.
@@ -68,6 +72,18 @@ public:
   // The pixels the last splat covered (empty when no point is in view).
   const Rect& covered() const { return covered_; }
 
+  // The tiles the last splat wrote in (kTileRows rows, one thread's band, by
+  // kTileColumns columns of the viewport; row-major, tilesAcross() a row).
+  static constexpr int kTileRows = 8, kTileColumns = 16;
+  const std::vector<uint8_t>& tiles() const { return tiles_; }
+  int tilesAcross() const { return tilesAcross_; }
+
+  // The image in place: pixel (x, y) at keys()[y * width() + x], kEmpty where
+  // no point is; drawn as it is, then cleared with clearCovered().
+  uint64_t* keys() { return pixels_; }
+  int width() const { return width_; }
+  void clearCovered();
+
   // Copies the covered pixels out (row-major, covered().width() a row; depth
   // 1 where no point) and clears them for the next splat.
   void takeCovered(std::vector<uint32_t>& rgba, std::vector<float>& depth);
@@ -77,32 +93,46 @@ private:
   uint64_t* pixels_ = nullptr;  // the rendering thread's buffer, kEmpty between splats
   int width_ = 0, height_ = 0;
   Rect covered_;
+  std::vector<uint8_t> tiles_;
+  int tilesAcross_ = 0;
   std::vector<uint8_t> rowOwner_;  // the thread that writes each row
-  // Per vertex of the last splatTriangles: window x, y, depth; view normal.
-  std::vector<float> screen_, viewNormals_;
+  // Per vertex of the last splatTriangles: window x, y, depth, unused; the view normal, unused.
+  static constexpr size_t kVertexFloats = 8;
+  std::vector<float> screen_;
   std::vector<uint16_t> triangleOwners_;  // per triangle: a bit per thread whose rows it touches
+  static constexpr size_t kShadeSteps = 4096;
+  std::vector<uint32_t> shades_;  // colour per step of the normal's z (splatTriangles)
+  const std::vector<uint32_t>& shadingTable(const MeshShading& shading);
 
   size_t prepare(int width, int height);  // buffer and row owners; returns the thread count
   void mergeBoxes(const std::array<Rect, 16>& boxes, size_t threads);
 };
 
 // Draws a splatter's covered pixels into the frame being rendered: uploads
-// them into viewport-sized textures (allocated once per size: fresh textures
-// every frame cost Mesa fresh pages) and draws one rectangle whose fragment
-// shader writes their colour and depth.
+// its keys as they are (RGBA and depth bits) into a viewport-sized texture
+// (allocated once per size: fresh textures every frame cost Mesa fresh
+// pages), draws the covered tiles with a fragment shader that writes their
+// colour and depth, and clears the splatter; with `eyeDome`, the colours
+// are shaded by the depth first (render/EyeDomeLighting.h).
 class SplatDrawer {
 public:
   SplatDrawer();
   ~SplatDrawer();
-  void draw(vtkRenderer* renderer, PointSplatter& splatter, const int viewport[4]);
+  // False when its shaders do not compile on this OpenGL (then and after:
+  // the mappers draw with VTK's GL instead).
+  bool draw(vtkRenderer* renderer, PointSplatter& splatter, const int viewport[4],
+            const EyeDome* eyeDome = nullptr);
+  bool usable() const { return !failed_; }
   void release(vtkWindow* window);
 
 private:
-  std::vector<uint32_t> rgba_;
-  std::vector<float> depth_;
-  std::unique_ptr<vtkOpenGLQuadHelper> quad_;
-  vtkSmartPointer<vtkTextureObject> colourTexture_, depthTexture_;
+  std::vector<float> distances_;  // the eye-dome shading's scratch
+  std::vector<float> vertices_;   // the covered tiles' triangles
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> vertexArray_;
+  vtkSmartPointer<vtkOpenGLBufferObject> vertexBuffer_;
+  vtkSmartPointer<vtkTextureObject> keyTexture_;
   std::array<int, 2> textureSize_{0, 0};
+  bool failed_ = false;
 };
 
 // The viewport VTK set for the renderer being drawn (x, y, width, height).
