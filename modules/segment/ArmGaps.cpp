@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace sf {
 namespace {
@@ -13,9 +14,12 @@ cv::Mat openBackground(const FrontalSilhouette& sil, double minAreaPx) {
   const int n = cv::connectedComponentsWithStats(background, regions, stats, centroids, 4, CV_32S);
   std::vector<uint8_t> large(size_t(n), 0);
   for (int i = 1; i < n; ++i) large[size_t(i)] = stats.at<int>(i, cv::CC_STAT_AREA) >= minAreaPx;
-  cv::Mat open = cv::Mat::zeros(background.size(), CV_8U);
-  for (int r = 0; r < regions.rows; ++r)
-    for (int c = 0; c < regions.cols; ++c) open.at<uint8_t>(r, c) = large[size_t(regions.at<int>(r, c))] ? 255 : 0;
+  cv::Mat open(background.size(), CV_8U);
+  for (int r = 0; r < regions.rows; ++r) {
+    const int* region = regions.ptr<int>(r);
+    uint8_t* out = open.ptr<uint8_t>(r);
+    for (int c = 0; c < regions.cols; ++c) out[c] = large[size_t(region[c])] ? 255 : 0;
+  }
   return open;
 }
 
@@ -45,9 +49,15 @@ ArmGaps::ArmGaps(const std::vector<Vec3>& pts, const Landmarks& lm, const ArmGap
     : pixel_(o.pixelMm) {
   const double top = std::max(lm.leftArmpit.position.z(), lm.rightArmpit.position.z());
   const double bottom = lm.crotch.position.z();
-  std::vector<Vec3> trunk;
-  for (const Vec3& p : pts)
-    if (p.z() >= bottom && p.z() <= top) trunk.push_back(p);
+  // Without a branch: the scan's points come in no height order, so a test
+  // per point mispredicted about half the time.
+  std::vector<Vec3> trunk(pts.size());
+  size_t kept = 0;
+  for (const Vec3& p : pts) {
+    trunk[kept] = p;
+    kept += size_t(p.z() >= bottom && p.z() <= top);
+  }
+  trunk.resize(kept);
   if (trunk.empty() || !(top > bottom)) return;
   const FrontalSilhouette sil(trunk, o.pixelMm, o.kernelWidthPx, o.kernelHeightPx);
   const cv::Mat open = openBackground(sil, o.minGapAreaMm2 / (o.pixelMm * o.pixelMm));
@@ -68,18 +78,12 @@ ArmGaps::ArmGaps(const std::vector<Vec3>& pts, const Landmarks& lm, const ArmGap
       // A gap that does not open right below the armpit is not this armpit's.
       if (row - start.y > startRows && !found) break;
       const auto col = gapNear(open, row, from, window);
-      track.centre.push_back(col ? std::optional<double>(sil.columnX(0) + (*col) * o.pixelMm)
-                                 : std::nullopt);
+      track.centre.push_back(col ? sil.columnX(0) + (*col) * o.pixelMm : kClosed);
       if (col) from = *col, found = true;
     }
+    // One row of margin: the exact test stays the division in centreAt.
+    track.belowRows = track.topZ - double(track.centre.size() + 1) * pixel_;
   }
-}
-
-std::optional<double> ArmGaps::centreAt(int side, double z) const {
-  const Track& track = side > 0 ? left_ : right_;
-  if (!(z < track.topZ)) return std::nullopt;
-  const size_t row = size_t((track.topZ - z) / pixel_);
-  return row < track.centre.size() ? track.centre[row] : std::nullopt;
 }
 
 }  // namespace sf

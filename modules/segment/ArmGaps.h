@@ -5,7 +5,7 @@
 // torso bulges towards a close arm (a gap of 7 mm below the armpit); the gap
 // itself is the border wherever it is open.
 #include "core/Landmarks.h"
-#include <optional>
+#include <limits>
 #include <vector>
 
 namespace sf {
@@ -32,13 +32,23 @@ public:
           const ArmGapOptions& options = {});
 
   // The middle x of the gap beside the torso at height z on the left (side
-  // +1) or right (-1), where it is open there.
-  std::optional<double> centreAt(int side, double z) const;
+  // +1) or right (-1); NaN where it is closed there. Inline and without
+  // std::optional: asked twice for every point of the scan, and an optional's
+  // flag byte read back with its value stalled the store forwarding.
+  double centreAt(int side, double z) const {
+    const Track& track = side > 0 ? left_ : right_;
+    // Most points lie outside the rows: one compare, not the division.
+    if (!(z < track.topZ) || !(z > track.belowRows)) return kClosed;
+    const size_t row = size_t((track.topZ - z) / pixel_);
+    return row < track.centre.size() ? track.centre[row] : kClosed;
+  }
+  static constexpr double kClosed = std::numeric_limits<double>::quiet_NaN();
 
 private:
   struct Track {
     double topZ = 0;
-    std::vector<std::optional<double>> centre;  // by row, from topZ down
+    std::vector<double> centre;  // by row, from topZ down; kClosed where closed
+    double belowRows = 0;  // a little below the last row: no row for z under it
   };
   double pixel_;
   Track left_, right_;

@@ -1,6 +1,8 @@
 #include "segment/Segmenter.h"
 #include "core/Error.h"
+#include "core/ParallelFor.h"
 #include "segment/ArmGaps.h"
+#include <algorithm>
 #include <cmath>
 
 namespace sf {
@@ -38,8 +40,8 @@ Part classify(const Vec3& p, const Borders& b, const ArmGaps& gaps) {
   // beyond the border plane (and, deeper down, beyond the armpit's vertical).
   for (int s : {+1, -1}) {
     const Landmark& armpit = s > 0 ? lm.leftArmpit : lm.rightArmpit;
-    if (const auto gap = gaps.centreAt(s, p.z())) {
-      if (s * (p.x() - *gap) > 0) return s > 0 ? Part::LeftArm : Part::RightArm;
+    if (const double gap = gaps.centreAt(s, p.z()); !std::isnan(gap)) {
+      if (s * (p.x() - gap) > 0) return s > 0 ? Part::LeftArm : Part::RightArm;
       continue;
     }
     const double beyond = s * (p.x() - armpit.position.x());
@@ -77,8 +79,14 @@ PartLabels segmentBody(const std::vector<Vec3>& pts, const Landmarks& lm,
   const ArmGaps gaps(pts, lm);
   PartLabels labels;
   labels.labels.resize(pts.size());
-  for (size_t i = 0; i < pts.size(); ++i)
-    labels.labels[i] = static_cast<uint8_t>(classify(pts[i], borders, gaps));
+  // Each point's part depends on it alone: blocks of points on every core (a
+  // landmark drop in the Studio waits for this).
+  constexpr size_t kBlock = 16384;
+  parallelFor((pts.size() + kBlock - 1) / kBlock, [&](size_t block) {
+    const size_t end = std::min(pts.size(), (block + 1) * kBlock);
+    for (size_t i = block * kBlock; i < end; ++i)
+      labels.labels[i] = static_cast<uint8_t>(classify(pts[i], borders, gaps));
+  });
   requireEveryPart(labels, opt.minPartPoints);
   return labels;
 }

@@ -32,6 +32,19 @@ void BM_Slice(benchmark::State& s) {
   for (auto _ : s) benchmark::DoNotOptimize(slice(b.points, b.labels, b.landmarks));
 }
 
+// The two steps before resample that a landmark drop reruns, on the dense scan
+// (CPU of all threads: both run parts of their work on every core).
+void BM_SegmentDense320k(benchmark::State& s) {
+  const auto& b = denseBody();
+  for (auto _ : s) benchmark::DoNotOptimize(segmentBody(b.points, b.landmarks));
+}
+
+void BM_SliceDense320k(benchmark::State& s) {
+  const auto& b = denseBody();
+  const PartLabels labels = segmentBody(b.points, b.landmarks);
+  for (auto _ : s) benchmark::DoNotOptimize(slice(b.points, labels, b.landmarks));
+}
+
 void BM_Resample(benchmark::State& s) {
   const auto& b = body();
   const ContourStack c = slice(b.points, b.labels, b.landmarks);
@@ -82,6 +95,8 @@ void BM_SliceResampleMeshDense320k(benchmark::State& s) { runAll(s, denseBody())
 }  // namespace
 
 BENCHMARK(BM_Slice)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SegmentDense320k)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SliceDense320k)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Resample)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ResampleDense320k)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Mesh)->Unit(benchmark::kMillisecond);
