@@ -3,6 +3,7 @@
 #include "CloudTab.h"
 #include "ContoursTab.h"
 #include "FigureDialog.h"
+#include "LogView.h"
 #include "HeatmapTab.h"
 #include "MorphTab.h"
 #include "MoveLandmarkCommand.h"
@@ -31,7 +32,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QPlainTextEdit>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -160,10 +160,9 @@ void MainWindow::buildDocks() {
   sizesDock->setWidget(new SizesPanel(*session_));
   addDockWidget(Qt::RightDockWidgetArea, sizesDock);
 
-  log_ = new QPlainTextEdit;
-  log_->setObjectName("log");
-  log_->setReadOnly(true);
-  log_->setMaximumBlockCount(5000);
+  log_ = new LogView;
+  // A run's lines in its quiet start wait for its end (see PipelineDock::setRunning).
+  connect(dock_, &PipelineDock::quietChanged, log_, &LogView::setHeld);
   auto* logDock = new QDockWidget(tr("Log"));
   logDock->setObjectName("logDock");
   logDock->setWidget(log_);
@@ -308,11 +307,11 @@ void MainWindow::syncCameras(const ViewTab* source) {
 
 void MainWindow::log(const QString& text, bool error) {
   const QString stamp = QDateTime::currentDateTime().toString("HH:mm:ss");
-  log_->appendPlainText(QString("%1 %2%3").arg(stamp, error ? "ERROR " : "", text));
+  log_->addLine(QString("%1 %2%3").arg(stamp, error ? "ERROR " : "", text));
   if (error) statusBar()->showMessage(text, 8000);
 }
 
-QString MainWindow::logText() const { return log_->toPlainText(); }
+QString MainWindow::logText() const { return log_->allText(); }
 
 void MainWindow::showError(const QString& title, const QString& text) {
   log(text, true);

@@ -16,7 +16,6 @@ class QGridLayout;
 class QListWidget;
 class QStackedWidget;
 class QMenu;
-class QPlainTextEdit;
 class QTabWidget;
 class QUndoStack;
 
@@ -30,6 +29,7 @@ struct EvaluationOutcome;  // PopulationFit.h
 class CloudTab;
 class ContoursTab;
 class HeatmapTab;
+class LogView;
 class MorphTab;
 class PipelineDock;
 class PipelineRunner;
@@ -156,7 +156,7 @@ private:
   std::vector<bool> stale_;  // per tab: rebuild when shown
   QListWidget* population_;
   PipelineDock* dock_;
-  QPlainTextEdit* log_;
+  LogView* log_;
   QMenu* recentMenu_;
   QString projectPath_;
   bool interactive_ = true;

@@ -10,6 +10,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QTableWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 
 namespace sf::studio {
@@ -60,8 +61,15 @@ PipelineDock::PipelineDock(StudioSession& session, QWidget* parent)
   layout->addWidget(progress_);
   layout->addWidget(progressText_);
 
+  quietStart_ = new QTimer(this);
+  quietStart_->setSingleShot(true);
+  quietStart_->setInterval(kQuietMs);
+  connect(quietStart_, &QTimer::timeout, this, [this] {
+    showRunning(true);
+    emit quietChanged(false);
+  });
   buildStepTable();
-  setRunning(false);
+  showRunning(false);
   connect(steps_, &QTableWidget::currentCellChanged, this,
           [this](int row, int, int, int) { showParametersOf(row); });
   connect(form_, &ParameterForm::valuesChanged, this, &PipelineDock::storeFormValues);
@@ -175,10 +183,23 @@ void PipelineDock::refreshStatus() {
 }
 
 void PipelineDock::setRunning(bool running) {
+  const bool wasQuiet = quiet();
+  if (running) {
+    quietStart_->start();
+    if (!wasQuiet) emit quietChanged(true);
+    return;
+  }
+  quietStart_->stop();
+  showRunning(false);  // changes nothing on screen after a quiet run: the same states
+  if (wasQuiet) emit quietChanged(false);
+}
+
+bool PipelineDock::quiet() const { return quietStart_->isActive(); }
+
+void PipelineDock::showRunning(bool running) {
   for (QPushButton* button : {runStep_, runFromHere_, runAll_, runAllScans_})
     button->setEnabled(!running);
   cancel_->setEnabled(running);
-  if (running) runTime_.start();
   if (!running) {
     progress_->setRange(0, 1);
     progress_->setValue(0);
@@ -188,10 +209,7 @@ void PipelineDock::setRunning(bool running) {
 
 void PipelineDock::showProgress(int position, int scanCount, const QString& kind, int stepIndex,
                                 int stepCount) {
-  // Each update repaints the window, which llvmpipe composes whole: a rerun
-  // shorter than this (a landmark drop, ~0.2 s) is not slowed by its own progress.
-  constexpr qint64 kQuietMs = 300;
-  if (runTime_.isValid() && runTime_.elapsed() < kQuietMs) return;
+  if (quiet()) return;  // see setRunning
   progress_->setRange(0, scanCount * stepCount);
   progress_->setValue(position * stepCount + stepIndex);
   progressText_->setText(

@@ -2,7 +2,6 @@
 // The pipeline panel: the steps in pipeline order with a plugin chooser where
 // several plugins offer a kind, the parameter form of the selected step, run
 // buttons, progress and cancel.
-#include <QElapsedTimer>
 #include <QWidget>
 #include <string>
 
@@ -11,6 +10,7 @@ class QLabel;
 class QProgressBar;
 class QPushButton;
 class QTableWidget;
+class QTimer;
 
 namespace sf::studio {
 
@@ -30,7 +30,12 @@ public:
 
   // Updates the status column from the current scan.
   void refreshStatus();
+  // A run's first kQuietMs change nothing on screen (no progress, the buttons
+  // as they were): each repaint composes the whole window under llvmpipe, and
+  // a rerun that short (a landmark drop) shows its result at once instead.
   void setRunning(bool running);
+  bool quiet() const;
+  static constexpr int kQuietMs = 300;
   void showProgress(int position, int scanCount, const QString& kind, int stepIndex,
                     int stepCount);
 
@@ -38,11 +43,14 @@ signals:
   // Run kinds from..to (empty = all) on the current scan or on every scan.
   void runRequested(std::string from, std::string to, bool allScans);
   void cancelRequested();
+  // A run's quiet start began (true) or ended (false: 0.3 s passed, or the run did).
+  void quietChanged(bool quiet);
 
 private:
   void buildStepTable();
   void showParametersOf(int row);
   void storeFormValues();
+  void showRunning(bool running);
 
   StudioSession& session_;
   QTableWidget* steps_;
@@ -50,7 +58,7 @@ private:
   ParameterForm* form_;
   QPushButton *runStep_, *runFromHere_, *runAll_, *runAllScans_, *cancel_;
   QProgressBar* progress_;
-  QElapsedTimer runTime_;  // since setRunning(true): short runs (a landmark drop) show no progress
+  QTimer* quietStart_;  // runs while a run is in its quiet start
   QLabel* progressText_;
   int formRow_ = -1;
 };

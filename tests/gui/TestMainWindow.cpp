@@ -25,7 +25,9 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QMouseEvent>
+#include <QPlainTextEdit>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
 #include <QTableWidget>
@@ -128,6 +130,72 @@ TEST_F(StudioWindow, ARunAsShortAsALandmarkDropShowsNoProgress) {
   EXPECT_EQ(bar->value(), 6);
   dock->setRunning(false);
   EXPECT_EQ(bar->value(), 0);
+}
+
+// Counts the widgets of a window painted while the pipeline dock is in a
+// run's quiet start, until the run ends.
+class QuietPaintCounter : public QObject {
+public:
+  QuietPaintCounter(QWidget* window, const PipelineDock* dock, const PipelineRunner& runner)
+      : window_(window), dock_(dock) {
+    qApp->installEventFilter(this);
+    connect(&runner, &PipelineRunner::finished, this, [this] { qApp->removeEventFilter(this); });
+  }
+  ~QuietPaintCounter() override { qApp->removeEventFilter(this); }
+  QStringList painted;
+
+protected:
+  bool eventFilter(QObject* object, QEvent* event) override {
+    auto* widget = qobject_cast<QWidget*>(object);
+    if (event->type() == QEvent::Paint && widget && widget->window() == window_ && dock_->quiet())
+      painted << QString(object->metaObject()->className()) + " " + object->objectName();
+    return false;
+  }
+
+private:
+  QWidget* window_;
+  const PipelineDock* dock_;
+};
+
+TEST_F(StudioWindow, ALandmarkDropRepaintsNothingBeforeItsResult) {
+  // Under llvmpipe each repaint composes the whole window: a rerun's start
+  // (the run buttons, the log line of the move) waits for its result.
+  window_->showView(render::ViewKind::Cloud);
+  CloudTab* cloud = window_->cloudTab();
+  cloud->setCameraPreset(render::CameraPreset::Front);
+  settle();
+  auto* dock = window_->findChild<PipelineDock*>();
+  ASSERT_NE(dock, nullptr);
+  QPushButton* runAll = nullptr;
+  for (QPushButton* button : dock->findChildren<QPushButton*>())
+    if (button->text() == "Run all") runAll = button;
+  ASSERT_NE(runAll, nullptr);
+  const std::optional<QPoint> start = cloud->dragger()->screenPosition("crotch");
+  ASSERT_TRUE(start.has_value());
+  const QPoint end = *start + QPoint(0, -3);
+  VtkView* view = cloud->view();
+  QTest::mousePress(view, Qt::LeftButton, {}, *start);
+  QMouseEvent move(QEvent::MouseMove, QPointF(end), view->mapToGlobal(QPointF(end)), Qt::NoButton,
+                   Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(view, &move);
+  view->repaint();  // the drag's preview, before the drop
+  settle(50);  // a hand's drag lasts longer than the events of its press
+  QuietPaintCounter counter(window_, dock, window_->runner());
+  QTest::mouseRelease(view, Qt::LeftButton, {}, end);
+  ASSERT_TRUE(window_->runner().busy());
+  EXPECT_TRUE(dock->quiet());
+  EXPECT_TRUE(runAll->isEnabled()) << "the buttons change only if the run outlasts its quiet start";
+  auto* log = window_->findChild<QPlainTextEdit*>("log");
+  ASSERT_NE(log, nullptr);
+  EXPECT_FALSE(log->toPlainText().endsWith("mm")) << "the move's line waits for the result";
+  EXPECT_TRUE(window_->logText().contains("moved crotch")) << "yet it is in the log";
+  ASSERT_TRUE(window_->runner().waitForFinished(300000));
+  EXPECT_TRUE(counter.painted.isEmpty()) << counter.painted.join(", ").toStdString();
+  EXPECT_FALSE(dock->quiet());
+  EXPECT_TRUE(log->toPlainText().contains("moved crotch")) << log->toPlainText().toStdString();
+  EXPECT_TRUE(log->toPlainText().endsWith("ran 5 step(s)")) << log->toPlainText().toStdString();
+  window_->undoStack().undo();
+  ASSERT_TRUE(window_->runner().waitForFinished(300000));
 }
 
 TEST_F(StudioWindow, EveryViewShowsItsScene) {
