@@ -7,6 +7,11 @@
 //    redraw after the rerun (segment -> slice -> resample -> mesh -> measure,
 //    with the plugins, the copy of the scan's state and the views' refresh the
 //    Studio does). Issue 13's target: <= 100 ms.
+//  - BM_LandmarkDropToFrameDense320k: the same drop, timed to the end of the
+//    first frame the window composes after the rerun (the cloud view's
+//    frameSwapped), which is when the user sees the result; the one above
+//    adds a forced repaint of the view after the rerun, a second whole-window
+//    composite nobody waits for (kept to compare with the builds before it).
 // Counter cpu_ms_all_threads: CPU of the whole process per drop (llvmpipe's
 // threads included).
 #include "CloudTab.h"
@@ -21,6 +26,7 @@
 #include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QSettings>
+#include <QTimer>
 #include <benchmark/benchmark.h>
 #include <filesystem>
 #include <sys/resource.h>
@@ -77,7 +83,29 @@ MainWindow* denseWindow(std::string& error) {
   return window;
 }
 
-void BM_LandmarkDragDense320k(benchmark::State& state) {
+// Events until the rerun has ended and the window has composed a frame after
+// it (the rerun's end refreshes the views before `finished`, so that frame
+// shows the result).
+bool waitForResultFrame(MainWindow* window, VtkView* view, int timeoutMs) {
+  bool finished = false, framed = false;
+  const QMetaObject::Connection onFinished = QObject::connect(
+      &window->runner(), &PipelineRunner::finished, [&finished] { finished = true; });
+  const QMetaObject::Connection onFrame =
+      QObject::connect(view, &QOpenGLWidget::frameSwapped, [&] { framed = finished; });
+  QTimer wake;  // WaitForMoreEvents returns at least this often
+  wake.start(20);
+  QElapsedTimer timer;
+  timer.start();
+  while (!framed && timer.elapsed() < timeoutMs)
+    QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
+  QObject::disconnect(onFinished);
+  QObject::disconnect(onFrame);
+  return framed;
+}
+
+enum class DropEnd { ForcedRepaint, FirstFrame };
+
+void timeDrops(benchmark::State& state, DropEnd dropEnd) {
   std::string error;
   MainWindow* window = denseWindow(error);
   if (!window) {
@@ -99,8 +127,16 @@ void BM_LandmarkDragDense320k(benchmark::State& state) {
     sendMouse(view, QEvent::MouseButtonPress, *crotch, Qt::LeftButton);
     sendMouse(view, QEvent::MouseMove, end, Qt::LeftButton);
     view->repaint();  // the drag's preview, drawn before the drop as under a hand
+    waitMs(dropEnd == DropEnd::FirstFrame ? 50 : 0);  // and the press's own events, as a hand's drag lasts
     state.ResumeTiming();
     sendMouse(view, QEvent::MouseButtonRelease, end, Qt::NoButton);
+    if (dropEnd == DropEnd::FirstFrame) {
+      if (!waitForResultFrame(window, view, 60000)) {
+        state.SkipWithError("no frame after the rerun");
+        break;
+      }
+      continue;
+    }
     if (!window->runner().waitForFinished(60000)) {
       state.SkipWithError("the rerun did not finish");
       break;
@@ -110,7 +146,11 @@ void BM_LandmarkDragDense320k(benchmark::State& state) {
   state.counters["cpu_ms_all_threads"] = (processCpuMs() - cpuStart) / double(state.iterations());
   if (window->failedRuns() != 0) state.SkipWithError("a rerun failed");
 }
+
+void BM_LandmarkDragDense320k(benchmark::State& state) { timeDrops(state, DropEnd::ForcedRepaint); }
+void BM_LandmarkDropToFrameDense320k(benchmark::State& state) { timeDrops(state, DropEnd::FirstFrame); }
 BENCHMARK(BM_LandmarkDragDense320k)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_LandmarkDropToFrameDense320k)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
 }  // namespace
 
