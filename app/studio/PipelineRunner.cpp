@@ -42,7 +42,9 @@ PipelineRunner::PipelineRunner(StudioSession& session, QObject* parent)
 
 PipelineRunner::~PipelineRunner() {
   cancelRequested_ = true;
-  watcher_.waitForFinished();
+  // Only a running job's future: a finished one's result was taken (onJobDone),
+  // which resets it, and waiting on it would never return.
+  if (busy_) watcher_.waitForFinished();
 }
 
 PipelineRunner::JobResult PipelineRunner::runJob(
@@ -108,13 +110,17 @@ void PipelineRunner::startNext() {
     emit progress(position, count, QString::fromStdString(kind), index, total);
     return !cancelRequested_.load();
   };
-  watcher_.setFuture(QtConcurrent::run([pipeline, entry, kinds, progressFn]() mutable {
+  // The scan's state is copied once, here, and moved from then on (into the
+  // job, out of the future): each copy of a dense scan's state costs a drop
+  // milliseconds.
+  auto job = [pipeline, entry = std::move(entry), kinds, progressFn]() mutable {
     return runJob(pipeline, std::move(entry), kinds, progressFn);
-  }));
+  };
+  watcher_.setFuture(QtConcurrent::run(std::move(job)));
 }
 
 void PipelineRunner::onJobDone() {
-  JobResult result = watcher_.result();
+  JobResult result = watcher_.future().takeResult();
   const int scanIndex = queue_[position_];
   ScanEntry& target = session_.scan(scanIndex);
   // Keep manual edits made while the job ran.
