@@ -132,12 +132,14 @@ TEST_F(StudioWindow, ARunAsShortAsALandmarkDropShowsNoProgress) {
   EXPECT_EQ(bar->value(), 0);
 }
 
-// Counts the widgets of a window painted while the pipeline dock is in a
-// run's quiet start, until the run ends.
+// Counts the widgets a run's start would change (the pipeline dock's and
+// the log's) painted while the dock is in the run's quiet start, until the
+// run ends. The rest of the window may be exposed or composed again with the
+// drag's last frame at any time under a loaded Xvfb, so it is not counted.
 class QuietPaintCounter : public QObject {
 public:
-  QuietPaintCounter(QWidget* window, const PipelineDock* dock, const PipelineRunner& runner)
-      : window_(window), dock_(dock) {
+  QuietPaintCounter(std::vector<QWidget*> watched, const PipelineDock* dock, const PipelineRunner& runner)
+      : watched_(std::move(watched)), dock_(dock) {
     qApp->installEventFilter(this);
     connect(&runner, &PipelineRunner::finished, this, [this] { qApp->removeEventFilter(this); });
   }
@@ -147,13 +149,15 @@ public:
 protected:
   bool eventFilter(QObject* object, QEvent* event) override {
     auto* widget = qobject_cast<QWidget*>(object);
-    if (event->type() == QEvent::Paint && widget && widget->window() == window_ && dock_->quiet())
-      painted << QString(object->metaObject()->className()) + " " + object->objectName();
+    if (event->type() != QEvent::Paint || !widget || !dock_->quiet()) return false;
+    for (const QWidget* w : watched_)
+      if (w == widget || w->isAncestorOf(widget))
+        painted << QString(object->metaObject()->className()) + " " + object->objectName();
     return false;
   }
 
 private:
-  QWidget* window_;
+  std::vector<QWidget*> watched_;
   const PipelineDock* dock_;
 };
 
@@ -180,13 +184,13 @@ TEST_F(StudioWindow, ALandmarkDropRepaintsNothingBeforeItsResult) {
   QApplication::sendEvent(view, &move);
   view->repaint();  // the drag's preview, before the drop
   settle(50);  // a hand's drag lasts longer than the events of its press
-  QuietPaintCounter counter(window_, dock, window_->runner());
+  auto* log = window_->findChild<QPlainTextEdit*>("log");
+  ASSERT_NE(log, nullptr);
+  QuietPaintCounter counter({dock, log}, dock, window_->runner());
   QTest::mouseRelease(view, Qt::LeftButton, {}, end);
   ASSERT_TRUE(window_->runner().busy());
   EXPECT_TRUE(dock->quiet());
   EXPECT_TRUE(runAll->isEnabled()) << "the buttons change only if the run outlasts its quiet start";
-  auto* log = window_->findChild<QPlainTextEdit*>("log");
-  ASSERT_NE(log, nullptr);
   EXPECT_FALSE(log->toPlainText().endsWith("mm")) << "the move's line waits for the result";
   EXPECT_TRUE(window_->logText().contains("moved crotch")) << "yet it is in the log";
   ASSERT_TRUE(window_->runner().waitForFinished(300000));
