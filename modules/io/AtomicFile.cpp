@@ -60,24 +60,35 @@ void AtomicFile::fail(const std::string& reason) {
 }
 
 void AtomicFile::write(const void* data, size_t size) {
-  if (committed_) throw Error(ErrorKind::Internal, "write after commit", target_);
-  buffer_.append(static_cast<const char*>(data), size);
+  if (committed_ || synced_) throw Error(ErrorKind::Internal, "write after sync or commit", target_);
+  const char* bytes = static_cast<const char*>(data);
+  // A large block (a body file's 5 MB) goes straight to the file: copying it
+  // into the buffer first cost a copy and fresh pages as large.
+  if (size >= kFlushThreshold) {
+    flush();
+    return writeAll(bytes, size);
+  }
+  buffer_.append(bytes, size);
   if (buffer_.size() >= kFlushThreshold) flush();
 }
 
-void AtomicFile::flush() {
+void AtomicFile::writeAll(const char* data, size_t size) {
   size_t done = 0;
-  while (done < buffer_.size()) {
-    ssize_t n = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
+  while (done < size) {
+    ssize_t n = ::write(fd_, data + done, size - done);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) fail("cannot write");
     done += static_cast<size_t>(n);
   }
+}
+
+void AtomicFile::flush() {
+  writeAll(buffer_.data(), buffer_.size());
   buffer_.clear();
 }
 
-void AtomicFile::commit() {
-  if (committed_) throw Error(ErrorKind::Internal, "commit called twice", target_);
+void AtomicFile::sync() {
+  if (committed_ || synced_) throw Error(ErrorKind::Internal, "sync after sync or commit", target_);
   flush();
   if (::fsync(fd_) != 0) fail("cannot flush to disk");
   if (::close(fd_) != 0) {
@@ -85,6 +96,12 @@ void AtomicFile::commit() {
     fail("cannot close");
   }
   fd_ = -1;
+  synced_ = true;
+}
+
+void AtomicFile::commit() {
+  if (committed_) throw Error(ErrorKind::Internal, "commit called twice", target_);
+  if (!synced_) sync();
   if (::rename(temp_.c_str(), target_.c_str()) != 0) fail("cannot replace the file");
   committed_ = true;
   syncFolder(parentFolder(target_));

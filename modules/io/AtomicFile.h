@@ -21,7 +21,10 @@ public:
   // Appends bytes (buffered). Throws Internal on a write error (disk full...).
   void write(const void* data, size_t size);
   void write(std::string_view text) { write(text.data(), text.size()); }
-  // Flushes, fsyncs, renames onto the target, fsyncs the folder.
+  // Flushes and fsyncs the temporary file: the slow half of commit(), which
+  // may run while another file is written (then commit() only renames).
+  void sync();
+  // Flushes, fsyncs (unless sync() did), renames onto the target, fsyncs the folder.
   void commit();
 
   const std::string& target() const { return target_; }
@@ -29,12 +32,14 @@ public:
 
 private:
   void flush();
+  void writeAll(const char* data, size_t size);
   [[noreturn]] void fail(const std::string& reason);
 
   std::string target_, temp_;
   std::string buffer_;
   int fd_ = -1;
   bool committed_ = false;
+  bool synced_ = false;
 };
 
 // Writes `text` to `path` atomically (e.g. JSON reports).

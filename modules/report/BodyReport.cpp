@@ -7,6 +7,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <algorithm>
+#include <exception>
+#include <thread>
 
 namespace sf {
 namespace {
@@ -180,10 +182,29 @@ BodyOutputs bodyOutputPaths(const std::string& dir, const std::string& stem, boo
 void writeBodyOutputs(const BodyState& s, const BodyOutputs& out) {
   for (const std::string* path : {&out.mesh, &out.report, &out.parts})
     if (!path->empty()) io::ensureNotSameFile(s.scan.sourcePath, *path);
-  writeBodyFile(out.mesh, *s.mesh, bodyFileMeta(s));
-  if (!out.parts.empty()) io::writeParts(out.parts, partsPerInputPoint(s));
-  // The report last: its presence marks a finished body (batch skipping).
-  io::writeTextAtomically(out.report, bodyReportJson(s));
+  // The report is made and flushed to disk while the body file is written
+  // (each fsync waits for the disk), but renamed last: its presence marks a
+  // finished body (batch skipping).
+  io::AtomicFile report(out.report);
+  std::exception_ptr reportFailure;
+  std::thread reportWriter([&] {
+    try {
+      report.write(bodyReportJson(s));
+      report.sync();
+    } catch (...) {
+      reportFailure = std::current_exception();
+    }
+  });
+  try {
+    writeBodyFile(out.mesh, *s.mesh, bodyFileMeta(s));
+    if (!out.parts.empty()) io::writeParts(out.parts, partsPerInputPoint(s));
+  } catch (...) {
+    reportWriter.join();  // `report` then removes its temporary file
+    throw;
+  }
+  reportWriter.join();
+  if (reportFailure) std::rethrow_exception(reportFailure);
+  report.commit();
 }
 
 }  // namespace sf

@@ -42,6 +42,39 @@ TEST(AtomicFile, AbandonedWriteLeavesOldFileAndNoTemp) {
   EXPECT_EQ(filesIn(dir.path()), 1u);
 }
 
+TEST(AtomicFile, SyncedFileReplacesTheTargetOnlyOnCommit) {
+  TempDir dir;
+  writeBytes(dir.file("b.ply"), "old");
+  // Small and large writes mixed: a large block bypasses the buffer, so the
+  // order of the bytes must still be the order of the writes.
+  const std::string large(3 << 20, 'x');
+  {
+    io::AtomicFile file(dir.file("b.ply"));
+    file.write("head|");
+    file.write(large);
+    file.write("|tail");
+    file.sync();
+    EXPECT_EQ(readBytes(dir.file("b.ply")), "old") << "sync must not publish the file";
+    EXPECT_EQ(readBytes(file.tempPath()), "head|" + large + "|tail");
+    EXPECT_THROW(file.write("late"), Error);
+    file.commit();
+  }
+  EXPECT_EQ(readBytes(dir.file("b.ply")), "head|" + large + "|tail");
+  EXPECT_EQ(filesIn(dir.path()), 1u) << "no temporary file may remain";
+}
+
+TEST(AtomicFile, SyncedButUncommittedFileLeavesOldTargetAndNoTemp) {
+  TempDir dir;
+  writeBytes(dir.file("r.json"), "old");
+  {
+    io::AtomicFile file(dir.file("r.json"));
+    file.write("new");
+    file.sync();
+  }
+  EXPECT_EQ(readBytes(dir.file("r.json")), "old");
+  EXPECT_EQ(filesIn(dir.path()), 1u);
+}
+
 TEST(AtomicFile, UnwritableTargetsThrowNamingTheTarget) {
   TempDir dir;
   writeBytes(dir.file("plain"), "a regular file");
