@@ -14,10 +14,24 @@ const PluginReport& CommandContext::pluginReport() {
   return report_;
 }
 
-void CommandContext::loadPlugins() {
-  if (registry_) return;
+StepRegistry& CommandContext::registryOfKinds(const PluginLoader::KindFilter& wanted) {
+  startLoading();
+  if (!allLoaded_) loader_->loadKinds(wanted);
+  return *registry_;
+}
+
+void CommandContext::startLoading() {
+  if (loader_) return;
   registry_.emplace();
-  report_ = PluginManager::loadDefault(*registry_);
+  loader_ = std::make_unique<PluginLoader>(*registry_, PluginManager::defaultSearchPaths());
+}
+
+void CommandContext::loadPlugins() {
+  startLoading();
+  if (allLoaded_) return;
+  loader_->loadRest();
+  report_ = loader_->report();
+  allLoaded_ = true;
 }
 
 }  // namespace sf::cli

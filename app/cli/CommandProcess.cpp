@@ -1,6 +1,7 @@
 // `shapefactor process SCAN... --out DIR`: the scan pipeline in batch.
 #include "Command.h"
 #include "ScanBatch.h"
+#include "ScanHeadStart.h"
 #include "core/Error.h"
 #include "pipeline/StepArguments.h"
 #include <algorithm>
@@ -52,12 +53,16 @@ public:
     if (!std::filesystem::is_directory(opt.outDir))
       throwBadUsage("cannot create the output directory " + opt.outDir);
 
+    ScanHeadStart head;
+    if (needsProcessing(scans.front(), opt)) head.start(ctx, scans.front(), stepArgs, units);
+    head.finishLoading();
     Pipeline pipeline(ctx.registry());
     if (detector) pipeline.choose("landmarks", *detector);
     pipeline.addParameters(parseStepArguments(stepArgs, pipeline));
-    if (units) setParameter(pipeline, "load", "units", *units);
-    if (landmarkFile) setParameter(pipeline, "landmarks", "landmarks_file", *landmarkFile);
-    if (density) setParameter(pipeline, "measure", "density", *density);
+    if (units) setStepParameter(pipeline, "load", "units", *units);
+    if (landmarkFile) setStepParameter(pipeline, "landmarks", "landmarks_file", *landmarkFile);
+    if (density) setStepParameter(pipeline, "measure", "density", *density);
+    std::optional<ScanStarted> started = head.take(pipeline);
 
     int exitCode = 0, failed = 0;
     processScans(scans, pipeline, opt, [&](const ScanOutcome& o, int done, int total) {
@@ -72,24 +77,9 @@ public:
         ++failed;
         exitCode = exitCode == 0 ? o.exitCode : std::max(exitCode, o.exitCode);
       }
-    });
+    }, started ? &*started : nullptr);
     if (failed) ctx.err() << failed << " of " << scans.size() << " scans failed\n";
     return exitCode;
-  }
-
-private:
-  // Sets a parameter of the step chosen for `kind`, validated against its schema.
-  static void setParameter(Pipeline& pipeline, const std::string& kind, const std::string& name,
-                           const std::string& text) {
-    const Step& step = pipeline.stepFor(kind);
-    const ParameterSchema schema = step.parameters();
-    const auto spec = std::find_if(schema.begin(), schema.end(),
-                                   [&](const ParameterSpec& s) { return s.name == name; });
-    if (spec == schema.end())
-      throwBadUsage("the " + kind + " step " + step.info().id + " has no parameter " + name);
-    ParameterSet set = pipeline.parametersFor(step.info().id);
-    set.set(name, parseParameterValue(*spec, text));
-    pipeline.setParameters(step.info().id, set);
   }
 };
 

@@ -2,6 +2,7 @@
 #include "core/Error.h"
 #include "io/AtomicFile.h"
 #include "report/BodyReport.h"
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -74,15 +75,19 @@ ScanOutcome stemClash(const std::vector<std::string>& scans, size_t i, size_t fi
               " (process them into different --out folders)", 2};
 }
 
-ScanOutcome processOne(const std::string& scan, const Pipeline& pipeline,
-                       const ScanBatchOptions& opt, const ScanIdentities& inputs) {
+// The kind after `kind` in the pipeline's order ("" after the last).
+std::string kindAfter(const std::string& kind) {
+  const auto& kinds = pipelineKinds();
+  const auto it = std::find(kinds.begin(), kinds.end(), kind);
+  return it == kinds.end() || it + 1 == kinds.end() ? std::string() : *(it + 1);
+}
+
+ScanOutcome processOne(const std::string& scan, const Pipeline& pipeline, const ScanBatchOptions& opt,
+                       const ScanIdentities& inputs, ScanStarted* started) {
   ScanOutcome outcome{scan};
   const auto start = std::chrono::steady_clock::now();
   const BodyOutputs outputs = bodyOutputPaths(opt.outDir, scanStem(scan), opt.labels);
-  const bool finished = std::filesystem::exists(outputs.report) &&
-                        std::filesystem::exists(outputs.mesh) &&
-                        (outputs.parts.empty() || std::filesystem::exists(outputs.parts));
-  if (finished && !opt.force) {
+  if (!needsProcessing(scan, opt)) {
     outcome.status = ScanOutcome::Status::Skipped;
     outcome.message = "outputs exist (use --force to redo)";
     return outcome;
@@ -92,7 +97,12 @@ ScanOutcome processOne(const std::string& scan, const Pipeline& pipeline,
     BodyState state;
     state.name = scanStem(scan);
     state.scan.sourcePath = scan;
-    pipeline.run(state);
+    if (started && started->scan == scan && !kindAfter(started->lastKind).empty()) {
+      state = std::move(started->state);
+      pipeline.run(state, kindAfter(started->lastKind));
+    } else {
+      pipeline.run(state);
+    }
     writeBodyOutputs(state, outputs);
     outcome.message = summary(state);
   } catch (const Error& e) {
@@ -115,9 +125,17 @@ std::string scanStem(const std::string& path) {
   return std::filesystem::path(path).stem().string();
 }
 
+bool needsProcessing(const std::string& scan, const ScanBatchOptions& opt) {
+  const BodyOutputs outputs = bodyOutputPaths(opt.outDir, scanStem(scan), opt.labels);
+  const bool finished = std::filesystem::exists(outputs.report) &&
+                        std::filesystem::exists(outputs.mesh) &&
+                        (outputs.parts.empty() || std::filesystem::exists(outputs.parts));
+  return opt.force || !finished;
+}
+
 std::vector<ScanOutcome> processScans(
     const std::vector<std::string>& scans, const Pipeline& pipeline, const ScanBatchOptions& opt,
-    const std::function<void(const ScanOutcome&, int, int)>& report) {
+    const std::function<void(const ScanOutcome&, int, int)>& report, ScanStarted* started) {
   std::vector<ScanOutcome> outcomes(scans.size());
   const ScanIdentities inputs(scans);
   const std::vector<size_t> firstWithStem = firstScanWithStem(scans);
@@ -126,8 +144,9 @@ std::vector<ScanOutcome> processScans(
   int done = 0;
   auto worker = [&] {
     for (size_t i = next++; i < scans.size(); i = next++) {
-      outcomes[i] = firstWithStem[i] == i ? processOne(scans[i], pipeline, opt, inputs)
-                                          : stemClash(scans, i, firstWithStem[i]);
+      outcomes[i] = firstWithStem[i] == i
+                        ? processOne(scans[i], pipeline, opt, inputs, i == 0 ? started : nullptr)
+                        : stemClash(scans, i, firstWithStem[i]);
       std::lock_guard<std::mutex> lock(reportMutex);
       report(outcomes[i], ++done, int(scans.size()));
     }

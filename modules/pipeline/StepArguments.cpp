@@ -61,4 +61,17 @@ std::map<std::string, ParameterSet> parseStepArguments(const std::vector<std::st
   return sets;
 }
 
+void setStepParameter(Pipeline& pipeline, const std::string& kind, const std::string& name,
+                      const std::string& text) {
+  const Step& step = pipeline.stepFor(kind);
+  const ParameterSchema schema = step.parameters();
+  const auto spec = std::find_if(schema.begin(), schema.end(),
+                                 [&](const ParameterSpec& s) { return s.name == name; });
+  if (spec == schema.end())
+    throwBadUsage("the " + kind + " step " + step.info().id + " has no parameter " + name);
+  ParameterSet set = pipeline.parametersFor(step.info().id);
+  set.set(name, parseParameterValue(*spec, text));
+  pipeline.setParameters(step.info().id, set);
+}
+
 }  // namespace sf

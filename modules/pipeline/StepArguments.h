@@ -29,4 +29,10 @@ std::optional<StepArgument> splitStepArgument(const std::string& arg);
 std::map<std::string, ParameterSet> parseStepArguments(const std::vector<std::string>& args,
                                                        const Pipeline& pipeline);
 
+// Sets parameter `name` of the step the pipeline uses for `kind` from its text
+// (validated against the step's schema). Throws sf::Error (BadUsage) when that
+// step has no such parameter or the text does not parse.
+void setStepParameter(Pipeline& pipeline, const std::string& kind, const std::string& name,
+                      const std::string& text);
+
 }  // namespace sf

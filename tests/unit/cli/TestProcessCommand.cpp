@@ -109,6 +109,26 @@ TEST_F(ProcessCommand, ManualLandmarksFileOverridesDetection) {
   EXPECT_NEAR(crotch[2].toDouble(), t.crotch.position.z(), 0.01);
 }
 
+// The load and clean steps run while the other plugins load (ScanHeadStart):
+// parameters of those steps and of the later ones must all reach their step.
+TEST_F(ProcessCommand, StepParametersReachTheFirstStepsAndTheLaterOnes) {
+  ASSERT_EQ(runCli({"process", path("good.scan.ply"), "--out", path("plain")}).exitCode, 0);
+  const auto r = runCli({"process", path("good.scan.ply"), "--out", path("tuned"),
+                         "--clean.min_neighbours=0", "--measure.density=1.56"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const QJsonObject plain = report("plain/good.scan.report.json"), tuned = report("tuned/good.scan.report.json");
+  const int strays = plain["removed"].toObject()["outliers"].toInt();
+  EXPECT_GT(strays, 0) << "the phantom scan has stray points";
+  EXPECT_EQ(tuned["removed"].toObject()["outliers"].toInt(), 0) << "min_neighbours=0 keeps every stray point";
+  const auto mass = [](const QJsonObject& rep) { return rep["measurements"].toObject()["body_mass_kg"].toDouble(); };
+  EXPECT_GT(mass(plain), 20.0);
+  EXPECT_NEAR(mass(tuned), 1.5 * mass(plain), 0.01 * mass(plain)) << "1.5 times the default density";
+  const auto bad = runCli({"process", path("good.scan.ply"), "--out", path("bad"), "--clean.no_such=1"});
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_TRUE(contains(bad.err, "no_such")) << bad.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad" / "good.scan.report.json"));
+}
+
 TEST_F(ProcessCommand, UsageErrorsExit2) {
   EXPECT_EQ(runCli({"process", path("good.scan.ply")}).exitCode, 2) << "no --out";
   EXPECT_EQ(runCli({"process", "--out", path("x")}).exitCode, 2) << "no scan";
