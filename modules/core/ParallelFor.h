@@ -13,6 +13,27 @@
 
 namespace sf {
 
+namespace detail {
+// Runs work(context, t) for t in [1, threads) on helper threads and returns
+// once all have finished (the caller runs t = 0 meanwhile, between the two
+// calls). The helpers are kept for the next call: starting a thread cost more
+// than many of the loops it served (a scan's pipeline made ~45). While
+// another call holds them (two threads calling at once, or a nested call),
+// fresh threads serve the call instead, as before.
+class HelperThreads {
+public:
+  using Work = void (*)(void* context, size_t thread);
+  HelperThreads(size_t threads, Work work, void* context);
+  ~HelperThreads();  // waits for the helpers
+  HelperThreads(const HelperThreads&) = delete;
+  HelperThreads& operator=(const HelperThreads&) = delete;
+
+private:
+  bool pooled_ = false;
+  std::vector<std::thread> fresh_;
+};
+}  // namespace detail
+
 template <class F>
 void parallelFor(size_t count, F&& f) {
   const size_t threads = std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), count);
@@ -28,10 +49,12 @@ void parallelFor(size_t count, F&& f) {
       failures[first] = std::current_exception();
     }
   };
-  std::vector<std::thread> helpers;
-  for (size_t t = 1; t < threads; ++t) helpers.emplace_back(work, t);
-  work(0);
-  for (std::thread& h : helpers) h.join();
+  {
+    using Work = decltype(work);
+    detail::HelperThreads helpers(
+        threads, [](void* context, size_t t) { (*static_cast<Work*>(context))(t); }, &work);
+    work(0);
+  }
   for (const std::exception_ptr& failure : failures)
     if (failure) std::rethrow_exception(failure);
 }
