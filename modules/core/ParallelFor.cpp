@@ -75,6 +75,11 @@ private:
 
 }  // namespace
 
+unsigned cores() {
+  static const unsigned count = std::max(1u, std::thread::hardware_concurrency());
+  return count;
+}
+
 HelperThreads::HelperThreads(size_t threads, Work work, void* context) {
   if (threads <= 1) return;
   pooled_ = Pool::instance().tryStart(threads, work, context);

@@ -14,6 +14,10 @@
 namespace sf {
 
 namespace detail {
+// std::thread::hardware_concurrency(), asked once: glibc reads
+// /sys/devices/system/cpu/online at every call.
+unsigned cores();
+
 // Runs work(context, t) for t in [1, threads) on helper threads and returns
 // once all have finished (the caller runs t = 0 meanwhile, between the two
 // calls). The helpers are kept for the next call: starting a thread cost more
@@ -36,7 +40,7 @@ private:
 
 template <class F>
 void parallelFor(size_t count, F&& f) {
-  const size_t threads = std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), count);
+  const size_t threads = std::min<size_t>(detail::cores(), count);
   if (threads <= 1) {
     for (size_t i = 0; i < count; ++i) f(i);
     return;

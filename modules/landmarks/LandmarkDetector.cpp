@@ -2,6 +2,7 @@
 #include "core/Error.h"
 #include "landmarks/ApexRefinement.h"
 #include "landmarks/FrontalSilhouette.h"
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <algorithm>
 #include <cmath>
@@ -140,6 +141,14 @@ void warnIfDoubtful(Landmark& lm, const char* name, double threshold) {
                  "%): check it, or give it with --landmarks-file";
 }
 
+// The silhouette is a small image: OpenCV's thread pool (TBB: its first use
+// loads libtbbmalloc and libiomp5 and starts workers) cost more than the
+// image work it would share. Set once, for the process.
+void runOpenCvOnThisThread() {
+  static const bool once = (cv::setNumThreads(0), true);
+  (void)once;
+}
+
 }  // namespace
 
 Landmark neckLandmark(const std::vector<Vec3>& pts, const Landmarks& lm, double stature,
@@ -165,6 +174,7 @@ Landmark neckLandmark(const std::vector<Vec3>& pts, const Landmarks& lm, double 
 
 Landmarks detectLandmarks(const std::vector<Vec3>& pts, double stature,
                           const LandmarkOptions& opt) {
+  runOpenCvOnThisThread();
   const FrontalSilhouette sil(pts, opt.pixelMm, opt.closeKernelPx);
   const std::vector<Gap> gaps = findGaps(sil, opt.minGapDepthMm);
   const double cx = medianX(pts);
