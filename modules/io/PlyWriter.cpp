@@ -61,10 +61,19 @@ std::string binaryBody(const PointCloud& cloud, const std::vector<Column>& extra
   for (const auto& c : extras) stride += plyTypeSize(c.type);
   std::string body(cloud.points.size() * stride + cloud.faces.size() * 13, '\0');
   char* out = body.data();
+  // In the host's byte order a float or int32 is stored as it is in memory:
+  // copied, not converted value by value (a body file's 800,000 values).
+  auto putFloats = [&](const Vec3& v) {
+    if (!swap) {
+      std::memcpy(out, v.data(), 12);
+      out += 12;
+      return;
+    }
+    for (int a = 0; a < 3; ++a, out += 4) encodePlyValue(v[a], PlyType::Float, swap, out);
+  };
   for (size_t i = 0; i < cloud.points.size(); ++i) {
-    for (int a = 0; a < 3; ++a, out += 4) encodePlyValue(cloud.points[i][a], PlyType::Float, swap, out);
-    if (!cloud.normals.empty())
-      for (int a = 0; a < 3; ++a, out += 4) encodePlyValue(cloud.normals[i][a], PlyType::Float, swap, out);
+    putFloats(cloud.points[i]);
+    if (!cloud.normals.empty()) putFloats(cloud.normals[i]);
     for (const auto& c : extras) {
       encodePlyValue((*c.values)[i], c.type, swap, out);
       out += plyTypeSize(c.type);
@@ -72,6 +81,11 @@ std::string binaryBody(const PointCloud& cloud, const std::vector<Column>& extra
   }
   for (const Triangle& t : cloud.faces) {
     *out++ = 3;
+    if (!swap) {
+      std::memcpy(out, t.data(), 12);
+      out += 12;
+      continue;
+    }
     for (int32_t index : t) {
       encodePlyValue(index, PlyType::Int, swap, out);
       out += 4;
