@@ -122,7 +122,9 @@ std::vector<WindowSums> gatherWindows(const SectorSurface& surface, int rays, co
     const double theta = double(k) * sector;
     for (const PolarPoint* it = surface.begin(k); it != surface.end(k); ++it) {
       double a = double(it->angle) - theta;
-      a -= 2.0 * double(kPi) * std::round(a / (2.0 * double(kPi)));  // sector 0 holds angles near 2 pi
+      // Sector 0 holds angles near 2 pi; no other a is near +-pi, so this is
+      // a -= 2 pi round(a / 2 pi) without the division and the call.
+      if (a > double(kPi)) a -= 2.0 * double(kPi);
       const double g = std::exp(a * sector / sigma2);
       double w = std::exp((-0.5 * a * a - double(reach) * a * sector) / sigma2);  // exp(-a^2/2s^2) g^-reach
       for (int j = -reach; j <= reach; ++j, w *= g) {
