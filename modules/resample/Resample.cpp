@@ -5,6 +5,7 @@
 #include "resample/RingFilling.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -219,18 +220,6 @@ PlanarSlab slabInPlane(const Slab& slab, const PartContours& pc, const RayFrame&
   return ps;
 }
 
-// The slabs that have points, in order (slabs are independent: in parallel).
-std::vector<PlanarSlab> toPlane(const PartContours& pc, const RayFrame& f,
-                                const std::vector<Vec3>& pts) {
-  std::vector<PlanarSlab> all(pc.slabs.size());
-  parallelFor(all.size(), [&](size_t i) { all[i] = slabInPlane(pc.slabs[i], pc, f, pts); });
-  std::vector<PlanarSlab> out;
-  out.reserve(all.size());
-  for (PlanarSlab& ps : all)
-    if (!ps.uv.empty()) out.push_back(std::move(ps));
-  return out;
-}
-
 // The rays of one slab around its (smoothed) centre.
 struct SlabRays {
   std::vector<float> radii;
@@ -254,35 +243,43 @@ SlabRays raysOfSlab(const PlanarSlab& slab, const Vec2& centre, const ResampleOp
   return out;
 }
 
-PartRings resamplePart(const PartContours& pc, const std::vector<Vec3>& pts,
-                       const ResampleOptions& o) {
-  const RayFrame f = rayFrame(pc.axis, o.reference);
+// One part on its way to rings: its frame, its slabs that have points (in
+// order), their smoothed centres and their rays.
+struct PartWork {
+  const PartContours* contours = nullptr;
+  RayFrame frame;
+  std::vector<PlanarSlab> slabs;
+  std::vector<Vec2> centres;
+  std::vector<SlabRays> rays;
+};
+
+// A part's rings from its slabs' rays: rings with too few measured rays
+// dropped, outlying radii replaced, holes filled, radii smoothed.
+PartRings finishPart(PartWork& w, const ResampleOptions& o) {
+  const PartContours& pc = *w.contours;
+  const RayFrame& f = w.frame;
   PartRings out;
   out.part = pc.part;
   out.axis = f.axis;
-  std::vector<PlanarSlab> slabs = toPlane(pc, f, pts);
-  if (slabs.empty()) return out;
-  out.extentLo = slabs.front().level - 0.5f * pc.step;
-  out.extentHi = slabs.back().level + 0.5f * pc.step;
-  const std::vector<Vec2> centres = smoothCentres(slabs, o.centreSigmaSlabs);
-  std::vector<SlabRays> rays(slabs.size());
-  parallelFor(slabs.size(), [&](size_t i) { rays[i] = raysOfSlab(slabs[i], centres[i], o); });
+  if (w.slabs.empty()) return out;
+  out.extentLo = w.slabs.front().level - 0.5f * pc.step;
+  out.extentHi = w.slabs.back().level + 0.5f * pc.step;
 
   RadiusGrid grid;
   grid.rays = o.rays;
   std::vector<RingQuality> quality;
   std::vector<Vec2> keptCentres;
   const int minValid = std::max(1, int(std::ceil(o.minValidFraction * float(o.rays))));
-  for (size_t i = 0; i < slabs.size(); ++i) {
-    if (rays[i].valid < minValid) continue;  // a few stray points at a part's end: no ring
+  for (size_t i = 0; i < w.slabs.size(); ++i) {
+    if (w.rays[i].valid < minValid) continue;  // a few stray points at a part's end: no ring
     RingQuality q;
-    q.emptyRays = rays[i].emptyRays;
-    q.multiHitRays = rays[i].multiHitRays;
-    q.centreJump = i > 0 ? (slabs[i].centre - slabs[i - 1].centre).norm() : 0.f;
+    q.emptyRays = w.rays[i].emptyRays;
+    q.multiHitRays = w.rays[i].multiHitRays;
+    q.centreJump = i > 0 ? (w.slabs[i].centre - w.slabs[i - 1].centre).norm() : 0.f;
     quality.push_back(q);
-    grid.levels.push_back(slabs[i].level);
-    grid.r.push_back(std::move(rays[i].radii));
-    keptCentres.push_back(centres[i]);
+    grid.levels.push_back(w.slabs[i].level);
+    grid.r.push_back(std::move(w.rays[i].radii));
+    keptCentres.push_back(w.centres[i]);
   }
 
   const std::vector<int> outliers = rejectOutliers(grid, o.outlierMm);
@@ -307,6 +304,49 @@ PartRings resamplePart(const PartContours& pc, const std::vector<Vec3>& pts,
     ring.quality.filledRays = int(std::count(ring.filled.begin(), ring.filled.end(), uint8_t(1)));
   }
   return out;
+}
+
+// (part, slab) pairs of all parts, in order: one loop on both cores for all
+// the slabs instead of one per part (and the parts' own ends in parallel).
+struct SlabIndex {
+  size_t part, slab;
+};
+
+std::vector<SlabIndex> slabsOf(const std::vector<PartWork>& work, bool planar) {
+  std::vector<SlabIndex> out;
+  for (size_t p = 0; p < work.size(); ++p) {
+    const size_t n = planar ? work[p].slabs.size() : work[p].contours->slabs.size();
+    for (size_t i = 0; i < n; ++i) out.push_back({p, i});
+  }
+  return out;
+}
+
+// Rings of each part of `work` (every part's slabs, then rays, then the rest,
+// each stage on both cores; each part's result is its own: the same as one
+// part at a time).
+std::vector<PartRings> resampleParts(std::vector<PartWork>& work, const std::vector<Vec3>& pts,
+                                     const ResampleOptions& o) {
+  std::vector<std::vector<PlanarSlab>> planar(work.size());
+  for (size_t p = 0; p < work.size(); ++p) planar[p].resize(work[p].contours->slabs.size());
+  const std::vector<SlabIndex> all = slabsOf(work, false);
+  parallelFor(all.size(), [&](size_t k) {
+    const PartWork& w = work[all[k].part];
+    planar[all[k].part][all[k].slab] = slabInPlane(w.contours->slabs[all[k].slab], *w.contours, w.frame, pts);
+  });
+  for (size_t p = 0; p < work.size(); ++p) {
+    for (PlanarSlab& ps : planar[p])
+      if (!ps.uv.empty()) work[p].slabs.push_back(std::move(ps));
+    work[p].centres = smoothCentres(work[p].slabs, o.centreSigmaSlabs);
+    work[p].rays.resize(work[p].slabs.size());
+  }
+  const std::vector<SlabIndex> kept = slabsOf(work, true);
+  parallelFor(kept.size(), [&](size_t k) {
+    PartWork& w = work[kept[k].part];
+    w.rays[kept[k].slab] = raysOfSlab(w.slabs[kept[k].slab], w.centres[kept[k].slab], o);
+  });
+  std::vector<PartRings> rings(work.size());
+  parallelFor(work.size(), [&](size_t p) { rings[p] = finishPart(work[p], o); });
+  return rings;
 }
 
 }  // namespace
@@ -414,14 +454,25 @@ RingStack resample(const ContourStack& contours, const std::vector<Vec3>& pts,
   RingStack stack;
   stack.rays = options.rays;
   const uint64_t positions = pointsDigest(pts);
+  std::array<uint64_t, kPartCount> keys{};
+  parallelFor(kPartCount, [&](size_t p) { keys[p] = partSourceKey(contours.parts[p], positions, options); });
+  std::vector<PartWork> work;
+  std::vector<int> partOf;
   for (int p = 0; p < kPartCount; ++p) {
-    const uint64_t key = partSourceKey(contours.parts[p], positions, options);
-    if (previous && previous->parts[p].sourceKey == key) {
+    if (previous && previous->parts[p].sourceKey == keys[size_t(p)]) {
       stack.parts[p] = previous->parts[p];
       continue;
     }
-    stack.parts[p] = resamplePart(contours.parts[p], pts, options);
-    stack.parts[p].sourceKey = key;
+    PartWork w;
+    w.contours = &contours.parts[p];
+    w.frame = rayFrame(w.contours->axis, options.reference);
+    work.push_back(std::move(w));
+    partOf.push_back(p);
+  }
+  std::vector<PartRings> rings = resampleParts(work, pts, options);
+  for (size_t i = 0; i < rings.size(); ++i) {
+    stack.parts[partOf[i]] = std::move(rings[i]);
+    stack.parts[partOf[i]].sourceKey = keys[size_t(partOf[i])];
   }
   return stack;
 }
