@@ -16,24 +16,40 @@ uint64_t hashSlot(uint64_t key, int bits) {
   return (key * 0x9E3779B97F4A7C15ull) >> (64 - bits);  // Fibonacci hashing
 }
 
+// Values and positions are cut into this many ranges, shared by the cores;
+// fixed, so that nothing depends on the number of threads.
+constexpr size_t kRanges = 8;
+
+size_t rangeStart(size_t n, size_t r) { return n * r / kRanges; }
+
 // Stable LSD radix sort of values on their bits [lo, hi): O(n), and values
-// equal in those bits keep their order.
+// equal in those bits keep their order. Each pass on both cores: every range
+// counts its digits, then moves its values to where the ranges before it (for
+// the same digit) end, which is where the one-core pass put them.
 void radixSort(std::vector<uint64_t>& values, int lo, int hi) {
   constexpr int kDigit = 11;
   constexpr size_t kBuckets = size_t(1) << kDigit;
   const int passes = std::max(0, (hi - lo + kDigit - 1) / kDigit);
   if (passes == 0) return;
-  // Every pass's histogram in one read of the values.
-  std::vector<size_t> start(size_t(passes) * kBuckets, 0);
-  for (uint64_t v : values)
-    for (int p = 0; p < passes; ++p) ++start[size_t(p) * kBuckets + ((v >> (lo + p * kDigit)) & (kBuckets - 1))];
-  std::vector<uint64_t> tmp(values.size());
+  const size_t n = values.size();
+  std::vector<size_t> start(kRanges * kBuckets);  // range r's next slot for digit b: [r * kBuckets + b]
+  std::vector<uint64_t> tmp(n);
   for (int p = 0; p < passes; ++p) {
-    size_t* bucket = start.data() + size_t(p) * kBuckets;
-    size_t sum = 0;
-    for (size_t b = 0; b < kBuckets; ++b) sum += std::exchange(bucket[b], sum);
     const int shift = lo + p * kDigit;
-    for (uint64_t v : values) tmp[bucket[(v >> shift) & (kBuckets - 1)]++] = v;
+    const uint64_t* in = values.data();
+    std::fill(start.begin(), start.end(), 0);
+    parallelFor(kRanges, [&](size_t r) {
+      size_t* count = start.data() + r * kBuckets;
+      for (size_t k = rangeStart(n, r); k < rangeStart(n, r + 1); ++k) ++count[(in[k] >> shift) & (kBuckets - 1)];
+    });
+    size_t sum = 0;
+    for (size_t b = 0; b < kBuckets; ++b)
+      for (size_t r = 0; r < kRanges; ++r) sum += std::exchange(start[r * kBuckets + b], sum);
+    uint64_t* out = tmp.data();
+    parallelFor(kRanges, [&](size_t r) {
+      size_t* next = start.data() + r * kBuckets;
+      for (size_t k = rangeStart(n, r); k < rangeStart(n, r + 1); ++k) out[next[(in[k] >> shift) & (kBuckets - 1)]++] = in[k];
+    });
     values.swap(tmp);
   }
 }
@@ -66,31 +82,50 @@ inline uint64_t PointGrid::keyOf(const Coord& c) const { return uint64_t((c.x * 
 
 PointGrid::PointGrid(const std::vector<Vec3>& points, float cellMm, const std::vector<uint8_t>& use)
     : points_(points), cell_(cellMm), origin_(Vec3::Zero()), pointCell_(points.size(), -1) {
-  build([&](auto&& f) {
-    for (size_t i = 0; i < points.size(); ++i)
+  build(points.size(), [&](size_t begin, size_t end, auto&& f) {
+    for (size_t i = begin; i < end; ++i)
       if ((use.empty() || use[i]) && points[i].allFinite()) f(i);
   });
 }
 
 PointGrid::PointGrid(const std::vector<Vec3>& points, float cellMm, const std::vector<uint32_t>& indices)
     : points_(points), cell_(cellMm), origin_(Vec3::Zero()), pointCell_(points.size(), -1) {
-  build([&](auto&& f) {
-    for (uint32_t i : indices)
-      if (points[i].allFinite()) f(size_t(i));
+  build(indices.size(), [&](size_t begin, size_t end, auto&& f) {
+    for (size_t k = begin; k < end; ++k)
+      if (points[indices[k]].allFinite()) f(size_t(indices[k]));
   });
 }
 
-// forEachInserted(f) calls f(i) for the points to insert, ascending.
+// forEachInserted(begin, end, f) calls f(i) for the points to insert among
+// candidates begin .. end - 1, ascending (candidate k is point k, or the k-th
+// of an index list). The box and the packed keys are made range by range on
+// both cores: the box is a min and max, the same in any order, and each range
+// writes its own stretch of the keys.
 template <class ForEachIndex>
-void PointGrid::build(ForEachIndex&& forEachInserted) {
+void PointGrid::build(size_t candidates, ForEachIndex&& forEachInserted) {
   const std::vector<Vec3>& points = points_;
+  struct RangeBox {
+    Vec3 lo = Vec3::Constant(INFINITY), top = Vec3::Constant(-INFINITY);
+    size_t count = 0;
+  };
+  std::vector<RangeBox> boxes(kRanges);
+  parallelFor(kRanges, [&](size_t r) {
+    RangeBox& b = boxes[r];
+    forEachInserted(rangeStart(candidates, r), rangeStart(candidates, r + 1), [&](size_t i) {
+      b.lo = b.lo.cwiseMin(points[i]);
+      b.top = b.top.cwiseMax(points[i]);
+      ++b.count;
+    });
+  });
   size_t count = 0;
   Vec3 lo = Vec3::Constant(INFINITY), top = Vec3::Constant(-INFINITY);
-  forEachInserted([&](size_t i) {
-    lo = lo.cwiseMin(points[i]);
-    top = top.cwiseMax(points[i]);
-    ++count;
-  });
+  std::vector<size_t> firstOfRange(kRanges);
+  for (size_t r = 0; r < kRanges; ++r) {
+    lo = lo.cwiseMin(boxes[r].lo);
+    top = top.cwiseMax(boxes[r].top);
+    firstOfRange[r] = count;
+    count += boxes[r].count;
+  }
   if (count == 0) lo = top = Vec3::Zero();
   origin_ = lo;
   // floor is monotonic: the box's top corner has the largest coordinates.
@@ -111,16 +146,19 @@ void PointGrid::build(ForEachIndex&& forEachInserted) {
     order_.push_back(i);
   };
   if (indexBits + keyBits <= 64) {
-    std::vector<uint64_t> packed;
-    packed.reserve(count);
-    forEachInserted([&](size_t i) { packed.push_back(keyOf(coordOf(points[i])) << indexBits | i); });
+    std::vector<uint64_t> packed(count);
+    parallelFor(kRanges, [&](size_t r) {
+      uint64_t* out = packed.data() + firstOfRange[r];
+      forEachInserted(rangeStart(candidates, r), rangeStart(candidates, r + 1),
+                      [&](size_t i) { *out++ = keyOf(coordOf(points[i])) << indexBits | i; });
+    });
     radixSort(packed, indexBits, indexBits + keyBits);
     const uint64_t indexMask = (uint64_t(1) << indexBits) - 1;
     for (uint64_t v : packed) append(v >> indexBits, uint32_t(v & indexMask));
   } else {  // a cloud spread over billions of cells
     std::vector<std::pair<uint64_t, uint32_t>> keyed;
     keyed.reserve(count);
-    forEachInserted([&](size_t i) { keyed.emplace_back(keyOf(coordOf(points[i])), uint32_t(i)); });
+    forEachInserted(0, candidates, [&](size_t i) { keyed.emplace_back(keyOf(coordOf(points[i])), uint32_t(i)); });
     std::sort(keyed.begin(), keyed.end());
     for (const auto& [key, i] : keyed) append(key, i);
   }

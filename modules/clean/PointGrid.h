@@ -75,7 +75,7 @@ private:
     int64_t x, y, z;
   };
   template <class ForEachIndex>
-  void build(ForEachIndex&& forEachInserted);
+  void build(size_t candidates, ForEachIndex&& forEachInserted);
   Coord coordOf(const Vec3& p) const;
   uint64_t keyOf(const Coord& c) const;
   CellList cellsAround(const Coord& c) const;
