@@ -1,10 +1,12 @@
 #include "landmarks/LandmarkDetector.h"
 #include "core/Error.h"
+#include "core/ParallelFor.h"
 #include "landmarks/ApexRefinement.h"
 #include "landmarks/FrontalSilhouette.h"
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -202,9 +204,12 @@ Landmarks detectLandmarks(const std::vector<Vec3>& pts, double stature,
                 {}, "landmarks", "arms pressed to the body or missing? use --landmarks-file");
 
   Landmarks lm;
-  lm.crotch = toLandmark(pts, *crotch, opt.crotchBlend);
-  lm.leftArmpit = toLandmark(pts, climbThroughPinches(sil, *left, opt.maxPinchMm), opt.armpitBlend);
-  lm.rightArmpit = toLandmark(pts, climbThroughPinches(sil, *right, opt.maxPinchMm), opt.armpitBlend);
+  // Three independent searches, each over all points: on both cores.
+  const std::array<Gap, 3> apexGaps = {*crotch, climbThroughPinches(sil, *left, opt.maxPinchMm),
+                                       climbThroughPinches(sil, *right, opt.maxPinchMm)};
+  const std::array<const ApexBlend*, 3> blends = {&opt.crotchBlend, &opt.armpitBlend, &opt.armpitBlend};
+  std::array<Landmark*, 3> found = {&lm.crotch, &lm.leftArmpit, &lm.rightArmpit};
+  parallelFor(3, [&](size_t k) { *found[k] = toLandmark(pts, apexGaps[k], *blends[k]); });
   // Armpits of a standing body are at nearly one height.
   if (std::abs(lm.leftArmpit.position.z() - lm.rightArmpit.position.z()) > 40) {
     lm.leftArmpit.confidence *= 0.5;
