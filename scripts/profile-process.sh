@@ -3,7 +3,9 @@
 # perf samples (all threads, user and kernel) attributed to the innermost
 # ShapeFactor library on their call stack (libsf_clean.so -> clean, ...);
 # samples with none are start-up (loading libraries and plugins) or the CLI
-# (reading arguments, writing the outputs). Needs perf (Debian: linux-perf).
+# (reading arguments, writing the outputs). Also the main thread's CPU: it
+# runs every serial part, so on free cores the wall is about that long (the
+# figure a loaded machine moves least). Needs perf (Debian: linux-perf).
 # Usage: scripts/profile-process.sh [runs] [build dir]   (docs/performance.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,9 +19,10 @@ done
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg), $(nproc) cores"
 python3 - "$out"/script.* <<'PY'
 import re, statistics, sys
-per_run = []
+per_run, main_run = [], []
 for path in sys.argv[1:]:
     counts, stack = {}, []
+    main_tid, main_samples = None, 0
     def flush():
         if not stack: return
         where = "start-up / CLI"
@@ -38,11 +41,16 @@ for path in sys.argv[1:]:
             stack.append(m.group(1) if m else "")
         else:
             flush(); stack = []
+            tid = line.split()[1] if len(line.split()) > 1 else ""
+            main_tid = main_tid or tid
+            main_samples += tid == main_tid
     flush()
     per_run.append(counts)
+    main_run.append(main_samples)
 steps = sorted({k for r in per_run for k in r}, key=lambda k: -statistics.median(r.get(k, 0) for r in per_run))
 total = statistics.median(sum(r.values()) for r in per_run)
 print(f"median CPU per run: {total / 2000 * 1000:.0f} ms (2000 samples/s, all threads)")
+print(f"  of it the main thread: {statistics.median(main_run) / 2000 * 1000:.0f} ms")
 for k in steps:
     ms = statistics.median(r.get(k, 0) for r in per_run) / 2000 * 1000
     print(f"  {k:16s} {ms:6.0f} ms")
