@@ -2,6 +2,7 @@
 
 #include "pipeline/StepArguments.h"
 #include <algorithm>
+#include <utility>
 
 namespace sf::cli {
 namespace {
@@ -29,7 +30,9 @@ const std::vector<std::string>& ScanHeadStart::kinds() {
   return kinds;
 }
 
-ScanHeadStart::~ScanHeadStart() { finishLoading(); }
+ScanHeadStart::~ScanHeadStart() {
+  if (loading_.joinable()) loading_.join();
+}
 
 void ScanHeadStart::start(CommandContext& ctx, const std::string& scan,
                           const std::vector<std::string>& stepArgs, const std::optional<std::string>& units) {
@@ -47,7 +50,13 @@ void ScanHeadStart::start(CommandContext& ctx, const std::string& scan,
   } catch (const std::exception&) {
     steps_.clear();  // the full pipeline reports it
   }
-  loading_ = std::thread([&ctx] { ctx.registry(); });
+  loading_ = std::thread([this, &ctx] {
+    try {
+      ctx.registry();
+    } catch (...) {  // rethrown by finishLoading(), on the command's thread
+      loadingFailure_ = std::current_exception();
+    }
+  });
   if (steps_.empty()) return;
   ScanStarted started{scan, kinds().back(), {}};
   started.state.name = scanStem(scan);
@@ -62,6 +71,7 @@ void ScanHeadStart::start(CommandContext& ctx, const std::string& scan,
 
 void ScanHeadStart::finishLoading() {
   if (loading_.joinable()) loading_.join();
+  if (std::exception_ptr failure = std::exchange(loadingFailure_, nullptr)) std::rethrow_exception(failure);
 }
 
 std::optional<ScanStarted> ScanHeadStart::take(const Pipeline& pipeline) {

@@ -6,6 +6,7 @@
 // the same parameters; otherwise the scan is processed from the start.
 #include "Command.h"
 #include "ScanBatch.h"
+#include <exception>
 #include <optional>
 #include <string>
 #include <thread>
@@ -21,7 +22,7 @@ public:
   ScanHeadStart() = default;
   ScanHeadStart(const ScanHeadStart&) = delete;
   ScanHeadStart& operator=(const ScanHeadStart&) = delete;
-  ~ScanHeadStart();  // waits for the plugins
+  ~ScanHeadStart();  // waits for the plugins (a loading failure is dropped here)
 
   // Loads the plugins of kinds(), the rest on a thread, and meanwhile runs
   // those steps on `scan` with the parameters of `stepArgs` and `units` that
@@ -30,7 +31,7 @@ public:
   void start(CommandContext& ctx, const std::string& scan, const std::vector<std::string>& stepArgs,
              const std::optional<std::string>& units);
   // Waits until every plugin is loaded; after it, the context's registry is
-  // free to use.
+  // free to use. Rethrows what the loading threw.
   void finishLoading();
   // The first scan's state when `pipeline` would run the same steps with the
   // same parameters (nullopt otherwise). Call after finishLoading().
@@ -38,6 +39,7 @@ public:
 
 private:
   std::thread loading_;
+  std::exception_ptr loadingFailure_;
   std::vector<const Step*> steps_;
   std::vector<ParameterSet> params_;
   std::optional<ScanStarted> started_;
