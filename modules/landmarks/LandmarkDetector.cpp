@@ -1,9 +1,12 @@
 #include "landmarks/LandmarkDetector.h"
 #include "core/Error.h"
+#include "core/ParallelFor.h"
 #include "landmarks/ApexRefinement.h"
 #include "landmarks/FrontalSilhouette.h"
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -140,6 +143,14 @@ void warnIfDoubtful(Landmark& lm, const char* name, double threshold) {
                  "%): check it, or give it with --landmarks-file";
 }
 
+// The silhouette is a small image: OpenCV's thread pool (TBB: its first use
+// loads libtbbmalloc and libiomp5 and starts workers) cost more than the
+// image work it would share. Set once, for the process.
+void runOpenCvOnThisThread() {
+  static const bool once = (cv::setNumThreads(0), true);
+  (void)once;
+}
+
 }  // namespace
 
 Landmark neckLandmark(const std::vector<Vec3>& pts, const Landmarks& lm, double stature,
@@ -165,6 +176,7 @@ Landmark neckLandmark(const std::vector<Vec3>& pts, const Landmarks& lm, double 
 
 Landmarks detectLandmarks(const std::vector<Vec3>& pts, double stature,
                           const LandmarkOptions& opt) {
+  runOpenCvOnThisThread();
   const FrontalSilhouette sil(pts, opt.pixelMm, opt.closeKernelPx);
   const std::vector<Gap> gaps = findGaps(sil, opt.minGapDepthMm);
   const double cx = medianX(pts);
@@ -192,9 +204,12 @@ Landmarks detectLandmarks(const std::vector<Vec3>& pts, double stature,
                 {}, "landmarks", "arms pressed to the body or missing? use --landmarks-file");
 
   Landmarks lm;
-  lm.crotch = toLandmark(pts, *crotch, opt.crotchBlend);
-  lm.leftArmpit = toLandmark(pts, climbThroughPinches(sil, *left, opt.maxPinchMm), opt.armpitBlend);
-  lm.rightArmpit = toLandmark(pts, climbThroughPinches(sil, *right, opt.maxPinchMm), opt.armpitBlend);
+  // Three independent searches, each over all points: on both cores.
+  const std::array<Gap, 3> apexGaps = {*crotch, climbThroughPinches(sil, *left, opt.maxPinchMm),
+                                       climbThroughPinches(sil, *right, opt.maxPinchMm)};
+  const std::array<const ApexBlend*, 3> blends = {&opt.crotchBlend, &opt.armpitBlend, &opt.armpitBlend};
+  std::array<Landmark*, 3> found = {&lm.crotch, &lm.leftArmpit, &lm.rightArmpit};
+  parallelFor(3, [&](size_t k) { *found[k] = toLandmark(pts, apexGaps[k], *blends[k]); });
   // Armpits of a standing body are at nearly one height.
   if (std::abs(lm.leftArmpit.position.z() - lm.rightArmpit.position.z()) > 40) {
     lm.leftArmpit.confidence *= 0.5;
