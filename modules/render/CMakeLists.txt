@@ -8,7 +8,7 @@ sf_add_module(render
   SOURCES
     Camera.cpp CloudView.cpp ColorMap.cpp ContoursView.cpp EyeDomeLighting.cpp FigureExport.cpp HeatmapView.cpp
     ImageCompare.cpp MeshNormals.cpp MorphView.cpp MovingMeshMapper.cpp PointSplatMapper.cpp RgbaImage.cpp SizeRunViews.cpp
-    ViewKind.cpp VtkData.cpp WindowSettings.cpp Workers.cpp
+    ViewKind.cpp VtkData.cpp WindowSettings.cpp
   PUBLIC_DEPS sf::core ${VTK_LIBRARIES}
   PRIVATE_DEPS sf::io X11::X11)
 # Lets always-built code (the CLI's render command) know the module is there.

@@ -1,6 +1,6 @@
 #include "render/EyeDomeLighting.h"
 
-#include "render/Workers.h"
+#include "core/ParallelFor.h"
 
 #include <vtkCamera.h>
 #include <vtkInformation.h>
@@ -98,7 +98,7 @@ void shadeEyeDome(uint64_t* keys, size_t keyStride, int width, int height, const
   std::fill_n(scratch.data() + (size_t(height) + size_t(r)) * stride, size_t(r) * stride, INFINITY);
   float* distance = scratch.data() + size_t(r) * stride + size_t(r);
   const float a = float(shading.a), b = float(shading.b), c = float(shading.c), d = float(shading.d);
-  runOnWorkers(size_t(height), [&](size_t row) {
+  parallelFor(size_t(height), [&](size_t row) {
     const uint64_t* in = keys + row * keyStride;
     float* out = distance + row * stride;
     std::fill_n(out - r, r, INFINITY);  // the border left and right
@@ -114,7 +114,7 @@ void shadeEyeDome(uint64_t* keys, size_t keyStride, int width, int height, const
   const ptrdiff_t s = ptrdiff_t(stride), o = ptrdiff_t(r);
   const ptrdiff_t offsets[8] = {-o, o, -o * s, o * s, -o * s - o, -o * s + o, o * s - o, o * s + o};
   const ShadeTable shade(shading.strength);
-  runOnWorkers(size_t(height), [&](size_t row) {
+  parallelFor(size_t(height), [&](size_t row) {
     const float* line = distance + row * stride;
     uint64_t* pixels = keys + row * keyStride;
     for (size_t x = 0; x < w; ++x) {

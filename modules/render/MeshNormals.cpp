@@ -1,7 +1,7 @@
 #include "render/MeshNormals.h"
 
 #include "core/Error.h"
-#include "render/Workers.h"
+#include "core/ParallelFor.h"
 
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
@@ -92,7 +92,7 @@ void faceCrossProducts(const VertexTriangles& mesh, const float* p, std::vector<
   const size_t count = mesh.corners.size() / 3;
   cross.resize(3 * count);
   const size_t threads = std::max(1u, std::thread::hardware_concurrency());
-  runOnWorkers(threads, [&](size_t thread) {
+  parallelFor(threads, [&](size_t thread) {
     for (size_t t = count * thread / threads, end = count * (thread + 1) / threads; t < end; ++t) {
       const float *a = p + 3 * mesh.corners[3 * t], *b = p + 3 * mesh.corners[3 * t + 1],
                   *d = p + 3 * mesh.corners[3 * t + 2];
@@ -111,7 +111,7 @@ void faceCrossProducts(const VertexTriangles& mesh, const float* p, std::vector<
 void gatherNormals(const VertexTriangles& mesh, const std::vector<float>& cross, float* n) {
   const size_t count = size_t(mesh.vertexCount);
   const size_t threads = std::max(1u, std::thread::hardware_concurrency());
-  runOnWorkers(threads, [&](size_t thread) {
+  parallelFor(threads, [&](size_t thread) {
     for (size_t v = count * thread / threads, end = count * (thread + 1) / threads; v < end; ++v) {
       float sum[3] = {0.f, 0.f, 0.f};
       for (uint32_t k = mesh.first[v]; k < mesh.first[v + 1]; ++k)

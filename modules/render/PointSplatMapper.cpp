@@ -1,7 +1,7 @@
 #include "render/PointSplatMapper.h"
 
 #include "render/EyeDomeLighting.h"
-#include "render/Workers.h"
+#include "core/ParallelFor.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -163,7 +163,7 @@ void PointSplatter::splat(const float* xyz, size_t count, const uint32_t* rgba, 
   const uint8_t* owner = rowOwner_.data();
   uint8_t* tiles = tiles_.data();
   const size_t across = size_t(tilesAcross_);
-  runOnWorkers(threads, [&](size_t thread) {
+  parallelFor(threads, [&](size_t thread) {
     Rect box{width, height, 0, 0};
     for (size_t i = 0; i < count; ++i) {
       const float x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
@@ -251,7 +251,7 @@ void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_
   // outside the depth range: their triangles are dropped) and the view
   // normal, together in 32 bytes (half a cache line) a vertex.
   screen_.resize(kVertexFloats * vertexCount);
-  runOnWorkers(threads, [&](size_t thread) {
+  parallelFor(threads, [&](size_t thread) {
     for (size_t i = vertexCount * thread / threads, end = vertexCount * (thread + 1) / threads; i < end; ++i) {
       const float x = xyz[3 * i], y = xyz[3 * i + 1], z = xyz[3 * i + 2];
       const float cw = m[12] * x + m[13] * y + m[14] * z + m[15];
@@ -282,7 +282,7 @@ void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_
   // or two high, within one band.
   triangleOwners_.resize(triangleCount);
   uint16_t* owners = triangleOwners_.data();
-  runOnWorkers(threads, [&](size_t thread) {
+  parallelFor(threads, [&](size_t thread) {
     for (size_t t = triangleCount * thread / threads, end = triangleCount * (thread + 1) / threads; t < end; ++t) {
       const uint32_t* tri = &triangles[3 * t];
       const float* a = &sc[kVertexFloats * tri[0]];
@@ -300,7 +300,7 @@ void PointSplatter::splatTriangles(const float* xyz, const float* normals, size_
       owners[t] = mask;
     }
   });
-  runOnWorkers(threads, [&](size_t thread) {
+  parallelFor(threads, [&](size_t thread) {
     Rect box{width, height, 0, 0};
     const uint16_t mine = uint16_t(1u << thread);
     for (size_t t = 0; t < triangleCount; ++t) {
@@ -356,7 +356,7 @@ void PointSplatter::takeCovered(std::vector<uint32_t>& rgba, std::vector<float>&
   const Rect r = covered_;
   rgba.resize(size_t(r.width()) * size_t(r.height()));
   depth.resize(rgba.size());
-  runOnWorkers(size_t(r.height()), [&](size_t row) {
+  parallelFor(size_t(r.height()), [&](size_t row) {
     const uint64_t* in = pixels_ + (size_t(r.y0) + row) * size_t(width_) + size_t(r.x0);
     uint32_t* colourOut = &rgba[row * size_t(r.width())];
     float* depthOut = &depth[row * size_t(r.width())];
@@ -372,7 +372,7 @@ void PointSplatter::takeCovered(std::vector<uint32_t>& rgba, std::vector<float>&
 void PointSplatter::clearCovered() {
   const size_t across = size_t(tilesAcross_);
   const size_t bands = across ? tiles_.size() / across : 0;
-  runOnWorkers(bands, [&](size_t band) {
+  parallelFor(bands, [&](size_t band) {
     forEachRun(&tiles_[band * across], across, [&](size_t first, size_t end) {
       const size_t x0 = first * kTileColumns, x1 = std::min(end * kTileColumns, size_t(width_));
       for (size_t y = band * kTileRows, last = std::min(y + kTileRows, size_t(height_)); y < last; ++y)
