@@ -8,6 +8,7 @@ PlateauLevel plateauExtreme(const std::function<double(double)>& f, double low, 
                             double step, double tolerance, bool smallest) {
   // Every step from low, and high itself: a grid's last sample comes and
   // goes as low and high move, the end sample stays.
+  if (!(high >= low)) return {};  // an empty range
   std::vector<double> t, v;
   for (double x = low; x < high; x += step) {
     t.push_back(x);

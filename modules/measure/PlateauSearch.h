@@ -18,7 +18,7 @@ struct PlateauLevel {
 // The run's ends are interpolated where f leaves the tolerance band, so the
 // centre moves continuously with f except where a second extreme joins the run.
 // Empty samples (f = 0, no section) are skipped. Returns value 0 when every
-// sample is empty.
+// sample is empty or high < low.
 PlateauLevel plateauExtreme(const std::function<double(double)>& f, double low, double high,
                             double step, double tolerance, bool smallest);
 

@@ -142,6 +142,7 @@ TEST(PlateauSearch, TheCentreMovesContinuouslyWithTheCurveAndTheRange) {
   const double longer = plateauExtreme(rising, 0, 100 + 1e-6, 2.0, 3.0, false).t;
   EXPECT_NEAR(shorter, longer, 1e-4);
   EXPECT_NEAR(shorter, 98.5, 1e-4);
+  EXPECT_EQ(plateauExtreme(rising, 10, 5, 2.0, 3.0, false).value, 0.0) << "an empty range finds nothing";
 }
 
 TEST(AxisSections, ASectionsCentreIsItsAreaCentroid) {
