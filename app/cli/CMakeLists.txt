@@ -7,7 +7,7 @@ add_executable(shapefactor
   CommandTable.h CommandTable.cpp
   CommandHelp.cpp
   CommandPlugins.cpp
-  CommandProcess.cpp ScanBatch.h ScanBatch.cpp ScanHeadStart.h ScanHeadStart.cpp
+  CommandProcess.cpp ScanBatch.h ScanBatch.cpp
   CommandDemo.cpp CommandMeasure.cpp
   CommandFit.cpp CommandMorph.cpp CommandEvaluate.cpp BodyMeshFile.h BodyMeshFile.cpp
   CommandGrade.cpp)

@@ -1,7 +1,6 @@
 #pragma once
 // The interface of one `shapefactor <name>` subcommand and what it is given.
 #include "ArgumentList.h"
-#include "pipeline/PluginManager.h"
 #include "pipeline/PluginReport.h"
 #include "pipeline/StepRegistry.h"
 #include <iosfwd>
@@ -25,21 +24,14 @@ public:
   // Loads the plugins from PluginManager::defaultSearchPaths() once.
   StepRegistry& registry();
   const PluginReport& pluginReport();
-  // Loads for now only the plugins of the kinds `wanted` accepts; registry()
-  // then loads the rest (and may do so on another thread while nothing else
-  // uses this context's registry: PluginLoader).
-  StepRegistry& registryOfKinds(const PluginLoader::KindFilter& wanted);
 
 private:
-  void startLoading();
   void loadPlugins();
 
   ArgumentList args_;
   std::ostream& out_;
   std::ostream& err_;
   std::optional<StepRegistry> registry_;
-  std::unique_ptr<PluginLoader> loader_;
-  bool allLoaded_ = false;
   PluginReport report_;
 };
 

@@ -14,24 +14,10 @@ const PluginReport& CommandContext::pluginReport() {
   return report_;
 }
 
-StepRegistry& CommandContext::registryOfKinds(const PluginLoader::KindFilter& wanted) {
-  startLoading();
-  if (!allLoaded_) loader_->loadKinds(wanted);
-  return *registry_;
-}
-
-void CommandContext::startLoading() {
-  if (loader_) return;
-  registry_.emplace();
-  loader_ = std::make_unique<PluginLoader>(*registry_, PluginManager::defaultSearchPaths());
-}
-
 void CommandContext::loadPlugins() {
-  startLoading();
-  if (allLoaded_) return;
-  loader_->loadRest();
-  report_ = loader_->report();
-  allLoaded_ = true;
+  if (registry_) return;
+  registry_.emplace();
+  report_ = PluginManager::loadDefault(*registry_);
 }
 
 }  // namespace sf::cli

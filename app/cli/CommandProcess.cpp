@@ -1,7 +1,6 @@
 // `shapefactor process SCAN... --out DIR`: the scan pipeline in batch.
 #include "Command.h"
 #include "ScanBatch.h"
-#include "ScanHeadStart.h"
 #include "core/Error.h"
 #include "pipeline/StepArguments.h"
 #include <algorithm>
@@ -53,16 +52,12 @@ public:
     if (!std::filesystem::is_directory(opt.outDir))
       throwBadUsage("cannot create the output directory " + opt.outDir);
 
-    ScanHeadStart head;
-    if (needsProcessing(scans.front(), opt)) head.start(ctx, scans.front(), stepArgs, units);
-    head.finishLoading();
     Pipeline pipeline(ctx.registry());
     if (detector) pipeline.choose("landmarks", *detector);
     pipeline.addParameters(parseStepArguments(stepArgs, pipeline));
     if (units) setStepParameter(pipeline, "load", "units", *units);
     if (landmarkFile) setStepParameter(pipeline, "landmarks", "landmarks_file", *landmarkFile);
     if (density) setStepParameter(pipeline, "measure", "density", *density);
-    std::optional<ScanStarted> started = head.take(pipeline);
 
     int exitCode = 0, failed = 0;
     processScans(scans, pipeline, opt, [&](const ScanOutcome& o, int done, int total) {
@@ -77,7 +72,7 @@ public:
         ++failed;
         exitCode = exitCode == 0 ? o.exitCode : std::max(exitCode, o.exitCode);
       }
-    }, started ? &*started : nullptr);
+    });
     if (failed) ctx.err() << failed << " of " << scans.size() << " scans failed\n";
     return exitCode;
   }

@@ -2,7 +2,6 @@
 #include "core/Error.h"
 #include "io/AtomicFile.h"
 #include "report/BodyReport.h"
-#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -75,19 +74,15 @@ ScanOutcome stemClash(const std::vector<std::string>& scans, size_t i, size_t fi
               " (process them into different --out folders)", 2};
 }
 
-// The kind after `kind` in the pipeline's order ("" after the last).
-std::string kindAfter(const std::string& kind) {
-  const auto& kinds = pipelineKinds();
-  const auto it = std::find(kinds.begin(), kinds.end(), kind);
-  return it == kinds.end() || it + 1 == kinds.end() ? std::string() : *(it + 1);
-}
-
-ScanOutcome processOne(const std::string& scan, const Pipeline& pipeline, const ScanBatchOptions& opt,
-                       const ScanIdentities& inputs, ScanStarted* started) {
+ScanOutcome processOne(const std::string& scan, const Pipeline& pipeline,
+                       const ScanBatchOptions& opt, const ScanIdentities& inputs) {
   ScanOutcome outcome{scan};
   const auto start = std::chrono::steady_clock::now();
   const BodyOutputs outputs = bodyOutputPaths(opt.outDir, scanStem(scan), opt.labels);
-  if (!needsProcessing(scan, opt)) {
+  const bool finished = std::filesystem::exists(outputs.report) &&
+                        std::filesystem::exists(outputs.mesh) &&
+                        (outputs.parts.empty() || std::filesystem::exists(outputs.parts));
+  if (finished && !opt.force) {
     outcome.status = ScanOutcome::Status::Skipped;
     outcome.message = "outputs exist (use --force to redo)";
     return outcome;
@@ -97,12 +92,7 @@ ScanOutcome processOne(const std::string& scan, const Pipeline& pipeline, const 
     BodyState state;
     state.name = scanStem(scan);
     state.scan.sourcePath = scan;
-    if (started && started->scan == scan && !kindAfter(started->lastKind).empty()) {
-      state = std::move(started->state);
-      pipeline.run(state, kindAfter(started->lastKind));
-    } else {
-      pipeline.run(state);
-    }
+    pipeline.run(state);
     writeBodyOutputs(state, outputs);
     outcome.message = summary(state);
   } catch (const Error& e) {
@@ -125,17 +115,9 @@ std::string scanStem(const std::string& path) {
   return std::filesystem::path(path).stem().string();
 }
 
-bool needsProcessing(const std::string& scan, const ScanBatchOptions& opt) {
-  const BodyOutputs outputs = bodyOutputPaths(opt.outDir, scanStem(scan), opt.labels);
-  const bool finished = std::filesystem::exists(outputs.report) &&
-                        std::filesystem::exists(outputs.mesh) &&
-                        (outputs.parts.empty() || std::filesystem::exists(outputs.parts));
-  return opt.force || !finished;
-}
-
 std::vector<ScanOutcome> processScans(
     const std::vector<std::string>& scans, const Pipeline& pipeline, const ScanBatchOptions& opt,
-    const std::function<void(const ScanOutcome&, int, int)>& report, ScanStarted* started) {
+    const std::function<void(const ScanOutcome&, int, int)>& report) {
   std::vector<ScanOutcome> outcomes(scans.size());
   const ScanIdentities inputs(scans);
   const std::vector<size_t> firstWithStem = firstScanWithStem(scans);
@@ -144,9 +126,8 @@ std::vector<ScanOutcome> processScans(
   int done = 0;
   auto worker = [&] {
     for (size_t i = next++; i < scans.size(); i = next++) {
-      outcomes[i] = firstWithStem[i] == i
-                        ? processOne(scans[i], pipeline, opt, inputs, i == 0 ? started : nullptr)
-                        : stemClash(scans, i, firstWithStem[i]);
+      outcomes[i] = firstWithStem[i] == i ? processOne(scans[i], pipeline, opt, inputs)
+                                          : stemClash(scans, i, firstWithStem[i]);
       std::lock_guard<std::mutex> lock(reportMutex);
       report(outcomes[i], ++done, int(scans.size()));
     }

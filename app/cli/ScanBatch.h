@@ -15,14 +15,6 @@ struct ScanBatchOptions {
   int jobs = 2;
 };
 
-// A scan's state after the pipeline's first steps, run ahead (ScanHeadStart):
-// the batch goes on from the step after `lastKind` for that scan.
-struct ScanStarted {
-  std::string scan;
-  std::string lastKind;
-  BodyState state;
-};
-
 struct ScanOutcome {
   std::string scan;
   enum class Status { Done, Skipped, Failed } status = Status::Done;
@@ -34,14 +26,9 @@ struct ScanOutcome {
 // The output stem of a scan: its file name without the last extension.
 std::string scanStem(const std::string& scanPath);
 
-// False when the scan's outputs exist and options.force is not set (skipped).
-bool needsProcessing(const std::string& scan, const ScanBatchOptions& options);
-
-// Calls report() (serialised) after each scan, in completion order. `started`,
-// when given, is the first scan's head start.
+// Calls report() (serialised) after each scan, in completion order.
 std::vector<ScanOutcome> processScans(const std::vector<std::string>& scans, const Pipeline& pipeline,
                                       const ScanBatchOptions& options,
-                                      const std::function<void(const ScanOutcome&, int done, int total)>& report,
-                                      ScanStarted* started = nullptr);
+                                      const std::function<void(const ScanOutcome&, int done, int total)>& report);
 
 }  // namespace sf::cli

@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cstdlib>
 #include <map>
-#include <set>
 
 // Off by default; QT_LOGGING_RULES="sf.plugins.info=true" shows the search.
 Q_LOGGING_CATEGORY(lcPlugins, "sf.plugins", QtWarningMsg)
@@ -68,47 +67,29 @@ std::string metadataProblem(const QJsonObject& meta) {
   return {};
 }
 
-std::string kindOf(const QJsonObject& raw) {
-  return str(raw.value(QLatin1String("MetaData")).toObject().value(QLatin1String("kind")).toString());
-}
-
-}  // namespace
-
-class PluginLoader::Scanner {
+class DirectoryScanner {
 public:
-  explicit Scanner(StepRegistry& registry) : registry_(registry) {}
+  DirectoryScanner(StepRegistry& registry, PluginReport& report)
+      : registry_(registry), report_(report) {}
 
-  // `wanted` empty: every file not examined yet.
-  void scan(const std::string& directory, const KindFilter& wanted) {
-    const bool firstVisit = std::find(report_.searched.begin(), report_.searched.end(), directory) ==
-                            report_.searched.end();
-    if (firstVisit) report_.searched.push_back(directory);
+  void scan(const std::string& directory) {
+    report_.searched.push_back(directory);
     QDir dir(QString::fromStdString(directory));
     if (!dir.exists()) {
-      if (firstVisit) qCInfo(lcPlugins) << "plugin dir (missing):" << dir.path();
+      qCInfo(lcPlugins) << "plugin dir (missing):" << dir.path();
       return;
     }
-    if (firstVisit) qCInfo(lcPlugins) << "plugin dir:" << dir.path();
+    qCInfo(lcPlugins) << "plugin dir:" << dir.path();
     const QStringList files = dir.entryList({QStringLiteral("*.so")}, QDir::Files, QDir::Name);
-    for (const QString& file : files) {
-      const std::string path = str(dir.absoluteFilePath(file));
-      if (examined_.count(path)) continue;
-      QPluginLoader loader(QString::fromStdString(path));
-      const QJsonObject raw = loader.metaData();  // read from the file, nothing is run yet
-      if (wanted && !wanted(kindOf(raw))) continue;  // for a later round
-      examined_.insert(path);
-      loadFile(path, loader, raw);
-    }
+    for (const QString& file : files) loadFile(str(dir.absoluteFilePath(file)));
   }
 
-  const PluginReport& report() const { return report_; }
-
 private:
-  void loadFile(const std::string& file, QPluginLoader& loader, const QJsonObject& raw) {
+  void loadFile(const std::string& file) {
     PluginReport::Entry entry;
     entry.file = file;
     try {
-      examine(loader, raw, entry);
+      examine(file, entry);
     } catch (const std::exception& error) {  // a plugin's steps() or info() threw
       entry.status = "broken";
       entry.reason = std::string("failed while asking for its steps: ") + error.what();
@@ -118,8 +99,9 @@ private:
     report_.entries.push_back(std::move(entry));
   }
 
-  void examine(QPluginLoader& loader, const QJsonObject& raw, PluginReport::Entry& entry) {
-    const std::string& file = entry.file;
+  void examine(const std::string& file, PluginReport::Entry& entry) {
+    QPluginLoader loader(QString::fromStdString(file));
+    const QJsonObject raw = loader.metaData();  // read from the file, nothing is run yet
     bool incompatible = false;
     std::string problem = iidProblem(raw.value(QLatin1String("IID")).toString(), incompatible);
     if (problem.empty()) problem = metadataProblem(raw.value(QLatin1String("MetaData")).toObject());
@@ -133,9 +115,6 @@ private:
                   "plugin id '" + entry.pluginId + "' already loaded from " + it->second);
     QObject* instance = loader.instance();
     if (!instance) return fail(entry, "broken", "cannot load: " + str(loader.errorString()));
-    // Loaded on a helper thread: the object lives on with the application.
-    if (QCoreApplication* app = QCoreApplication::instance(); app && instance->thread() != app->thread())
-      instance->moveToThread(app->thread());
     auto* plugin = qobject_cast<StepPlugin*>(instance);
     if (!plugin) return fail(entry, "broken", "the plugin object does not implement sf::StepPlugin");
     pluginFiles_[entry.pluginId] = file;
@@ -174,10 +153,11 @@ private:
   }
 
   StepRegistry& registry_;
-  PluginReport report_;
+  PluginReport& report_;
   std::map<std::string, std::string> pluginFiles_;  // plugin id -> file it was loaded from
-  std::set<std::string> examined_;                  // files of earlier rounds
 };
+
+}  // namespace
 
 std::vector<std::string> PluginManager::defaultSearchPaths() {
   std::vector<std::string> paths;
@@ -192,20 +172,10 @@ std::vector<std::string> PluginManager::defaultSearchPaths() {
 
 PluginReport PluginManager::load(const std::vector<std::string>& directories,
                                  StepRegistry& registry) {
-  PluginLoader loader(registry, directories);
-  loader.loadRest();
-  return loader.report();
+  PluginReport report;
+  DirectoryScanner scanner(registry, report);
+  for (const std::string& directory : directories) scanner.scan(directory);
+  return report;
 }
-
-PluginLoader::PluginLoader(StepRegistry& registry, std::vector<std::string> directories)
-    : directories_(std::move(directories)), scanner_(std::make_unique<Scanner>(registry)) {}
-
-PluginLoader::~PluginLoader() = default;
-
-void PluginLoader::loadKinds(const KindFilter& wanted) {
-  for (const std::string& directory : directories_) scanner_->scan(directory, wanted);
-}
-
-const PluginReport& PluginLoader::report() const { return scanner_->report(); }
 
 }  // namespace sf

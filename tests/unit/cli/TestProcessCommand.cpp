@@ -124,8 +124,7 @@ TEST_F(ProcessCommand, MeasureReadsTheBustABodyWasProcessedWith) {
   EXPECT_NEAR(bust(QJsonDocument::fromJson(QByteArray::fromStdString(m.out)).object()), reported, 0.01);
 }
 
-// The load and clean steps run while the other plugins load (ScanHeadStart):
-// parameters of those steps and of the later ones must all reach their step.
+// Parameters of the first steps and of the later ones all reach their step.
 TEST_F(ProcessCommand, StepParametersReachTheFirstStepsAndTheLaterOnes) {
   ASSERT_EQ(runCli({"process", path("good.scan.ply"), "--out", path("plain")}).exitCode, 0);
   const auto r = runCli({"process", path("good.scan.ply"), "--out", path("tuned"),

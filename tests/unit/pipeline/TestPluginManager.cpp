@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 #include <cstdlib>
-#include <thread>
 
 namespace sf {
 namespace {
@@ -125,37 +124,6 @@ TEST(PluginManager, EarlierDirectoryWinsOverLaterOnes) {
   EXPECT_EQ(report.count("loaded"), 1u);
   EXPECT_EQ(report.count("duplicate"), 2u);
   EXPECT_EQ(registry.originOf("example.translate"), pluginDir("good") + "/example_translate.so");
-}
-
-// Rounds (PluginLoader): a round takes only the kinds it asks for, the last
-// one the rest; duplicates and broken files are found across rounds, and the
-// rest may load on another thread.
-TEST(PluginLoader, LoadsInRoundsWhatOneRoundLoads) {
-  const std::vector<std::string> dirs = {pluginDir("broken"), pluginDir("good"), pluginDir("dup")};
-  StepRegistry once;
-  const PluginReport whole = PluginManager::load(dirs, once);
-
-  StepRegistry registry;
-  PluginLoader loader(registry, dirs);
-  loader.loadKinds([](const std::string& kind) { return kind == "load"; });
-  EXPECT_EQ(registry.size(), 0u) << "no plugin of kind load here";
-  EXPECT_TRUE(loader.report().entries.empty()) << "nothing examined yet";
-  loader.loadKinds([](const std::string& kind) { return kind == "align"; });
-  EXPECT_EQ(registry.originOf("example.translate"), pluginDir("good") + "/example_translate.so");
-  EXPECT_EQ(loader.report().count("duplicate"), 2u) << "the dup folder's copies, found in this round";
-  std::thread rest([&] { loader.loadRest(); });
-  rest.join();
-  const PluginReport& rounds = loader.report();
-  EXPECT_EQ(rounds.searched, whole.searched) << "each folder listed once";
-  ASSERT_EQ(rounds.entries.size(), whole.entries.size());
-  for (const auto& entry : whole.entries) {
-    const auto* same = entryFor(rounds, entry.file.substr(entry.file.rfind('/')));
-    ASSERT_NE(same, nullptr) << entry.file;
-    EXPECT_EQ(same->status, entry.status) << entry.file;
-  }
-  EXPECT_EQ(registry.size(), once.size());
-  loader.loadRest();
-  EXPECT_EQ(loader.report().entries.size(), whole.entries.size()) << "a file is examined once";
 }
 
 TEST(PluginManager, MissingDirectoryIsListedNotFatal) {
