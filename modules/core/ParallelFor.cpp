@@ -21,10 +21,11 @@ public:
     if (busy_.exchange(true, std::memory_order_acquire)) return false;
     std::unique_lock<std::mutex> lock(mutex_);
     try {
-      while (helpers_.size() + 1 < threads) {
-        const size_t index = helpers_.size() + 1;
+      while (helpers_ + 1 < threads) {
+        const size_t index = helpers_ + 1;
         // It serves the call about to start: the next generation.
-        helpers_.emplace_back([this, index, seen = generation_] { serve(index, seen); }).detach();
+        std::thread([this, index, seen = generation_] { serve(index, seen); }).detach();
+        ++helpers_;
       }
     } catch (...) {  // no thread to be had: the caller's fresh threads fail as before
       busy_.store(false, std::memory_order_release);
@@ -67,7 +68,7 @@ private:
   std::atomic<bool> busy_{false};
   std::mutex mutex_;
   std::condition_variable wake_, done_;
-  std::vector<std::thread> helpers_;  // detached; kept for their count
+  size_t helpers_ = 0;  // detached threads serving the calls
   HelperThreads::Work work_ = nullptr;
   void* context_ = nullptr;
   size_t threads_ = 0, running_ = 0, generation_ = 0;

@@ -1,5 +1,6 @@
 #include "report/BodyReport.h"
 #include "core/Error.h"
+#include "core/ParallelFor.h"
 #include "io/AtomicFile.h"
 #include "io/PartsFile.h"
 #include "bodyfile/BodyFile.h"
@@ -7,8 +8,6 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <algorithm>
-#include <exception>
-#include <thread>
 
 namespace sf {
 namespace {
@@ -185,26 +184,18 @@ void writeBodyOutputs(const BodyState& s, const BodyOutputs& out) {
     if (!path->empty()) io::ensureNotSameFile(s.scan.sourcePath, *path);
   // The report is made and flushed to disk while the body file is written
   // (each fsync waits for the disk), but renamed last: its presence marks a
-  // finished body (batch skipping).
+  // finished body (batch skipping). A failure of either is rethrown here,
+  // after both stopped; the report's temporary file is then removed.
   io::AtomicFile report(out.report);
-  std::exception_ptr reportFailure;
-  std::thread reportWriter([&] {
-    try {
+  parallelFor(2, [&](size_t task) {
+    if (task == 1) {
       report.write(bodyReportJson(s));
       report.sync();
-    } catch (...) {
-      reportFailure = std::current_exception();
+      return;
     }
-  });
-  try {
     writeBodyFile(out.mesh, *s.mesh, bodyFileMeta(s));
     if (!out.parts.empty()) io::writeParts(out.parts, partsPerInputPoint(s));
-  } catch (...) {
-    reportWriter.join();  // `report` then removes its temporary file
-    throw;
-  }
-  reportWriter.join();
-  if (reportFailure) std::rethrow_exception(reportFailure);
+  });
   report.commit();
 }
 
