@@ -16,7 +16,9 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <X11/Xlib.h>
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 
 namespace sf::render {
 
@@ -41,8 +43,18 @@ void requireDisplay() {
 // that renders several figures in a row aborted in vtkXOpenGLRenderWindow.
 // Figures are rendered from one thread at a time (the connection is not
 // made thread-safe with XInitThreads).
+// The same reset happens when another process's last window goes as this one
+// connects (ctest runs the figure tests side by side): retry for two seconds.
+Display* openDisplay() {
+  for (int attempt = 0; attempt < 40; ++attempt) {
+    if (Display* display = XOpenDisplay(nullptr)) return display;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return nullptr;
+}
+
 void* sharedDisplayId() {
-  static Display* const display = XOpenDisplay(nullptr);  // closed at exit
+  static Display* const display = openDisplay();  // closed at exit
   if (!display)
     throw Error(ErrorKind::Internal, "cannot connect to the X display $DISPLAY", {}, "render",
                 "run under xvfb-run -a -s \"-screen 0 1920x1080x24\"");
