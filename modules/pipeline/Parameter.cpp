@@ -158,6 +158,10 @@ std::string ParameterSet::getString(const ParameterSchema& schema,
   return std::get<std::string>(valueOrDefault(values_, spec));
 }
 
+const ParameterValue& ParameterSet::valueFor(const ParameterSpec& spec) const {
+  return valueOrDefault(values_, spec);
+}
+
 void ParameterSet::validate(const ParameterSchema& schema, const std::string& stepId) const {
   for (const auto& [name, value] : values_) {
     const ParameterSpec& spec = findSpec(schema, name, stepId);

@@ -39,6 +39,9 @@ public:
   int getInt(const ParameterSchema& schema, const std::string& name) const;
   double getDouble(const ParameterSchema& schema, const std::string& name) const;
   std::string getString(const ParameterSchema& schema, const std::string& name) const;
+  // The value a run uses: the set's or the spec's default; throws sf::Error
+  // (BadUsage) when it is not of the spec's type.
+  const ParameterValue& valueFor(const ParameterSpec& spec) const;
 
   // Throws sf::Error (BadUsage) naming the step and parameter when a value is
   // unknown, of the wrong type, out of range or not one of the choices.

@@ -1,6 +1,7 @@
 #include "AlignPlugin.h"
 #include "align/Align.h"
 #include "core/Error.h"
+#include "pipeline/OptionBindings.h"
 #include <optional>
 #include <string>
 
@@ -19,6 +20,17 @@ std::optional<std::string> upAxisNote(const BodyFrame& frame) {
          " axis (the body's longest extent, head told from feet by shape)";
 }
 
+const OptionBindings<AlignOptions>& bindings() {
+  static const auto all = OptionBindings<AlignOptions>()
+      .number("snap_to_axis_deg", &AlignOptions::snapToAxisDeg, 0, 45, "deg",
+              "Take a scanner axis as exactly vertical when PCA's up is this close to it")
+      .number("floor_points", &AlignOptions::floorPoints, 1, 10000, "points",
+              "The floor is the mean height of this many lowest points")
+      .number("head_cap_mm", &AlignOptions::headCapMm, 5, 200, "mm",
+              "Top band fitted to restore the crown the scanner missed");
+  return all;
+}
+
 class AlignStep : public Step {
 public:
   StepInfo info() const override {
@@ -26,25 +38,14 @@ public:
             "Up = the floor's normal when clean found a floor, else the largest spread (head up); "
             "depth = smallest spread (toes forward); floor at z = 0."};
   }
-  ParameterSchema parameters() const override {
-    return {{"snap_to_axis_deg", ParameterType::Double, 2.0, 0, 45, "deg",
-             "Take a scanner axis as exactly vertical when PCA's up is this close to it"},
-            {"floor_points", ParameterType::Int, 10, 1, 10000, "points",
-             "The floor is the mean height of this many lowest points"},
-            {"head_cap_mm", ParameterType::Double, 30.0, 5, 200, "mm",
-             "Top band fitted to restore the crown the scanner missed"}};
-  }
+  ParameterSchema parameters() const override { return bindings().schema(); }
 
 protected:
   void checkInputs(const BodyState& s) const override {
     if (s.scan.empty()) throwBadUsage("align needs a loaded scan");
   }
   void execute(BodyState& s, const ParameterSet& p) const override {
-    const auto schema = parameters();
-    AlignOptions o;
-    o.snapToAxisDeg = p.getDouble(schema, "snap_to_axis_deg");
-    o.floorPoints = p.getInt(schema, "floor_points");
-    o.headCapMm = p.getDouble(schema, "head_cap_mm");
+    AlignOptions o = bindings().options(p);
     if (s.cleaning) o.floor = s.cleaning->floor;
     BodyFrame frame = alignBody(s.scan.points, o);
     frame.unitScale = millimetresPer(s.scan.sourceUnits);

@@ -1,53 +1,27 @@
 #include "CleanPlugin.h"
 #include "clean/ScanCleaner.h"
 #include "core/Error.h"
-#include <functional>
-#include <type_traits>
+#include "pipeline/OptionBindings.h"
 
 namespace sf::plugins {
 namespace {
 
-// Each parameter once: its spec and where its value goes in CleanOptions.
-struct Binding {
-  ParameterSpec spec;
-  std::function<void(CleanOptions&, const ParameterSet&, const ParameterSchema&)> apply;
-};
-
-template <class T>
-Binding bind(ParameterSpec spec, T CleanOptions::*field) {
-  const std::string name = spec.name;
-  return {std::move(spec), [field, name](CleanOptions& o, const ParameterSet& p, const ParameterSchema& s) {
-            if constexpr (std::is_same_v<T, bool>) o.*field = p.getBool(s, name);
-            else if constexpr (std::is_same_v<T, int>) o.*field = p.getInt(s, name);
-            else o.*field = p.getDouble(s, name);
-          }};
-}
-
-const std::vector<Binding>& bindings() {
-  static const CleanOptions d;
-  static const std::vector<Binding> all = {
-      bind({"remove_floor", ParameterType::Bool, d.removeFloor, 0, 0, "",
-            "Find and remove the floor and platforms under the feet (their plane then defines up)", {}},
-           &CleanOptions::removeFloor),
-      bind({"neighbour_radius_mm", ParameterType::Double, d.neighbourRadiusMm, 0, 200, "mm",
-            "Radius for stray points and connectivity; 0 = 4 x the scan's point spacing", {}},
-           &CleanOptions::neighbourRadiusMm),
-      bind({"min_neighbours", ParameterType::Int, d.minNeighbours, 0, 1000, "points",
-            "A point with fewer other points within the radius is a stray point", {}},
-           &CleanOptions::minNeighbours),
-      bind({"platform_height_mm", ParameterType::Double, d.platformHeightMm, 0, 1000, "mm",
-            "Separate parts no higher than this over the floor (a turntable's rim) are floor", {}},
-           &CleanOptions::platformHeightMm),
-      {{"target_noise_mm", ParameterType::Double, d.denoise.targetNoiseMm, 0, 10, "mm",
-        "A noisier body is brought to this noise (each point's offset from its local surface "
-        "plane scaled down), the noise the sizes are calibrated at; 0 = keep the points", {}},
-       [](CleanOptions& o, const ParameterSet& p, const ParameterSchema& s) {
-         o.denoise.targetNoiseMm = p.getDouble(s, "target_noise_mm");
-       }},
-      bind({"min_object_points", ParameterType::Int, d.minObjectPoints, 1, 1e9, "points",
-            "Separate parts with fewer points are stray points, not objects", {}},
-           &CleanOptions::minObjectPoints),
-  };
+const OptionBindings<CleanOptions>& bindings() {
+  static const auto all = OptionBindings<CleanOptions>()
+      .flag("remove_floor", &CleanOptions::removeFloor,
+            "Find and remove the floor and platforms under the feet (their plane then defines up)")
+      .number("neighbour_radius_mm", &CleanOptions::neighbourRadiusMm, 0, 200, "mm",
+              "Radius for stray points and connectivity; 0 = 4 x the scan's point spacing")
+      .number("min_neighbours", &CleanOptions::minNeighbours, 0, 1000, "points",
+              "A point with fewer other points within the radius is a stray point")
+      .number("platform_height_mm", &CleanOptions::platformHeightMm, 0, 1000, "mm",
+              "Separate parts no higher than this over the floor (a turntable's rim) are floor")
+      .number("target_noise_mm", [](CleanOptions& o) -> double& { return o.denoise.targetNoiseMm; }, 0, 10,
+              "mm",
+              "A noisier body is brought to this noise (each point's offset from its local surface "
+              "plane scaled down), the noise the sizes are calibrated at; 0 = keep the points")
+      .number("min_object_points", &CleanOptions::minObjectPoints, 1, 1e9, "points",
+              "Separate parts with fewer points are stray points, not objects");
   return all;
 }
 
@@ -113,11 +87,7 @@ public:
             "Removes the floor and platforms under the feet, stray points and other objects "
             "(the body is the largest connected part of human size); estimates the noise."};
   }
-  ParameterSchema parameters() const override {
-    ParameterSchema schema;
-    for (const Binding& b : bindings()) schema.push_back(b.spec);
-    return schema;
-  }
+  ParameterSchema parameters() const override { return bindings().schema(); }
 
 protected:
   void checkInputs(const BodyState& s) const override {
@@ -125,9 +95,7 @@ protected:
   }
   void execute(BodyState& s, const ParameterSet& p) const override {
     restoreLoaded(s);
-    const ParameterSchema schema = parameters();
-    CleanOptions options;
-    for (const Binding& b : bindings()) b.apply(options, p, schema);
+    CleanOptions options = bindings().options(p);
     // A mesh is a surface already (its noise reading is its faceting and its
     // uneven vertices): its points stay where the faces put them.
     if (!s.scan.faces.empty()) options.denoise.targetNoiseMm = 0.0;

@@ -1,6 +1,7 @@
 #include "LandmarksPlugin.h"
 #include "core/Error.h"
 #include "landmarks/LandmarkDetector.h"
+#include "pipeline/OptionBindings.h"
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -42,6 +43,28 @@ Landmarks readLandmarkFile(const std::string& file, const BodyState& s, double n
   return lm;
 }
 
+// The detector's options and a file of landmarks placed by hand instead.
+struct LandmarkStepOptions {
+  LandmarkOptions detect;
+  std::string landmarksFile;
+};
+
+const OptionBindings<LandmarkStepOptions>& bindings() {
+  using O = LandmarkStepOptions;
+  static const auto all = OptionBindings<O>()
+      .number("pixel_mm", [](O& o) -> double& { return o.detect.pixelMm; }, 0.5, 10, "mm",
+              "Raster resolution of the frontal projection")
+      .number("close_kernel_px", [](O& o) -> int& { return o.detect.closeKernelPx; }, 1, 31, "px",
+              "Morphological closing that fills the gaps between samples")
+      .number("min_gap_depth_mm", [](O& o) -> double& { return o.detect.minGapDepthMm; }, 5, 500, "mm",
+              "Silhouette concavities shallower than this are not gaps")
+      .number("neck_share", [](O& o) -> double& { return o.detect.neckShare; }, 0.1, 0.9, "",
+              "Neck level as a share of the armpit-to-vertex distance")
+      .text("landmarks_file", &O::landmarksFile,
+            "JSON file with left_armpit, right_armpit, crotch (scan frame, mm); skips detection");
+  return all;
+}
+
 class LandmarksStep : public Step {
 public:
   StepInfo info() const override {
@@ -49,34 +72,16 @@ public:
             "Armpits and crotch as apexes of the gaps in the frontal silhouette, refined on "
             "the points; or read from a JSON file."};
   }
-  ParameterSchema parameters() const override {
-    const LandmarkOptions d;
-    return {{"pixel_mm", ParameterType::Double, d.pixelMm, 0.5, 10, "mm",
-             "Raster resolution of the frontal projection"},
-            {"close_kernel_px", ParameterType::Int, d.closeKernelPx, 1, 31, "px",
-             "Morphological closing that fills the gaps between samples"},
-            {"min_gap_depth_mm", ParameterType::Double, d.minGapDepthMm, 5, 500, "mm",
-             "Silhouette concavities shallower than this are not gaps"},
-            {"neck_share", ParameterType::Double, d.neckShare, 0.1, 0.9, "",
-             "Neck level as a share of the armpit-to-vertex distance"},
-            {"landmarks_file", ParameterType::String, std::string(), 0, 0, "",
-             "JSON file with left_armpit, right_armpit, crotch (scan frame, mm); skips detection"}};
-  }
+  ParameterSchema parameters() const override { return bindings().schema(); }
 
 protected:
   void checkInputs(const BodyState& s) const override {
     if (!s.frame) throwBadUsage("landmarks need the body frame (run align first)");
   }
   void execute(BodyState& s, const ParameterSet& p) const override {
-    const auto schema = parameters();
-    LandmarkOptions o;
-    o.pixelMm = p.getDouble(schema, "pixel_mm");
-    o.closeKernelPx = p.getInt(schema, "close_kernel_px");
-    o.minGapDepthMm = p.getDouble(schema, "min_gap_depth_mm");
-    o.neckShare = p.getDouble(schema, "neck_share");
-    const std::string file = p.getString(schema, "landmarks_file");
-    s.landmarks = file.empty() ? detectLandmarks(s.bodyPoints, s.frame->stature, o)
-                               : readLandmarkFile(file, s, o.neckShare);
+    const LandmarkStepOptions o = bindings().options(p);
+    s.landmarks = o.landmarksFile.empty() ? detectLandmarks(s.bodyPoints, s.frame->stature, o.detect)
+                                          : readLandmarkFile(o.landmarksFile, s, o.detect.neckShare);
     for (const Landmark* l : {&s.landmarks->crotch, &s.landmarks->leftArmpit, &s.landmarks->rightArmpit})
       if (!l->warning.empty()) s.warnings.push_back(l->warning);
   }

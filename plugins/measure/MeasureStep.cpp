@@ -2,6 +2,7 @@
 #include "core/Error.h"
 #include "measure/CloudSections.h"
 #include "measure/Measure.h"
+#include "pipeline/OptionBindings.h"
 
 namespace sf::plugins {
 namespace {
@@ -30,6 +31,47 @@ void keepMeasuredLandmarks(const Measurements& m, Landmarks& landmarks) {
   }
 }
 
+enum class Source { Mesh, Cloud };
+
+// The body mesh's options (defaults: those body files are read with), and
+// what is measured.
+struct MeasureStepOptions {
+  MeasureOptions mesh = bodyMeshOptions();
+  Source source = Source::Mesh;
+  bool bustFromPoints = false;
+};
+
+const OptionBindings<MeasureStepOptions>& bindings() {
+  using O = MeasureStepOptions;
+  const auto mesh = [](double MeasureOptions::*field) {
+    return [field](O& o) -> double& { return o.mesh.*field; };
+  };
+  static const auto all = OptionBindings<O>()
+      .choice("source", &O::source, {{"mesh", Source::Mesh}, {"cloud", Source::Cloud}},
+              "Measure the body mesh (smooth, hole-free) or the labelled scan points")
+      .flag("bust_from_points", &O::bustFromPoints,
+            "Bust girth from the scan points at the mesh's bust level instead of the mesh's "
+            "girth plus bust_ring_deficit (the points' hull grows with noise; "
+            "docs/measurements.md)")
+      .number("bust_ring_deficit", mesh(&MeasureOptions::bustRingDeficit), 0, 20, "mm",
+              "Added to the body mesh's bust girth: its rings round off the breast apexes a tape "
+              "touches (5.6 mm mean, sd 1.0, at the true level on the 30 public scans)")
+      .number("buttock_plateau", mesh(&MeasureOptions::buttockPlateau), 0, 5, "mm",
+              "Body mesh: hip level in the run of heights whose back lies within this of the most "
+              "posterior point (noise moves the single maximum along the flat back); 0 = that "
+              "point itself (docs/measurements.md)")
+      .number("buttock_plateau_share", mesh(&MeasureOptions::buttockPlateauShare), 0, 1, "",
+              "Where in that run the hip level is: 0 its lower end, 1 its upper end")
+      .number("bust_plateau", mesh(&MeasureOptions::bustPlateau), 0, 5, "mm",
+              "Body mesh: bust level in the run of heights whose breast front lies within this of "
+              "the most anterior point; 0 = that point itself (docs/measurements.md)")
+      .number("bust_plateau_share", mesh(&MeasureOptions::bustPlateauShare), 0, 1, "",
+              "Where in that run the bust level is: 0 its lower end, 1 its upper end")
+      .number("density", mesh(&MeasureOptions::density), 0.5, 2.0, "kg/L",
+              "Body density for body_mass_kg = body_volume_l x density");
+  return all;
+}
+
 class MeasureStep : public Step {
 public:
   StepInfo info() const override {
@@ -38,48 +80,19 @@ public:
             "lengths, body volume and mass, and the landmarks they rest on "
             "(docs/measurements.md)."};
   }
-  ParameterSchema parameters() const override {
-    const MeasureOptions d = bodyMeshOptions();  // the defaults body files are read with
-    return {{"source", ParameterType::Choice, std::string("mesh"), 0, 0, "",
-             "Measure the body mesh (smooth, hole-free) or the labelled scan points",
-             {"mesh", "cloud"}},
-            {"bust_from_points", ParameterType::Bool, false, 0, 0, "",
-             "Bust girth from the scan points at the mesh's bust level instead of the mesh's "
-             "girth plus bust_ring_deficit (the points' hull grows with noise; "
-             "docs/measurements.md)"},
-            {"bust_ring_deficit", ParameterType::Double, d.bustRingDeficit, 0, 20, "mm",
-             "Added to the body mesh's bust girth: its rings round off the breast apexes a tape "
-             "touches (5.6 mm mean, sd 1.0, at the true level on the 30 public scans)"},
-            {"buttock_plateau", ParameterType::Double, d.buttockPlateau, 0, 5, "mm",
-             "Body mesh: hip level in the run of heights whose back lies within this of the most "
-             "posterior point (noise moves the single maximum along the flat back); 0 = that "
-             "point itself (docs/measurements.md)"},
-            {"buttock_plateau_share", ParameterType::Double, d.buttockPlateauShare, 0, 1, "",
-             "Where in that run the hip level is: 0 its lower end, 1 its upper end"},
-            {"bust_plateau", ParameterType::Double, d.bustPlateau, 0, 5, "mm",
-             "Body mesh: bust level in the run of heights whose breast front lies within this of "
-             "the most anterior point; 0 = that point itself (docs/measurements.md)"},
-            {"bust_plateau_share", ParameterType::Double, d.bustPlateauShare, 0, 1, "",
-             "Where in that run the bust level is: 0 its lower end, 1 its upper end"},
-            {"density", ParameterType::Double, d.density, 0.5, 2.0, "kg/L",
-             "Body density for body_mass_kg = body_volume_l x density"}};
-  }
+  ParameterSchema parameters() const override { return bindings().schema(); }
 
 protected:
   void checkInputs(const BodyState& s) const override {
     if (!s.mesh && !s.labels) throwBadUsage("measure needs a body mesh or part labels");
   }
   void execute(BodyState& s, const ParameterSet& p) const override {
-    const bool useMesh = s.mesh && p.getString(parameters(), "source") == "mesh";
+    const MeasureStepOptions o = bindings().options(p);
+    const bool useMesh = s.mesh && o.source == Source::Mesh;
+    const bool bustFromPoints = o.bustFromPoints;
     const Landmarks* lm = s.landmarks ? &*s.landmarks : nullptr;
-    MeasureOptions meshOptions = bodyMeshOptions();
-    meshOptions.buttockPlateau = p.getDouble(parameters(), "buttock_plateau");
-    meshOptions.buttockPlateauShare = p.getDouble(parameters(), "buttock_plateau_share");
-    meshOptions.bustPlateau = p.getDouble(parameters(), "bust_plateau");
-    meshOptions.bustPlateauShare = p.getDouble(parameters(), "bust_plateau_share");
-    meshOptions.density = p.getDouble(parameters(), "density");
-    const bool bustFromPoints = p.getBool(parameters(), "bust_from_points");
-    meshOptions.bustRingDeficit = bustFromPoints ? 0.0 : p.getDouble(parameters(), "bust_ring_deficit");
+    MeasureOptions meshOptions = o.mesh;
+    if (bustFromPoints) meshOptions.bustRingDeficit = 0.0;
     if (const auto floor = floorHeight(s)) meshOptions.floorZ = *floor;  // heights from the floor plane
     Measurements m = useMesh
                          ? measureMesh(s.mesh->vertices, s.mesh->faces, s.mesh->part, lm, meshOptions)

@@ -1,12 +1,28 @@
 #include "MeshPlugin.h"
 #include "core/Error.h"
 #include "mesh/BuildMesh.h"
+#include "pipeline/OptionBindings.h"
 
 namespace sf::plugins {
 namespace {
 
 const char* kRingParams[kPartCount] = {"rings_head", "rings_torso", "rings_left_arm",
                                        "rings_right_arm", "rings_left_leg", "rings_right_leg"};
+
+OptionBindings<MeshOptions> makeBindings() {
+  OptionBindings<MeshOptions> all;
+  for (size_t p = 0; p < size_t(kPartCount); ++p)
+    all.number(kRingParams[p], [p](MeshOptions& o) -> int& { return o.ringsPerPart[p]; }, 2, 5000, "rings",
+               std::string("Rings of the ") + kPartNames[p] + " (the same on every body of a population)");
+  all.choice("ends", &MeshOptions::ends, {{"landmarks", PartEnds::Landmarks}, {"data", PartEnds::DataExtent}},
+             "Part ends: landmark levels (crotch, armpits, neck) or the extent of the data");
+  return all;
+}
+
+const OptionBindings<MeshOptions>& bindings() {
+  static const OptionBindings<MeshOptions> all = makeBindings();
+  return all;
+}
 
 class MeshStep : public Step {
 public:
@@ -15,30 +31,14 @@ public:
             "Fixed rings per part at normalised heights, triangle strips and end caps: the same "
             "topology for every body."};
   }
-  ParameterSchema parameters() const override {
-    const MeshOptions d;
-    ParameterSchema schema;
-    for (int p = 0; p < kPartCount; ++p)
-      schema.push_back({kRingParams[p], ParameterType::Int, d.ringsPerPart[size_t(p)], 2, 5000,
-                        "rings", std::string("Rings of the ") + kPartNames[size_t(p)] +
-                                     " (the same on every body of a population)"});
-    schema.push_back({"ends", ParameterType::Choice,
-                      std::string(d.ends == PartEnds::Landmarks ? "landmarks" : "data"), 0, 0, "",
-                      "Part ends: landmark levels (crotch, armpits, neck) or the extent of the data",
-                      {"landmarks", "data"}});
-    return schema;
-  }
+  ParameterSchema parameters() const override { return bindings().schema(); }
 
 protected:
   void checkInputs(const BodyState& s) const override {
     if (!s.rings || !s.landmarks) throwBadUsage("mesh needs rings (run resample first)");
   }
   void execute(BodyState& s, const ParameterSet& p) const override {
-    const auto schema = parameters();
-    MeshOptions o;
-    for (int i = 0; i < kPartCount; ++i) o.ringsPerPart[size_t(i)] = p.getInt(schema, kRingParams[i]);
-    o.ends = p.getString(schema, "ends") == "landmarks" ? PartEnds::Landmarks : PartEnds::DataExtent;
-    s.mesh = buildMesh(*s.rings, *s.landmarks, o);
+    s.mesh = buildMesh(*s.rings, *s.landmarks, bindings().options(p));
   }
 };
 

@@ -1,6 +1,7 @@
 #include "TranslateStep.h"
 
 #include "core/Error.h"
+#include "pipeline/OptionBindings.h"
 
 namespace sf::example {
 
@@ -9,35 +10,33 @@ StepInfo TranslateStep::info() const {
           "Shifts every scan point by offset_mm along the chosen axis.", "1.0.0"};
 }
 
-ParameterSchema TranslateStep::parameters() const {
-  ParameterSpec offset;
-  offset.name = "offset_mm";
-  offset.type = ParameterType::Double;
-  offset.defaultValue = 0.0;
-  offset.minimum = -10000.0;
-  offset.maximum = 10000.0;
-  offset.unit = "mm";
-  offset.description = "Distance to move every scan point.";
+namespace {
 
-  ParameterSpec axis;
-  axis.name = "axis";
-  axis.type = ParameterType::Choice;
-  axis.defaultValue = std::string("z");
-  axis.choices = {"x", "y", "z"};
-  axis.description = "Scan axis to move along.";
-  return {offset, axis};
+struct TranslateOptions {
+  double offsetMm = 0.0;
+  int axis = 2;  // the scan axis's column: x 0, y 1, z 2
+};
+
+// Each parameter once: its spec and the option it sets (pipeline/OptionBindings.h).
+const OptionBindings<TranslateOptions>& bindings() {
+  static const auto all = OptionBindings<TranslateOptions>()
+      .number("offset_mm", &TranslateOptions::offsetMm, -10000.0, 10000.0, "mm",
+              "Distance to move every scan point.")
+      .choice("axis", &TranslateOptions::axis, {{"x", 0}, {"y", 1}, {"z", 2}}, "Scan axis to move along.");
+  return all;
 }
+
+}  // namespace
+
+ParameterSchema TranslateStep::parameters() const { return bindings().schema(); }
 
 void TranslateStep::checkInputs(const BodyState& state) const {
   if (state.scan.empty()) throwBadUsage("no scan points to move: run a load step first");
 }
 
 void TranslateStep::execute(BodyState& state, const ParameterSet& params) const {
-  const ParameterSchema schema = parameters();
-  const float offset = static_cast<float>(params.getDouble(schema, "offset_mm"));
-  const std::string axis = params.getString(schema, "axis");
-  const int column = axis == "x" ? 0 : axis == "y" ? 1 : 2;
-  for (Vec3& point : state.scan.points) point[column] += offset;
+  const TranslateOptions o = bindings().options(params);
+  for (Vec3& point : state.scan.points) point[o.axis] += float(o.offsetMm);
 }
 
 }  // namespace sf::example

@@ -4,6 +4,6 @@ if(NOT TARGET sf_test_plugins)
 endif()
 sf_add_test(test_pipeline
   SOURCES TestParameter.cpp TestStep.cpp TestStepRegistry.cpp TestPipeline.cpp
-          TestStepArguments.cpp TestPluginManager.cpp FakeSteps.h
+          TestStepArguments.cpp TestPluginManager.cpp TestOptionBindings.cpp FakeSteps.h
   DEPS sf::pipeline LABELS unit)
 add_dependencies(test_pipeline sf_test_plugins)
