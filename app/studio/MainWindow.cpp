@@ -15,6 +15,7 @@
 #include "ProjectFile.h"
 #include "SizeRunTab.h"
 #include "StudioSession.h"
+#include "ViewArea.h"
 #include "VtkView.h"
 #include "core/Error.h"
 #include "shapefactor/ModelFile.h"
@@ -34,9 +35,6 @@
 #include <QMimeData>
 #include <QSettings>
 #include <QStatusBar>
-#include <QTabWidget>
-#include <QGridLayout>
-#include <QStackedWidget>
 #include <QUndoStack>
 #include <QtConcurrent/QtConcurrent>
 
@@ -51,6 +49,13 @@ bool isProjectFile(const QString& path) {
   return suffix == "sfproj" || suffix == "json";
 }
 
+// The View menu's check marks follow calls from anywhere (tests, settings).
+void checkQuietly(QAction* action, bool checked) {
+  if (!action || action->isChecked() == checked) return;
+  const QSignalBlocker block(action);
+  action->setChecked(checked);
+}
+
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
@@ -61,28 +66,8 @@ MainWindow::MainWindow(QWidget* parent)
   setAcceptDrops(true);
   setObjectName("mainWindow");
 
-  tabs_ = new QTabWidget;
-  tabs_->setObjectName("views");
-  cloud_ = new CloudTab;
-  contours_ = new ContoursTab;
-  morph_ = new MorphTab;
-  heatmap_ = new HeatmapTab;
-  allTabs_ = {cloud_, contours_, heatmap_, morph_};
-  for (ViewTab* tab : allTabs_) tabs_->addTab(tab, tab->name());
-  sizeRun_ = new SizeRunTab;
-  tabs_->addTab(sizeRun_, tr("size run"));
-  stale_.assign(allTabs_.size(), true);
-  heatmap_->setSession(session_);
-  splitPage_ = new QWidget;
-  splitPage_->setObjectName("splitViews");
-  grid_ = new QGridLayout(splitPage_);
-  grid_->setContentsMargins(0, 0, 0, 0);
-  centre_ = new QStackedWidget;
-  centre_->addWidget(tabs_);
-  centre_->addWidget(splitPage_);
-  setCentralWidget(centre_);
-  for (ViewTab* tab : allTabs_)
-    connect(tab->view(), &VtkView::cameraChanged, this, [this, tab] { syncCameras(tab); });
+  views_ = new ViewArea(*session_);
+  setCentralWidget(views_);
 
   buildDocks();
   buildMenus();
@@ -90,17 +75,13 @@ MainWindow::MainWindow(QWidget* parent)
                                .arg(session_->registry().size())
                                .arg(session_->pluginReport().count("loaded")));
 
-  connect(sizeRun_, &SizeRunTab::message, this, [this](const QString& text, bool error) {
+  connect(views_->sizeRunTab(), &SizeRunTab::message, this, [this](const QString& text, bool error) {
     error ? showError(tr("Size run"), text) : log(text);
-  });
-  connect(tabs_, &QTabWidget::currentChanged, this, [this](int index) {
-    if (index >= 0 && size_t(index) < allTabs_.size()) currentView_ = index;
-    refreshViews(false);
   });
   connect(session_, &StudioSession::scansChanged, this, &MainWindow::refreshPopulationList);
   connect(session_, &StudioSession::currentChanged, this, &MainWindow::onCurrentScanChanged);
   connect(session_, &StudioSession::scanUpdated, this, &MainWindow::onScanUpdated);
-  connect(cloud_, &CloudTab::landmarkEdited, this, &MainWindow::onLandmarkEdited);
+  connect(views_->cloudTab(), &CloudTab::landmarkEdited, this, &MainWindow::onLandmarkEdited);
   connect(dock_, &PipelineDock::runRequested, this, &MainWindow::runPipeline);
   connect(dock_, &PipelineDock::cancelRequested, runner_, &PipelineRunner::cancel);
   connect(runner_, &PipelineRunner::progress, dock_, &PipelineDock::showProgress);
@@ -131,7 +112,7 @@ MainWindow::MainWindow(QWidget* parent)
                                             : session_->pluginReport().searched.front())),
         true);
   restoreLayout();
-  refreshViews(true);
+  views_->refresh(true);
 }
 
 MainWindow::~MainWindow() {
@@ -198,13 +179,9 @@ void MainWindow::buildMenus() {
                                       render::CameraPreset::Back, render::CameraPreset::Iso}) {
     QString label = render::cameraPresetName(preset);
     label[0] = label[0].toUpper();
-    view->addAction(tr("Camera: %1").arg(label), this, [this, preset] {
-      if (ViewTab* tab = currentTab()) tab->setCameraPreset(preset), syncCameras(tab);
-    });
+    view->addAction(tr("Camera: %1").arg(label), this, [this, preset] { views_->setCameraPreset(preset); });
   }
-  view->addAction(tr("Reset camera"), QKeySequence(Qt::Key_R | Qt::CTRL), this, [this] {
-    if (ViewTab* tab = currentTab()) tab->setCameraPreset(tab->cameraPreset()), syncCameras(tab);
-  });
+  view->addAction(tr("Reset camera"), QKeySequence(Qt::Key_R | Qt::CTRL), views_, &ViewArea::resetCamera);
   view->addSeparator();
   splitAction_ = view->addAction(tr("&Split views"), this, &MainWindow::setSplitViews);
   splitAction_->setCheckable(true);
@@ -241,68 +218,31 @@ PluginsDialog* MainWindow::showPluginsDialog() {
   return dialog;
 }
 
-ViewTab* MainWindow::tab(render::ViewKind kind) const {
-  for (ViewTab* t : allTabs_)
-    if (t->kind() == kind) return t;
-  return nullptr;
-}
+CloudTab* MainWindow::cloudTab() const { return views_->cloudTab(); }
+ContoursTab* MainWindow::contoursTab() const { return views_->contoursTab(); }
+MorphTab* MainWindow::morphTab() const { return views_->morphTab(); }
+HeatmapTab* MainWindow::heatmapTab() const { return views_->heatmapTab(); }
+SizeRunTab* MainWindow::sizeRunTab() const { return views_->sizeRunTab(); }
+ViewTab* MainWindow::tab(render::ViewKind kind) const { return views_->view(kind); }
 
-ViewTab* MainWindow::currentTab() const {
-  return currentView_ >= 0 && size_t(currentView_) < allTabs_.size() ? allTabs_[size_t(currentView_)]
-                                                                       : nullptr;
-}
+ViewTab* MainWindow::currentTab() const { return views_->currentView(); }
 
-void MainWindow::showView(render::ViewKind kind) {
-  for (size_t i = 0; i < allTabs_.size(); ++i)
-    if (allTabs_[i]->kind() == kind) currentView_ = int(i);
-  if (split_) return;
-  if (ViewTab* t = tab(kind)) tabs_->setCurrentWidget(t);
-}
+void MainWindow::showView(render::ViewKind kind) { views_->showView(kind); }
+
+bool MainWindow::splitViews() const { return views_->split(); }
+
+bool MainWindow::camerasLinked() const { return views_->camerasLinked(); }
 
 void MainWindow::setSplitViews(bool split) {
-  if (splitAction_ && splitAction_->isChecked() != split) {
-    const QSignalBlocker block(splitAction_);
-    splitAction_->setChecked(split);
-  }
+  checkQuietly(splitAction_, split);
   QSettings().setValue("window/split", split);
-  if (split == split_) return;
-  split_ = split;
-  // Moving a view re-parents its QOpenGLWidget; VtkView re-creates its VTK
-  // window's GL state when Qt gives it a new context.
-  const QSignalBlocker block(tabs_);
-  if (split) {
-    while (tabs_->count() > 0) tabs_->removeTab(0);
-    for (size_t i = 0; i < allTabs_.size(); ++i) {
-      grid_->addWidget(allTabs_[i], int(i / 2), int(i % 2));
-      allTabs_[i]->show();
-    }
-    centre_->setCurrentWidget(splitPage_);
-  } else {
-    for (ViewTab* t : allTabs_) {
-      grid_->removeWidget(t);
-      tabs_->addTab(t, t->name());
-    }
-    tabs_->addTab(sizeRun_, tr("size run"));
-    tabs_->setCurrentIndex(currentView_);
-    centre_->setCurrentWidget(tabs_);
-  }
-  refreshViews(false);
+  views_->setSplit(split);
 }
 
 void MainWindow::setCamerasLinked(bool linked) {
-  if (linkAction_ && linkAction_->isChecked() != linked) {
-    const QSignalBlocker block(linkAction_);
-    linkAction_->setChecked(linked);
-  }
+  checkQuietly(linkAction_, linked);
   QSettings().setValue("window/linkCameras", linked);
-  linked_ = linked;
-  if (linked) syncCameras(currentTab());
-}
-
-void MainWindow::syncCameras(const ViewTab* source) {
-  if (!linked_ || !source) return;
-  for (ViewTab* t : allTabs_)
-    if (t != source) t->view()->copyCamera(*source->view());
+  views_->setCamerasLinked(linked);
 }
 
 void MainWindow::log(const QString& text, bool error) {
@@ -383,9 +323,9 @@ bool MainWindow::openModel(const QString& path) {
 
 void MainWindow::useModel(std::shared_ptr<const shapefactor::Model> model, const QString& origin) {
   model_ = model;
-  heatmap_->setModel(model);
-  morph_->setModel(model);
-  sizeRun_->setModel(model);
+  views_->heatmapTab()->setModel(model);
+  views_->morphTab()->setModel(model);
+  views_->sizeRunTab()->setModel(model);
   saveModelAction_->setEnabled(true);
   log(tr("%1 (%2 sizes, %3 vertices)").arg(origin).arg(model->sizes().size()).arg(model->vertexCount()));
 }
@@ -466,8 +406,8 @@ void MainWindow::evaluateModelDialog() {
 
 bool MainWindow::openSizeChart(const QString& path) {
   setSplitViews(false);  // the size run is a tab of its own
-  tabs_->setCurrentWidget(sizeRun_);
-  return sizeRun_->openChart(path);
+  views_->showSizeRun();
+  return views_->sizeRunTab()->openChart(path);
 }
 
 void MainWindow::openSizeChartDialog() {
@@ -540,29 +480,13 @@ void MainWindow::refreshPopulationList() {
   population_->setCurrentRow(session_->currentIndex());
 }
 
-void MainWindow::refreshViews(bool all) {
-  if (all) stale_.assign(allTabs_.size(), true);
-  if (split_) {
-    for (size_t i = 0; i < allTabs_.size(); ++i) refreshTab(i);
-    return;
-  }
-  const int current = tabs_->currentIndex();
-  if (current >= 0 && size_t(current) < allTabs_.size()) refreshTab(size_t(current));
-}
-
-void MainWindow::refreshTab(size_t index) {
-  if (!stale_[index]) return;
-  stale_[index] = false;
-  allTabs_[index]->setScan(session_->currentScan(), session_->currentIndex());
-}
-
 void MainWindow::onCurrentScanChanged(int index) {
   if (population_->currentRow() != index) {
     const QSignalBlocker block(population_);
     population_->setCurrentRow(index);
   }
   dock_->refreshStatus();
-  refreshViews(true);
+  views_->refresh(true);
 }
 
 void MainWindow::onScanUpdated(int index) {
@@ -573,7 +497,7 @@ void MainWindow::onScanUpdated(int index) {
   }
   if (index != session_->currentIndex()) return;
   dock_->refreshStatus();
-  refreshViews(true);
+  views_->refresh(true);
 }
 
 void MainWindow::onLandmarkEdited(int scanIndex, std::string name, Landmark before,
@@ -605,11 +529,11 @@ QStringList MainWindow::exportFigures(const FigureSettings& settings, const QStr
   QStringList written;
   std::vector<ViewTab*> targets;
   if (settings.allViews) {
-    for (ViewTab* t : allTabs_) {
+    for (ViewTab* t : views_->views()) {
       t->setScan(session_->currentScan(), session_->currentIndex());  // camera and data current
       if (t->hasContent()) targets.push_back(t);
     }
-  } else if (currentTab()) {
+  } else {
     targets.push_back(currentTab());
   }
   for (ViewTab* t : targets) {
@@ -651,7 +575,7 @@ void MainWindow::saveProjectDialog() {
 void MainWindow::exportFigureDialog() {
   const ScanEntry* scan = session_->currentScan();
   const QString stem = scan ? QString::fromStdString(scan->state.name) : QString("figure");
-  FigureDialog dialog(stem + "_" + (currentTab() ? currentTab()->name() : QString()) + ".png", this);
+  FigureDialog dialog(stem + "_" + currentTab()->name() + ".png", this);
   if (dialog.exec() != QDialog::Accepted) return;
   exportFigures(dialog.settings(), dialog.path());
 }
@@ -679,8 +603,7 @@ void MainWindow::restoreLayout() {
   QSettings settings;
   if (!restoreGeometry(settings.value("window/geometry").toByteArray())) resize(1500, 950);
   restoreState(settings.value("window/state").toByteArray());
-  tabs_->setCurrentIndex(settings.value("window/view", 0).toInt());
-  currentView_ = std::max(0, tabs_->currentIndex());
+  views_->showViewAt(settings.value("window/view", 0).toInt());
   setSplitViews(settings.value("window/split", false).toBool());
   setCamerasLinked(settings.value("window/linkCameras", false).toBool());
 }
@@ -689,7 +612,7 @@ void MainWindow::saveLayout() {
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
   settings.setValue("window/state", saveState());
-  settings.setValue("window/view", currentView_);
+  settings.setValue("window/view", views_->currentViewIndex());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -1,7 +1,7 @@
 #pragma once
 // The studio main window: population list (left), views in tabs or a 2 x 2
-// split (centre, View > Split views), optionally with linked cameras,
-// pipeline dock (right), log (bottom). Layout, recent files and the last view
+// split (centre, ViewArea.h; View > Split views), optionally with linked
+// cameras, pipeline dock (right), log (bottom). Layout, recent files and the last view
 // are remembered (QSettings).
 #include "FigureSettings.h"
 #include "core/Landmarks.h"
@@ -12,11 +12,8 @@
 #include <vector>
 
 class QAction;
-class QGridLayout;
 class QListWidget;
-class QStackedWidget;
 class QMenu;
-class QTabWidget;
 class QUndoStack;
 
 template <typename T> class QFutureWatcher;
@@ -36,6 +33,7 @@ class PipelineRunner;
 class PluginsDialog;
 class SizeRunTab;
 class StudioSession;
+class ViewArea;
 class ViewTab;
 
 class MainWindow : public QMainWindow {
@@ -48,20 +46,21 @@ public:
   PipelineRunner& runner() { return *runner_; }
   QUndoStack& undoStack() { return *undo_; }
   PipelineDock& pipelineDock() { return *dock_; }
-  CloudTab* cloudTab() const { return cloud_; }
-  ContoursTab* contoursTab() const { return contours_; }
-  MorphTab* morphTab() const { return morph_; }
-  HeatmapTab* heatmapTab() const { return heatmap_; }
-  SizeRunTab* sizeRunTab() const { return sizeRun_; }
+  ViewArea& viewArea() const { return *views_; }
+  CloudTab* cloudTab() const;
+  ContoursTab* contoursTab() const;
+  MorphTab* morphTab() const;
+  HeatmapTab* heatmapTab() const;
+  SizeRunTab* sizeRunTab() const;
   ViewTab* tab(render::ViewKind kind) const;
-  ViewTab* currentTab() const;
+  ViewTab* currentTab() const;  // never nullptr
   void showView(render::ViewKind kind);
   // View > Split views: the four views in a 2 x 2 grid instead of tabs (remembered).
   void setSplitViews(bool split);
-  bool splitViews() const { return split_; }
+  bool splitViews() const;
   // View > Link cameras: a camera change in one view is copied to the others (remembered).
   void setCamerasLinked(bool linked);
-  bool camerasLinked() const { return linked_; }
+  bool camerasLinked() const;
 
   // Dialog-free entry points (menus, drag and drop, scripted start, tests).
   // They report problems in the log and, when interactive, a message box.
@@ -110,9 +109,6 @@ private:
   void rememberRecent(const QString& path);
   void fillRecentMenu();
   void refreshPopulationList();
-  void refreshViews(bool all);
-  void refreshTab(size_t index);
-  void syncCameras(const ViewTab* source);
   void onCurrentScanChanged(int index);
   void onScanUpdated(int index);
   void onLandmarkEdited(int scanIndex, std::string name, Landmark before, Vec3 position);
@@ -134,26 +130,13 @@ private:
   StudioSession* session_;
   PipelineRunner* runner_;
   QUndoStack* undo_;
-  QTabWidget* tabs_;
-  QStackedWidget* centre_;
-  QWidget* splitPage_;
-  QGridLayout* grid_;
+  ViewArea* views_;
   QAction* splitAction_ = nullptr;
   QAction* linkAction_ = nullptr;
   QAction* saveModelAction_ = nullptr;
   std::shared_ptr<const shapefactor::Model> model_;
   QFutureWatcher<EvaluationOutcome>* evaluation_ = nullptr;
   bool evaluationReported_ = false;  // the running evaluation's result is in the log
-  bool split_ = false;
-  bool linked_ = false;
-  int currentView_ = 0;
-  CloudTab* cloud_;
-  ContoursTab* contours_;
-  HeatmapTab* heatmap_;
-  MorphTab* morph_;
-  SizeRunTab* sizeRun_;             // a tab after the views, not one of allTabs_
-  std::vector<ViewTab*> allTabs_;
-  std::vector<bool> stale_;  // per tab: rebuild when shown
   QListWidget* population_;
   PipelineDock* dock_;
   LogView* log_;

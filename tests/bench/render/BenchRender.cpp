@@ -12,7 +12,8 @@
 //    scene, build the cloud view of the dense scan afresh (addCloudView, with
 //    its landmarks, one of them moved a millimetre) and draw one frame.
 //    cache:1 as the Studio does it (render::CloudViewCache: unchanged actors
-//    put back), cache:0 all made anew. Issue 13: rerun + this <= 100 ms.
+//    put back), cache:0 all made anew, cache:2 cached with some points moved
+//    to another part each time (a drop's rerun). Issue 13: rerun + this <= 100 ms.
 //  - BM_MorphSlider: what one move of a size slider costs in the Studio's
 //    morph view: requested size -> Model::inputsFor -> morphInto -> updateMeshVertices
 //    (points + normals in place) -> render (the mesh drawn on the CPU by
@@ -98,7 +99,7 @@ BENCHMARK(BM_RotateDenseCloud)->ArgNames({"edl"})->Arg(0)->Arg(1)
 void BM_RebuildDenseCloud(benchmark::State& state) {
   const std::string base = std::string(SF_SHARED_DATA_DIR) + "/bench/dense.scan";
   const PointCloud scan = io::readScan(base + ".ply");
-  const std::vector<uint8_t> parts = io::readParts(base + ".parts", scan.size());
+  std::vector<uint8_t> parts = io::readParts(base + ".parts", scan.size());
   Landmarks landmarks;  // a few spheres with names, like the Studio's
   landmarks.valid = true;
   const Vec3 centre = scan.points.front();
@@ -110,6 +111,7 @@ void BM_RebuildDenseCloud(benchmark::State& state) {
   render::OffscreenView view(kWidth, kHeight);
   render::CloudViewCache cache;  // the Studio's cloud tab keeps one
   const bool cached = state.range(0) != 0;
+  const bool relabelled = state.range(0) == 2;
   int frame = 0;
   const auto build = [&] {
     // As the Studio's view clears its scene (VtkView::clearScene).
@@ -118,6 +120,8 @@ void BM_RebuildDenseCloud(benchmark::State& state) {
     // The drag's preview moves one landmark a frame; the rest stay.
     landmarks.at(frame % Landmarks::kCount).position += Vec3(0.f, 0.f, frame % 2 ? 1.f : -1.f);
     ++frame;
+    // After a drop's rerun the segment step has moved some points to another part.
+    if (relabelled) parts[size_t(frame) * 7919 % parts.size()] ^= 1;
     render::addCloudView(view.renderer(), {&scan.points, &parts, nullptr, &landmarks}, {},
                          cached ? &cache : nullptr);
   };
@@ -129,7 +133,7 @@ void BM_RebuildDenseCloud(benchmark::State& state) {
     view.render();
   });
 }
-BENCHMARK(BM_RebuildDenseCloud)->ArgNames({"cache"})->Arg(0)->Arg(1)
+BENCHMARK(BM_RebuildDenseCloud)->ArgNames({"cache"})->Arg(0)->Arg(1)->Arg(2)
     ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
 // The CPU half of the cloud's drawing alone (render::PointSplatter): project

@@ -147,10 +147,35 @@ void timeDrops(benchmark::State& state, DropEnd dropEnd) {
   if (window->failedRuns() != 0) state.SkipWithError("a rerun failed");
 }
 
+// One frame of the cloud view in the shown window, asked for as a drop's
+// result asks (update) and timed to its frameSwapped: what the window adds
+// to the rerun's steps.
+void BM_CloudViewFrameDense320k(benchmark::State& state) {
+  std::string error;
+  MainWindow* window = denseWindow(error);
+  if (!window) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  VtkView* view = window->cloudTab()->view();
+  bool framed = false;
+  const QMetaObject::Connection onFrame =
+      QObject::connect(view, &QOpenGLWidget::frameSwapped, [&framed] { framed = true; });
+  const double cpuStart = processCpuMs();
+  for (auto _ : state) {
+    framed = false;
+    view->update();
+    while (!framed) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
+  }
+  QObject::disconnect(onFrame);
+  state.counters["cpu_ms_all_threads"] = (processCpuMs() - cpuStart) / double(state.iterations());
+}
+
 void BM_LandmarkDragDense320k(benchmark::State& state) { timeDrops(state, DropEnd::ForcedRepaint); }
 void BM_LandmarkDropToFrameDense320k(benchmark::State& state) { timeDrops(state, DropEnd::FirstFrame); }
 BENCHMARK(BM_LandmarkDragDense320k)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(BM_LandmarkDropToFrameDense320k)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_CloudViewFrameDense320k)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 }  // namespace
 
