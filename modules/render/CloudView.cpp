@@ -7,6 +7,8 @@
 
 #include <vtkActor.h>
 #include <vtkCaptionActor2D.h>
+#include <vtkDataSet.h>
+#include <vtkMapper.h>
 #include <vtkProperty2D.h>
 #include <vtkLookupTable.h>
 #include <vtkPointData.h>
@@ -254,6 +256,13 @@ std::vector<Vec3> removedPointsShown(const ScanCleaning& cleaning, const BodyFra
 
 namespace {
 
+// The cloud actor's colours from new part labels of the same points.
+void setPartColours(vtkActor* actor, const CloudViewInput& input) {
+  const std::shared_ptr<const SortedCloud> sorted = sortedCloud(*input.points);
+  vtkDataSet* poly = actor->GetMapper()->GetInput();
+  poly->GetPointData()->SetScalars(partColorArray(permuted(*input.parts, sorted->order)));
+}
+
 vtkActor* addPointActor(vtkRenderer* renderer, const CloudViewInput& input, const CloudViewOptions& options) {
   const std::shared_ptr<const SortedCloud> sorted = sortedCloud(*input.points);
   const std::vector<uint32_t>& order = sorted->order;
@@ -316,6 +325,33 @@ public:
     }
     return true;
   }
+  // Whether `stored` holds these bytes up to `bytes` (of small values first, then the spans).
+  bool sameUpTo(const std::vector<char>& stored, size_t bytes) const {
+    if (stored.size() != size() || bytes < small_.size() || std::memcmp(stored.data(), small_.data(), small_.size()) != 0)
+      return false;
+    size_t at = small_.size();
+    for (const auto& [data, count] : spans_) {
+      const size_t n = std::min(count, bytes - std::min(bytes, at));
+      if (n && std::memcmp(stored.data() + at, data, n) != 0) return false;
+      at += count;
+    }
+    return true;
+  }
+  // Writes these bytes over `stored` (of the same size): no fresh 4 MB.
+  void copyInto(std::vector<char>& stored) const {
+    stored.resize(size());
+    std::memcpy(stored.data(), small_.data(), small_.size());
+    size_t at = small_.size();
+    for (const auto& [data, bytes] : spans_) {
+      std::memcpy(stored.data() + at, data, bytes);
+      at += bytes;
+    }
+  }
+  size_t size() const {
+    size_t n = small_.size();
+    for (const auto& span : spans_) n += span.second;
+    return n;
+  }
   std::vector<char> copy() const {
     std::vector<char> out(small_);
     out.reserve(size());
@@ -324,20 +360,17 @@ public:
   }
 
 private:
-  size_t size() const {
-    size_t n = small_.size();
-    for (const auto& span : spans_) n += span.second;
-    return n;
-  }
   std::vector<char> small_;
   std::vector<std::pair<const char*, size_t>> spans_;
 };
 
-InputBytes pointActorInputs(const CloudViewInput& input, const CloudViewOptions& options) {
+// The part labels come last: inputs equal up to shapeBytes differ in colours only.
+InputBytes pointActorInputs(const CloudViewInput& input, const CloudViewOptions& options, size_t& shapeBytes) {
   InputBytes in;
   in.value('c').value(options.coloring).value(options.pointSize).value(options.showScalarBar);
   in.value(options.range ? *options.range : std::array<double, 2>{-1, -2});
   in.add(input.points->data(), input.points->size());
+  shapeBytes = in.size();
   if (options.coloring == CloudColoring::Part) in.add(input.parts->data(), input.parts->size());
   if (options.coloring == CloudColoring::Distance) in.add(input.distances->data(), input.distances->size());
   return in;
@@ -372,14 +405,7 @@ struct CloudViewCache::Impl {
   // `build` adds to the renderer); returns the first.
   template <class Build>
   vtkProp* add(vtkRenderer* r, const InputBytes& inputs, Build build) {
-    if (enabled)
-      for (Entry& e : entries)
-        if (!e.props.empty() && inputs.equals(e.inputs)) {
-          for (vtkProp* p : e.props) r->AddViewProp(p);
-          used.push_back(std::move(e));
-          e.props.clear();
-          return used.back().props.front();
-        }
+    if (Entry* e = find([&](const Entry& c) { return inputs.equals(c.inputs); })) return putBack(r, *e);
     vtkPropCollection* props = r->GetViewProps();
     const int before = props->GetNumberOfItems();
     build();
@@ -388,6 +414,32 @@ struct CloudViewCache::Impl {
       e.props.emplace_back(vtkProp::SafeDownCast(props->GetItemAsObject(i)));
     used.push_back(std::move(e));
     return used.back().props.empty() ? nullptr : used.back().props.front();
+  }
+
+  // The cached props whose inputs equal these up to `bytes`, put back after
+  // `update` (given them) brings them to the rest; nullptr if none.
+  template <class Update>
+  vtkProp* update(vtkRenderer* r, const InputBytes& inputs, size_t bytes, Update change) {
+    Entry* e = find([&](const Entry& c) { return inputs.sameUpTo(c.inputs, bytes); });
+    if (!e) return nullptr;
+    change(e->props);
+    inputs.copyInto(e->inputs);
+    return putBack(r, *e);
+  }
+
+private:
+  template <class Match>
+  Entry* find(Match match) {
+    if (enabled)
+      for (Entry& e : entries)
+        if (!e.props.empty() && match(e)) return &e;
+    return nullptr;
+  }
+  vtkProp* putBack(vtkRenderer* r, Entry& e) {
+    for (vtkProp* p : e.props) r->AddViewProp(p);
+    used.push_back(std::move(e));
+    e.props.clear();
+    return used.back().props.front();
   }
 };
 
@@ -420,7 +472,17 @@ vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
   parts.renderer = renderer;
   parts.enabled = cache != nullptr;
   parts.used.clear();
-  parts.add(renderer, pointActorInputs(input, options), [&] { addPointActor(renderer, input, options); });
+  size_t shapeBytes = 0;
+  const InputBytes pointInputs = pointActorInputs(input, options, shapeBytes);
+  // A rerun that relabels points (segment, after a landmark drop) keeps the
+  // cloud's actor and mapper, with the new colours: a new mapper allocated and
+  // cleared its splat buffers and textures afresh (docs/performance.md).
+  const bool recoloured = options.coloring == CloudColoring::Part &&
+                          parts.update(renderer, pointInputs, shapeBytes, [&](const auto& props) {
+                            for (vtkProp* p : props)
+                              if (auto* a = vtkActor::SafeDownCast(p)) setPartColours(a, input);
+                          });
+  if (!recoloured) parts.add(renderer, pointInputs, [&] { addPointActor(renderer, input, options); });
   // The cloud's actor (a Height or Distance colouring adds its scalar bar too, maybe first).
   vtkActor* actor = nullptr;
   for (vtkProp* p : parts.used.back().props)

@@ -224,10 +224,10 @@ TEST(CloudViewCache, RebuildPutsBackWhatIsUnchangedAndShowsWhatChanged) {
   EXPECT_GT(compareImages(moved, before).differingPixels, 50u) << "the moved landmark does not show";
   EXPECT_LT(compareImages(moved, fresh.view.capture()).differingShare, 0.0005);
 
-  // A rerun that relabels the points: the cloud is rebuilt with the new colours.
+  // A rerun that relabels the points: the same cloud actor, in the new colours.
   for (uint8_t& p : parts)
     if (p == uint8_t(Part::Torso)) p = uint8_t(Part::Head);
-  EXPECT_NE(cached.build({&b.points, &parts, nullptr, &landmarks}, true), first);
+  EXPECT_EQ(cached.build({&b.points, &parts, nullptr, &landmarks}, true), first);
   fresh.build({&b.points, &parts, nullptr, &landmarks}, false);
   const RgbaImage relabelled = cached.view.capture();
   writeIfAsked(relabelled, "cache_relabelled.png");
