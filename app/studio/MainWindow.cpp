@@ -5,6 +5,7 @@
 #include "FigureDialog.h"
 #include "LogView.h"
 #include "HeatmapTab.h"
+#include "ModelActions.h"
 #include "MorphTab.h"
 #include "MoveLandmarkCommand.h"
 #include "PipelineDock.h"
@@ -18,16 +19,13 @@
 #include "ViewArea.h"
 #include "VtkView.h"
 #include "core/Error.h"
-#include "shapefactor/ModelFile.h"
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDateTime>
-#include <QElapsedTimer>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QFutureWatcher>
 #include <QInputDialog>
 #include <QListWidget>
 #include <QMenuBar>
@@ -36,7 +34,6 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QUndoStack>
-#include <QtConcurrent/QtConcurrent>
 
 namespace sf::studio {
 namespace {
@@ -60,7 +57,8 @@ void checkQuietly(QAction* action, bool checked) {
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), session_(new StudioSession(this)),
-      runner_(new PipelineRunner(*session_, this)), undo_(new QUndoStack(this)) {
+      runner_(new PipelineRunner(*session_, this)), undo_(new QUndoStack(this)),
+      models_(new ModelActions(*session_, *runner_, this)) {
   setWindowTitle("ShapeFactor Studio");
   setWindowIcon(QIcon(":/studio/icons/shapefactor.svg"));
   setAcceptDrops(true);
@@ -78,6 +76,9 @@ MainWindow::MainWindow(QWidget* parent)
   connect(views_->sizeRunTab(), &SizeRunTab::message, this, [this](const QString& text, bool error) {
     error ? showError(tr("Size run"), text) : log(text);
   });
+  connect(models_, &ModelActions::modelChanged, this, &MainWindow::showModel);
+  connect(models_, &ModelActions::logLine, this, [this](const QString& text) { log(text); });
+  connect(models_, &ModelActions::error, this, &MainWindow::showError);
   connect(session_, &StudioSession::scansChanged, this, &MainWindow::refreshPopulationList);
   connect(session_, &StudioSession::currentChanged, this, &MainWindow::onCurrentScanChanged);
   connect(session_, &StudioSession::scanUpdated, this, &MainWindow::onScanUpdated);
@@ -309,48 +310,23 @@ bool MainWindow::saveProjectAs(const QString& path) {
   return true;
 }
 
-bool MainWindow::openModel(const QString& path) {
-  std::shared_ptr<const shapefactor::Model> model;
-  try {
-    model = std::make_shared<const shapefactor::Model>(shapefactor::readModel(path.toStdString()));
-  } catch (const Error& e) {
-    showError(tr("Model"), QString::fromStdString(e.message()));
-    return false;
-  }
-  useModel(model, tr("opened model %1").arg(path));
-  return true;
-}
+bool MainWindow::openModel(const QString& path) { return models_->open(path); }
 
-void MainWindow::useModel(std::shared_ptr<const shapefactor::Model> model, const QString& origin) {
-  model_ = model;
+bool MainWindow::fitModel(const std::vector<std::string>& sizes) { return models_->fit(sizes); }
+
+bool MainWindow::saveModel(const QString& path) { return models_->save(path); }
+
+bool MainWindow::evaluateModel(const std::vector<std::string>& sizes) { return models_->evaluate(sizes); }
+
+bool MainWindow::waitForEvaluation(int timeoutMs) { return models_->waitForEvaluation(timeoutMs); }
+
+std::shared_ptr<const shapefactor::Model> MainWindow::model() const { return models_->model(); }
+
+void MainWindow::showModel(std::shared_ptr<const shapefactor::Model> model) {
   views_->heatmapTab()->setModel(model);
   views_->morphTab()->setModel(model);
   views_->sizeRunTab()->setModel(model);
   saveModelAction_->setEnabled(true);
-  log(tr("%1 (%2 sizes, %3 vertices)").arg(origin).arg(model->sizes().size()).arg(model->vertexCount()));
-}
-
-bool MainWindow::fitModel(const std::vector<std::string>& sizes) {
-  if (runner_->busy()) {
-    log(tr("a run is in progress; fit the model when it has finished"));
-    return false;
-  }
-  std::shared_ptr<const shapefactor::Model> model;
-  QApplication::setOverrideCursor(Qt::WaitCursor);
-  try {
-    model = std::make_shared<const shapefactor::Model>(fitProcessedScans(*session_, sizes));
-  } catch (const Error& e) {
-    QApplication::restoreOverrideCursor();
-    showError(tr("Fit model"), QString::fromStdString(e.message()));
-    return false;
-  }
-  QApplication::restoreOverrideCursor();
-  QStringList names;
-  for (const std::string& s : sizes) names << QString::fromStdString(s);
-  useModel(model, tr("fitted a model on %1 processed scans, sizes %2")
-                      .arg(model->data().members.size())
-                      .arg(names.join(",")));
-  return true;
 }
 
 QString MainWindow::askSizes(const QString& title, bool& ok) {
@@ -368,36 +344,6 @@ void MainWindow::fitModelDialog() {
   if (ok) fitModel(parseSizeList(text.toStdString()));
 }
 
-bool MainWindow::evaluateModel(const std::vector<std::string>& sizes) {
-  if (evaluation_ && evaluation_->isRunning()) {
-    log(tr("an evaluation is running; wait for its result in the log"));
-    return false;
-  }
-  if (!evaluation_) {
-    evaluation_ = new QFutureWatcher<EvaluationOutcome>(this);
-    connect(evaluation_, &QFutureWatcher<EvaluationOutcome>::finished, this, [this] {
-      const EvaluationOutcome outcome = evaluation_->result();
-      evaluationReported_ = true;
-      if (outcome.error.empty()) log(QString::fromStdString(outcome.summary));
-      else showError(tr("Evaluate"), QString::fromStdString(outcome.error));
-    });
-  }
-  evaluationReported_ = false;
-  log(tr("evaluating (leave-one-out) on %1 processed scans…").arg(processedScans(*session_).size()));
-  evaluation_->setFuture(QtConcurrent::run([bodies = processedBodies(*session_), sizes] {
-    return evaluateForLog(bodies, sizes);
-  }));
-  return true;
-}
-
-bool MainWindow::waitForEvaluation(int timeoutMs) {
-  QElapsedTimer clock;
-  clock.start();
-  while (evaluation_ && !evaluationReported_ && clock.elapsed() < timeoutMs)
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
-  return !evaluation_ || evaluationReported_;
-}
-
 void MainWindow::evaluateModelDialog() {
   bool ok = false;
   const QString text = askSizes(tr("Evaluate (leave-one-out)"), ok);
@@ -411,27 +357,12 @@ bool MainWindow::openSizeChart(const QString& path) {
 }
 
 void MainWindow::openSizeChartDialog() {
-  if (!model_) return showError(tr("Size chart"), tr("No model: fit or open one first (Model menu)."));
+  if (!model()) return showError(tr("Size chart"), tr("No model: fit or open one first (Model menu)."));
   const QString path = QFileDialog::getOpenFileName(this, tr("Open size chart"), QSettings().value("lastChartDir").toString(),
                                                     tr("Size charts (*.csv *.txt *.tsv);;All files (*)"));
   if (path.isEmpty()) return;
   QSettings().setValue("lastChartDir", QFileInfo(path).absolutePath());
   openSizeChart(path);
-}
-
-bool MainWindow::saveModel(const QString& path) {
-  if (!model_) {
-    showError(tr("Save model"), tr("No model: fit or open one first."));
-    return false;
-  }
-  try {
-    shapefactor::writeModel(path.toStdString(), *model_);
-  } catch (const Error& e) {
-    showError(tr("Save model"), QString::fromStdString(e.message()));
-    return false;
-  }
-  log(tr("saved model %1").arg(path));
-  return true;
 }
 
 void MainWindow::saveModelDialog() {

@@ -16,17 +16,15 @@ class QListWidget;
 class QMenu;
 class QUndoStack;
 
-template <typename T> class QFutureWatcher;
 namespace sf::shapefactor { class Model; }
 
 namespace sf::studio {
-
-struct EvaluationOutcome;  // PopulationFit.h
 
 class CloudTab;
 class ContoursTab;
 class HeatmapTab;
 class LogView;
+class ModelActions;
 class MorphTab;
 class PipelineDock;
 class PipelineRunner;
@@ -74,7 +72,7 @@ public:
   bool fitModel(const std::vector<std::string>& sizes);
   // Model > Save model as: MODEL.ply and its MODEL.json (docs/model-file.md).
   bool saveModel(const QString& path);
-  std::shared_ptr<const shapefactor::Model> model() const { return model_; }
+  std::shared_ptr<const shapefactor::Model> model() const;
   // Model > Evaluate: leave-one-out on the processed scans, off the GUI thread;
   // the result goes to the log. False if one is already running.
   bool evaluateModel(const std::vector<std::string>& sizes);
@@ -125,18 +123,16 @@ private:
   void evaluateModelDialog();
   void openSizeChartDialog();
   QString askSizes(const QString& title, bool& ok);
-  void useModel(std::shared_ptr<const shapefactor::Model> model, const QString& origin);
+  void showModel(std::shared_ptr<const shapefactor::Model> model);
 
   StudioSession* session_;
   PipelineRunner* runner_;
   QUndoStack* undo_;
+  ModelActions* models_;
   ViewArea* views_;
   QAction* splitAction_ = nullptr;
   QAction* linkAction_ = nullptr;
   QAction* saveModelAction_ = nullptr;
-  std::shared_ptr<const shapefactor::Model> model_;
-  QFutureWatcher<EvaluationOutcome>* evaluation_ = nullptr;
-  bool evaluationReported_ = false;  // the running evaluation's result is in the log
   QListWidget* population_;
   PipelineDock* dock_;
   LogView* log_;
