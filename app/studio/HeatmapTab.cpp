@@ -2,12 +2,15 @@
 
 #include "ScanEntry.h"
 #include "StudioSession.h"
+#include "VertexFitError.h"
 #include "VertexPlot.h"
 #include "VtkView.h"
 #include "core/Measurements.h"
 #include "render/HeatmapView.h"
 #include "shapefactor/Model.h"
 #include <QComboBox>
+#include <QFutureWatcher>
+#include <QtConcurrent/QtConcurrent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QVBoxLayout>
@@ -61,7 +64,10 @@ HeatmapTab::HeatmapTab(QWidget* parent) : ViewTab(render::ViewKind::Heatmap, par
   sidePanel()->addWidget(plotNote_);
   plot_->setVisible(false);
   plotNote_->setText(tr("Open a model to plot a vertex's sizes."));
+  fitErrorJob_ = new QFutureWatcher<std::vector<float>>(this);
+  connect(fitErrorJob_, &QFutureWatcher<std::vector<float>>::finished, this, &HeatmapTab::fitErrorDone);
   connect(field_, &QComboBox::currentIndexChanged, this, [this] {
+    startFitError();
     refresh();
     if (selected_ >= 0) selectVertex(selected_);
   });
@@ -84,6 +90,7 @@ void HeatmapTab::setModel(std::shared_ptr<const shapefactor::Model> model) {
 
 void HeatmapTab::scanChanged() {
   fillFields();
+  startFitError();
   if (selected_ >= 0) selectVertex(selected_);
 }
 
@@ -107,15 +114,52 @@ void HeatmapTab::fillFields() {
   field_->setCurrentIndex(i >= 0 ? i : 0);
 }
 
+bool HeatmapTab::showsFitError() const { return field_->currentData().toString() == kFitError; }
+
+bool HeatmapTab::computingFitError() const {
+  return showsFitError() && scan() && !scan()->knownVertexFitError() && fitErrorPending_ &&
+         fitErrorStamp_ == scan()->stateStamp();
+}
+
+void HeatmapTab::startFitError() {
+  const ScanEntry* s = scan();
+  if (!showsFitError() || !s || !s->state.mesh || s->knownVertexFitError()) return;
+  if (fitErrorPending_ && fitErrorStamp_ == s->stateStamp()) return;
+  fitErrorStamp_ = s->stateStamp();
+  fitErrorPending_ = true;  // a job queued behind a stale one is not running yet
+  BodyState input;  // what it is computed from, copied: the scan may rerun meanwhile
+  input.mesh = s->state.mesh;
+  input.bodyPoints = s->state.bodyPoints;
+  fitErrorJob_->setFuture(QtConcurrent::run([input = std::move(input)] { return vertexFitError(input); }));
+}
+
+// Kept by the state it was computed for if that is still the session's
+// current scan's (a rerun or another scan makes it stale).
+void HeatmapTab::fitErrorDone() {
+  fitErrorPending_ = false;
+  const ScanEntry* current = session_ ? session_->currentScan() : scan();
+  if (!current || current->stateStamp() != fitErrorStamp_ || current->knownVertexFitError()) return;
+  current->keepVertexFitError(std::make_shared<const std::vector<float>>(fitErrorJob_->result()));
+  if (current == scan()) refresh();
+}
+
+void HeatmapTab::completeContent() {
+  if (!showsFitError() || !scan() || !scan()->state.mesh || scan()->knownVertexFitError()) return;
+  scan()->vertexFitError();
+  refresh();
+}
+
 bool HeatmapTab::hasContent() const {
   const QString id = field_->currentData().toString();
-  if (id == kFitError)
-    return scan() && scan()->state.mesh &&
-           scan()->vertexFitError().size() == scan()->state.mesh->vertices.size();
+  if (id == kFitError) {
+    const std::vector<float>* error = scan() ? scan()->knownVertexFitError() : nullptr;
+    return error && scan()->state.mesh && error->size() == scan()->state.mesh->vertices.size();
+  }
   return model_ && !id.isEmpty();
 }
 
 QString HeatmapTab::missingContentText() const {
+  if (computingFitError()) return tr("Computing the body's mesh fit error…");
   return tr("Open a shape-factor model (File > Open model) for factor fields, or run the "
             "pipeline up to 'mesh' to see the body's fit error.");
 }
@@ -152,7 +196,7 @@ void HeatmapTab::buildScene(vtkRenderer* renderer) const {
   const BodyMesh* mesh = nullptr;
   if (id == kFitError) {
     mesh = &*scan()->state.mesh;
-    values = scan()->vertexFitError();
+    values = *scan()->knownVertexFitError();
   } else {
     mesh = &model_->referenceMesh();
     values = modelField(id, title, unit);

@@ -13,6 +13,7 @@
 
 class QComboBox;
 class QLabel;
+template <typename T> class QFutureWatcher;
 
 namespace sf::shapefactor {
 class Model;
@@ -44,7 +45,11 @@ public:
   int vertexPlotPointCount() const;
   QString vertexPlotTitle() const;
   QString vertexPlotNote() const;
+  // Whether the current body's fit error is being computed (the view shows
+  // it when done; the GUI does not wait).
+  bool computingFitError() const;
   bool hasContent() const override;
+  void completeContent() override;
   QString missingContentText() const override;
   void buildScene(vtkRenderer* renderer) const override;
 
@@ -57,6 +62,10 @@ private:
   std::vector<float> modelField(const QString& id, QString& title, QString& unit) const;
   bool showsModel() const;
   std::string plottedSize() const;
+  bool showsFitError() const;
+  // Starts the fit error of the current body in the background, once per state.
+  void startFitError();
+  void fitErrorDone();
 
   QComboBox* field_;
   QComboBox* colorMap_;
@@ -65,6 +74,9 @@ private:
   std::shared_ptr<const shapefactor::Model> model_;
   const StudioSession* session_ = nullptr;
   int selected_ = -1;
+  QFutureWatcher<std::vector<float>>* fitErrorJob_;
+  uint64_t fitErrorStamp_ = 0;  // the state the last job measured
+  bool fitErrorPending_ = false;
 };
 
 }  // namespace sf::studio

@@ -462,9 +462,11 @@ QStringList MainWindow::exportFigures(const FigureSettings& settings, const QStr
   if (settings.allViews) {
     for (ViewTab* t : views_->views()) {
       t->setScan(session_->currentScan(), session_->currentIndex());  // camera and data current
+      t->completeContent();
       if (t->hasContent()) targets.push_back(t);
     }
   } else {
+    currentTab()->completeContent();
     targets.push_back(currentTab());
   }
   for (ViewTab* t : targets) {

@@ -5,6 +5,7 @@
 
 #include <QFileInfo>
 #include <algorithm>
+#include <atomic>
 
 namespace sf::studio {
 
@@ -15,6 +16,16 @@ bool ScanEntry::hasRun(const std::string& kind) const {
 const std::vector<float>& ScanEntry::vertexFitError() const {
   if (!fitError_) fitError_ = std::make_shared<const std::vector<float>>(sf::studio::vertexFitError(state));
   return *fitError_;
+}
+
+uint64_t ScanEntry::nextStateStamp() {
+  static std::atomic<uint64_t> last{0};
+  return ++last;
+}
+
+void ScanEntry::forgetVertexFitError() {
+  fitError_.reset();
+  stamp_ = nextStateStamp();
 }
 
 QString ScanEntry::displayName() const { return QFileInfo(path).fileName(); }

@@ -20,15 +20,24 @@ struct ScanEntry {
   bool hasRun(const std::string& kind) const;
   // Per mesh vertex: the mean distance from the scan points nearest to it to
   // the mesh, mm (VertexFitError.h); empty without a mesh. Computed when first
-  // asked for (the heatmap), not by every rerun: a landmark drag must not wait
-  // for it. Call forgetVertexFitError() whenever the state changes.
+  // asked for (the heatmap, off the GUI thread), not by every rerun: a
+  // landmark drag must not wait for it. Call forgetVertexFitError() whenever
+  // the state changes.
   const std::vector<float>& vertexFitError() const;
-  void forgetVertexFitError() { fitError_.reset(); }
+  // The fit error if it is known (nullptr if not), and a background result
+  // for this state (stateStamp()) kept.
+  const std::vector<float>* knownVertexFitError() const { return fitError_.get(); }
+  void keepVertexFitError(std::shared_ptr<const std::vector<float>> error) const { fitError_ = std::move(error); }
+  void forgetVertexFitError();
+  // Unique to the state since the last forgetVertexFitError() (copies share it).
+  uint64_t stateStamp() const { return stamp_; }
   QString displayName() const;
   QString statusText() const;
 
 private:
   mutable std::shared_ptr<const std::vector<float>> fitError_;  // shared by copies until forgotten
+  uint64_t stamp_ = nextStateStamp();
+  static uint64_t nextStateStamp();
 };
 
 // Every landmark's name (Landmarks::kNames): the landmark step's four, then

@@ -65,7 +65,8 @@ ScriptOutcome runScriptedStart(MainWindow& window, const StudioOptions& options)
       tab->setCameraPreset(*render::parseCameraPreset(options.camera.toStdString()));
   settle(500);
   if (!options.screenshot.isEmpty()) {
-    if (ViewTab* tab = window.currentTab()) tab->view()->requestRender();
+    window.currentTab()->completeContent();  // a screenshot shows what the view computes in the background
+    window.currentTab()->view()->requestRender();
     settle(300);
     if (!window.grab().save(options.screenshot)) {
       printError("cannot write " + options.screenshot);

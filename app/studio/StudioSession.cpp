@@ -64,6 +64,10 @@ ScanEntry* StudioSession::currentScan() {
   return current_ >= 0 && current_ < scanCount() ? scans_[size_t(current_)].get() : nullptr;
 }
 
+const ScanEntry* StudioSession::currentScan() const {
+  return current_ >= 0 && current_ < scanCount() ? scans_[size_t(current_)].get() : nullptr;
+}
+
 void StudioSession::setCurrentIndex(int index) {
   if (index < -1 || index >= scanCount() || index == current_) return;
   current_ = index;

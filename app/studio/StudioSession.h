@@ -40,6 +40,7 @@ public:
   void removeAllScans();
   int currentIndex() const { return current_; }
   ScanEntry* currentScan();
+  const ScanEntry* currentScan() const;
   void setCurrentIndex(int index);
 
   // Records a manual landmark position for a scan (body frame) and applies it.

@@ -35,6 +35,9 @@ public:
   virtual QString missingContentText() const = 0;
   // Adds this view's scene (fresh actors) to `renderer`.
   virtual void buildScene(vtkRenderer* renderer) const = 0;
+  // Finishes now what the view computes in the background (a figure export
+  // waits for it; the screen does not).
+  virtual void completeContent() {}
 
   // Rebuilds the on-screen scene, keeping the camera.
   void refresh();

@@ -15,6 +15,8 @@
 #include "ProjectFile.h"
 #include "RingPlot.h"
 #include "StudioSession.h"
+#include "VertexFitError.h"
+#include "ViewArea.h"
 #include "ViewTab.h"
 #include "VtkView.h"
 #include "shapefactor/BodyFile.h"
@@ -23,6 +25,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QMouseEvent>
 #include <QPlainTextEdit>
@@ -71,9 +74,16 @@ protected:
     window_->showView(kind);
     ViewTab* tab = window_->tab(kind);
     QTest::qWait(300);
+    waitForFitError();
     return tab->view()->screenshot();
   }
   static void settle(int ms = 300) { QTest::qWait(ms); }
+  // The heatmap computes the body's fit error in the background.
+  static void waitForFitError() {
+    QElapsedTimer clock;
+    clock.start();
+    while (window_->heatmapTab()->computingFitError() && clock.elapsed() < 120000) QTest::qWait(20);
+  }
 
   static MainWindow* window_;
   static QString scanPath_;
@@ -113,6 +123,33 @@ TEST_F(StudioWindow, TheFitErrorHeatmapShowsHowCloseTheMeshFollowsTheScan) {
   const float median = covered[covered.size() / 2];
   EXPECT_GT(median, 0.1f);
   EXPECT_LT(median, 2.0f);
+}
+
+TEST_F(StudioWindow, TheFitErrorIsComputedInTheBackgroundAndAStaleOneIsDropped) {
+  // In split views a landmark drop refreshes the heatmap too: the GUI must
+  // not wait for the fit error (hundreds of ms on a dense scan).
+  ScanEntry& scan = window_->session().scan(0);
+  const std::vector<float> expected = vertexFitError(scan.state);
+  scan.forgetVertexFitError();  // as a rerun does
+  window_->viewArea().refresh(true);
+  window_->showView(render::ViewKind::Heatmap);
+  HeatmapTab* heatmap = window_->heatmapTab();
+  heatmap->field()->setCurrentIndex(heatmap->field()->findData("fit_error"));
+  ASSERT_TRUE(heatmap->computingFitError()) << "showing the view waited for the fit error";
+  EXPECT_FALSE(heatmap->hasContent());
+  EXPECT_TRUE(heatmap->missingContentText().startsWith("Computing")) << heatmap->missingContentText().toStdString();
+
+  // The state changes while it is computed: that result is not kept, the new state's is.
+  scan.forgetVertexFitError();
+  const uint64_t stamp = scan.stateStamp();
+  window_->viewArea().refresh(true);
+  waitForFitError();
+  ASSERT_NE(scan.knownVertexFitError(), nullptr);
+  EXPECT_EQ(scan.stateStamp(), stamp);
+  EXPECT_EQ(*scan.knownVertexFitError(), expected);
+  EXPECT_TRUE(heatmap->hasContent());
+  settle();
+  EXPECT_GT(test::foregroundShare(heatmap->view()->screenshot(), Qt::white), 0.04) << "the field is not drawn";
 }
 
 TEST_F(StudioWindow, ARunAsShortAsALandmarkDropShowsNoProgress) {
