@@ -1,6 +1,7 @@
 #include "render/EyeDomeLighting.h"
 
 #include "core/ParallelFor.h"
+#include "render/PointSplatMapper.h"
 
 #include <vtkCamera.h>
 #include <vtkInformation.h>
@@ -47,13 +48,6 @@ struct ShadeTable {
   }
   uint32_t operator()(float response) const { return factor[int(std::min(response * scale, float(kSteps)))]; }
 };
-
-float depthOf(uint64_t key) {
-  const uint32_t bits = uint32_t(key >> 32);
-  float depth;
-  std::memcpy(&depth, &bits, sizeof depth);
-  return depth;
-}
 
 uint32_t darken(uint32_t rgba, uint32_t factor) {
   uint32_t out = rgba & 0xff000000u;
@@ -104,7 +98,7 @@ void shadeEyeDome(uint64_t* keys, size_t keyStride, int width, int height, const
     std::fill_n(out - r, r, INFINITY);  // the border left and right
     std::fill_n(out + w, r, INFINITY);
     for (size_t x = 0; x < w; ++x) {
-      const float depth = depthOf(in[x]);
+      const float depth = PointSplatter::keyDepth(in[x]);
       out[x] = INFINITY;
       if (!(depth < 1.f)) continue;  // no point (all ones: NaN)
       const float ndc = 2.f * depth - 1.f;

@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <thread>
 #include <vector>
 
 namespace sf::render {
@@ -91,7 +90,7 @@ const VertexTriangles& vertexTriangles(vtkCellArray* polys, vtkIdType vertexCoun
 void faceCrossProducts(const VertexTriangles& mesh, const float* p, std::vector<float>& cross) {
   const size_t count = mesh.corners.size() / 3;
   cross.resize(3 * count);
-  const size_t threads = std::max(1u, std::thread::hardware_concurrency());
+  const size_t threads = detail::cores();
   parallelFor(threads, [&](size_t thread) {
     for (size_t t = count * thread / threads, end = count * (thread + 1) / threads; t < end; ++t) {
       const float *a = p + 3 * mesh.corners[3 * t], *b = p + 3 * mesh.corners[3 * t + 1],
@@ -110,7 +109,7 @@ void faceCrossProducts(const VertexTriangles& mesh, const float* p, std::vector<
 // without a face of non-zero area.
 void gatherNormals(const VertexTriangles& mesh, const std::vector<float>& cross, float* n) {
   const size_t count = size_t(mesh.vertexCount);
-  const size_t threads = std::max(1u, std::thread::hardware_concurrency());
+  const size_t threads = detail::cores();
   parallelFor(threads, [&](size_t thread) {
     for (size_t v = count * thread / threads, end = count * (thread + 1) / threads; v < end; ++v) {
       float sum[3] = {0.f, 0.f, 0.f};

@@ -100,12 +100,6 @@ uint32_t floatBits(float f) {
   return u;
 }
 
-float bitsFloat(uint32_t u) {
-  float f;
-  std::memcpy(&f, &u, sizeof f);
-  return f;
-}
-
 // Rows in bands of 8, dealt round the threads.
 size_t bandOf(int row, size_t threads) { return size_t(row >> 3) % threads; }
 
@@ -201,7 +195,7 @@ void PointSplatter::splat(const float* xyz, size_t count, const uint32_t* rgba, 
 size_t PointSplatter::prepare(int width, int height) {
   pixels_ = emptyPixels(size_t(width) * size_t(height));
   width_ = width, height_ = height;
-  const size_t threads = std::clamp<size_t>(std::thread::hardware_concurrency(), 1, kMaxThreads);
+  const size_t threads = std::clamp<size_t>(detail::cores(), 1, kMaxThreads);
   tilesAcross_ = (width + kTileColumns - 1) / kTileColumns;
   tiles_.assign(size_t(tilesAcross_) * size_t((height + kTileRows - 1) / kTileRows), 0);
   rowOwner_.resize(size_t(height));
@@ -362,7 +356,7 @@ void PointSplatter::takeCovered(std::vector<uint32_t>& rgba, std::vector<float>&
     float* depthOut = &depth[row * size_t(r.width())];
     for (int x = 0; x < r.width(); ++x) {
       colourOut[x] = uint32_t(in[x]);
-      depthOut[x] = in[x] == kEmpty ? 1.f : bitsFloat(uint32_t(in[x] >> 32));
+      depthOut[x] = in[x] == kEmpty ? 1.f : keyDepth(in[x]);
     }
   });
   clearCovered();

@@ -15,6 +15,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -34,6 +35,13 @@ public:
   // 32 bits, RGBA in the low ones: one min keeps both (ties: the smaller
   // colour, whatever the order).
   static constexpr uint64_t kEmpty = ~uint64_t(0);
+  // A key's depth (its high 32 bits as the float they are).
+  static float keyDepth(uint64_t key) {
+    const uint32_t bits = uint32_t(key >> 32);
+    float depth;
+    std::memcpy(&depth, &bits, sizeof depth);
+    return depth;
+  }
 
   struct Rect {
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // pixels [x0, x1) x [y0, y1)
