@@ -9,6 +9,9 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 namespace sf {
 namespace {
@@ -19,6 +22,7 @@ struct PolarPoint {
   float angle;   // radians in [0, 2 pi) from u towards v
   float radius;  // mm from the slab centre
 };
+static_assert(sizeof(PolarPoint) == 2 * sizeof(float), "polarOfFour writes angle, radius pairs");
 
 // One slab seen in its plane: 2D coordinates and the raw (unsmoothed) centre.
 struct PlanarSlab {
@@ -67,13 +71,22 @@ struct SectorSurface {
   const PolarPoint* end(int k) const { return begin(k) + size[size_t(k)]; }
 };
 
+// lround(q) % rays for an angle in sectors q >= 0 (polarAngle's range), without
+// the libm call and the division: q + 0.5 is exact in double, so its floor is
+// lround's value; q <= rays, so the wrap is one subtraction.
+inline int nearestSector(float q, int rays) {
+  int s = int(double(q) + 0.5);
+  if (s >= rays) s = s < 2 * rays ? s - rays : s % rays;
+  return s;
+}
+
 SectorSurface outerLayers(const std::vector<PolarPoint>& polar, int rays, float gapMm) {
   SectorSurface s;
   const float sector = 2.f * kPi / float(rays);
   std::vector<int> sectorOf(polar.size());
   s.first.assign(size_t(rays) + 1, 0);
   for (size_t i = 0; i < polar.size(); ++i) {
-    sectorOf[i] = int(std::lround(polar[i].angle / sector)) % rays;
+    sectorOf[i] = nearestSector(polar[i].angle / sector, rays);
     ++s.first[size_t(sectorOf[i]) + 1];
   }
   for (int k = 0; k < rays; ++k) s.first[size_t(k) + 1] += s.first[size_t(k)];
@@ -119,7 +132,9 @@ std::vector<WindowSums> gatherWindows(const SectorSurface& surface, int rays, co
   for (int j = -reach; j <= reach; ++j)
     shiftWeight[size_t(j + reach)] = std::exp(-0.5 * double(j * j) * sector * sector / sigma2);
   std::vector<WindowSums> sums(static_cast<size_t>(rays));
+  std::vector<WindowSums*> rayOf(shiftWeight.size());  // sector k's ray k + j, wrapped
   for (int k = 0; k < rays; ++k) {
+    for (int j = -reach; j <= reach; ++j) rayOf[size_t(j + reach)] = &sums[size_t(((k + j) % rays + rays) % rays)];
     const double theta = double(k) * sector;
     for (const PolarPoint* it = surface.begin(k); it != surface.end(k); ++it) {
       double a = double(it->angle) - theta;
@@ -131,7 +146,7 @@ std::vector<WindowSums> gatherWindows(const SectorSurface& surface, int rays, co
       for (int j = -reach; j <= reach; ++j, w *= g) {
         const double dphi = a - double(j) * sector;
         if (std::fabs(dphi) > window) continue;
-        WindowSums& ws = sums[size_t(((k + j) % rays + rays) % rays)];
+        WindowSums& ws = *rayOf[size_t(j + reach)];
         ws.before |= dphi <= 0.5 * sector;
         ws.after |= dphi >= -0.5 * sector;
         const double x = dphi / window;
@@ -197,6 +212,57 @@ void checkOptions(const ResampleOptions& o) {
   if (o.minWindowPoints < 1) throwBadUsage("resample: minWindowPoints must be >= 1");
 }
 
+// polarAngle: the first octant's atan by an odd minimax polynomial, folded
+// out (libm's atanf was a sixth of the resampling time). Selects instead of
+// branches and inline, so that a loop over points runs on whole vectors; the
+// same float operations in the same order as the branching form.
+inline float angleOf(float y, float x) {
+  const float ax = std::fabs(x), ay = std::fabs(y);
+  const float hi = std::max(ax, ay), lo = std::min(ax, ay);
+  const float t = lo / hi, t2 = t * t;  // NaN for the origin, not used
+  float a = t * (0.99999611f +
+                 t2 * (-0.33317369f +
+                       t2 * (0.19807818f + t2 * (-0.13233333f + t2 * (0.07962333f + t2 * (-0.03360383f + t2 * 0.00681165f))))));
+  a = ay > ax ? 0.5f * kPi - a : a;
+  a = x < 0.f ? kPi - a : a;
+  a = y < 0.f ? 2.f * kPi - a : a;
+  return hi == 0.f ? 0.f : a;
+}
+
+#ifdef __SSE2__
+// angleOf and the radius (Eigen's norm: sqrt(x * x + y * y)) of four points
+// at once, the same float operations in the same order (so the same bits):
+// the scalar loop was a quarter of the resampling time, one latency chain
+// of the polynomial per point. `uv`: x0 y0 .. x3 y3; `out`: angle, radius x 4.
+inline void polarOfFour(const float* uv, const Vec2& centre, float* out) {
+  const __m128 c = _mm_setr_ps(centre.x(), centre.y(), centre.x(), centre.y());
+  const __m128 p01 = _mm_sub_ps(_mm_loadu_ps(uv), c), p23 = _mm_sub_ps(_mm_loadu_ps(uv + 4), c);
+  const __m128 x = _mm_shuffle_ps(p01, p23, _MM_SHUFFLE(2, 0, 2, 0));
+  const __m128 y = _mm_shuffle_ps(p01, p23, _MM_SHUFFLE(3, 1, 3, 1));
+  const __m128 signless = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+  const __m128 ax = _mm_and_ps(x, signless), ay = _mm_and_ps(y, signless);
+  const __m128 hi = _mm_max_ps(ax, ay), lo = _mm_min_ps(ax, ay);
+  const __m128 t = _mm_div_ps(lo, hi), t2 = _mm_mul_ps(t, t);
+  auto mad = [&](__m128 acc, float coefficient) { return _mm_add_ps(_mm_set1_ps(coefficient), _mm_mul_ps(t2, acc)); };
+  __m128 poly = _mm_set1_ps(0.00681165f);
+  poly = mad(poly, -0.03360383f);
+  poly = mad(poly, 0.07962333f);
+  poly = mad(poly, -0.13233333f);
+  poly = mad(poly, 0.19807818f);
+  poly = mad(poly, -0.33317369f);
+  poly = _mm_add_ps(_mm_set1_ps(0.99999611f), _mm_mul_ps(t2, poly));
+  __m128 a = _mm_mul_ps(t, poly);
+  auto select = [](__m128 mask, __m128 yes, __m128 no) { return _mm_or_ps(_mm_and_ps(mask, yes), _mm_andnot_ps(mask, no)); };
+  a = select(_mm_cmpgt_ps(ay, ax), _mm_sub_ps(_mm_set1_ps(0.5f * kPi), a), a);
+  a = select(_mm_cmplt_ps(x, _mm_setzero_ps()), _mm_sub_ps(_mm_set1_ps(kPi), a), a);
+  a = select(_mm_cmplt_ps(y, _mm_setzero_ps()), _mm_sub_ps(_mm_set1_ps(2.f * kPi), a), a);
+  a = _mm_andnot_ps(_mm_cmpeq_ps(hi, _mm_setzero_ps()), a);
+  const __m128 r = _mm_sqrt_ps(_mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y)));
+  _mm_storeu_ps(out, _mm_unpacklo_ps(a, r));
+  _mm_storeu_ps(out + 4, _mm_unpackhi_ps(a, r));
+}
+#endif
+
 // One slab in its plane, or an empty slab when it has no finite point.
 PlanarSlab slabInPlane(const Slab& slab, const PartContours& pc, const RayFrame& f,
                        const std::vector<Vec3>& pts) {
@@ -226,13 +292,22 @@ struct SlabRays {
   int valid = 0, emptyRays = 0, multiHitRays = 0;
 };
 
-SlabRays raysOfSlab(const PlanarSlab& slab, const Vec2& centre, const ResampleOptions& o) {
-  std::vector<PolarPoint> polar;
-  polar.reserve(slab.uv.size());
-  for (const Vec2& p : slab.uv) {
-    const Vec2 d = p - centre;
-    polar.push_back({polarAngle(d.y(), d.x()), d.norm()});
+// Every point's angle and radius round the centre.
+std::vector<PolarPoint> polarPoints(const std::vector<Vec2>& uv, const Vec2& centre) {
+  std::vector<PolarPoint> polar(uv.size());
+  size_t i = 0;
+#ifdef __SSE2__
+  for (; i + 4 <= uv.size(); i += 4) polarOfFour(uv[i].data(), centre, &polar[i].angle);
+#endif
+  for (; i < uv.size(); ++i) {
+    const Vec2 d = uv[i] - centre;
+    polar[i] = {angleOf(d.y(), d.x()), d.norm()};
   }
+  return polar;
+}
+
+SlabRays raysOfSlab(const PlanarSlab& slab, const Vec2& centre, const ResampleOptions& o) {
+  const std::vector<PolarPoint> polar = polarPoints(slab.uv, centre);
   const SectorSurface surface = outerLayers(polar, o.rays, o.starGapMm);
   SlabRays out;
   out.radii.resize(size_t(o.rays));
@@ -351,21 +426,7 @@ std::vector<PartRings> resampleParts(std::vector<PartWork>& work, const std::vec
 
 }  // namespace
 
-// The first octant's atan by an odd minimax polynomial, folded out: libm's
-// atanf was a sixth of the resampling time.
-float polarAngle(float y, float x) {
-  const float ax = std::fabs(x), ay = std::fabs(y);
-  const float hi = std::max(ax, ay), lo = std::min(ax, ay);
-  if (hi == 0.f) return 0.f;
-  const float t = lo / hi, t2 = t * t;
-  float a = t * (0.99999611f +
-                 t2 * (-0.33317369f +
-                       t2 * (0.19807818f + t2 * (-0.13233333f + t2 * (0.07962333f + t2 * (-0.03360383f + t2 * 0.00681165f))))));
-  if (ay > ax) a = 0.5f * kPi - a;
-  if (x < 0.f) a = kPi - a;
-  if (y < 0.f) a = 2.f * kPi - a;
-  return a;
-}
+float polarAngle(float y, float x) { return angleOf(y, x); }
 
 RayFrame rayFrame(const Vec3& axis, const Vec3& reference) {
   RayFrame f;
