@@ -68,29 +68,31 @@ Measurements measureMesh(const std::vector<Vec3>& vertices, const std::vector<Tr
   const Vec3& left = landmarks->leftArmpit.position;
   const Vec3& right = landmarks->rightArmpit.position;
   const double crotch = landmarks->crotch.position.z();
-  // Four independent tasks, task i on core i mod 2 of two: the trunk's
-  // sections (their bins are the largest build) and sizes, then the volume,
-  // on one; the legs, then the arms and acromions, on the other
-  // (docs/measurements.md "Speed").
+  // Six independent tasks, task i on core i mod 2 of two, in two halves of
+  // about the same CPU (thread CPU on the dense scan's body, ms): the trunk's
+  // sections and sizes (11), the left arm (3) and the acromions (1.6) on one;
+  // the volume (5), the legs (7.3) and the right arm (3) on the other
+  // (docs/performance.md "resample and measure, session 8").
   std::optional<MeshSections> trunk;
   Measurements m;
   LimbSizes limbs;
   Shoulders shoulders;
   double litres = 0;
-  parallelFor(4, [&](size_t task) {
-    if (task == 0) {
-      trunk.emplace(vertices, faces, vertexPart, options.armRule, MeshSections::InputChecked{});
-      m = BodyMeasurer(*trunk, options).measure(landmarks);
-      mesh.addNeckAndBack(*trunk, left, right, m);
-    } else if (task == 1) {
-      limbs.leftLeg = mesh.leg(Part::LeftLeg, crotch);
-      limbs.rightLeg = mesh.leg(Part::RightLeg, crotch);
-    } else if (task == 2) {
-      litres = mesh.volumeLitres();
-      shoulders = mesh.shoulders(left, right);
-    } else {
-      limbs.leftArm = mesh.arm(Part::LeftArm, left);
-      limbs.rightArm = mesh.arm(Part::RightArm, right);
+  parallelFor(6, [&](size_t task) {
+    switch (task) {
+      case 0:
+        trunk.emplace(vertices, faces, vertexPart, options.armRule, MeshSections::InputChecked{});
+        m = BodyMeasurer(*trunk, options).measure(landmarks);
+        mesh.addNeckAndBack(*trunk, left, right, m);
+        break;
+      case 1: litres = mesh.volumeLitres(); break;
+      case 2: limbs.leftArm = mesh.arm(Part::LeftArm, left); break;
+      case 3:
+        limbs.leftLeg = mesh.leg(Part::LeftLeg, crotch);
+        limbs.rightLeg = mesh.leg(Part::RightLeg, crotch);
+        break;
+      case 4: shoulders = mesh.shoulders(left, right); break;
+      default: limbs.rightArm = mesh.arm(Part::RightArm, right); break;
     }
   });
   mesh.addShoulders(shoulders, m);
