@@ -134,7 +134,12 @@ std::vector<WindowSums> gatherWindows(const SectorSurface& surface, int rays, co
   std::vector<WindowSums> sums(static_cast<size_t>(rays));
   std::vector<WindowSums*> rayOf(shiftWeight.size());  // sector k's ray k + j, wrapped
   for (int k = 0; k < rays; ++k) {
-    for (int j = -reach; j <= reach; ++j) rayOf[size_t(j + reach)] = &sums[size_t(((k + j) % rays + rays) % rays)];
+    for (int j = -reach; j <= reach; ++j) {
+      int ray = k + j;  // wrapped by additions: the reach may exceed a turn
+      while (ray < 0) ray += rays;
+      while (ray >= rays) ray -= rays;
+      rayOf[size_t(j + reach)] = &sums[size_t(ray)];
+    }
     const double theta = double(k) * sector;
     for (const PolarPoint* it = surface.begin(k); it != surface.end(k); ++it) {
       double a = double(it->angle) - theta;

@@ -46,24 +46,42 @@ float acrossRings(const RadiusGrid& g, int ring, int k, int search, float& gapMm
   return g.r[below][k] + (g.r[above][k] - g.r[below][k]) * t;
 }
 
+// The median of m in {3, 4} values: the middle one, or the mean of the middle
+// two (the same values a sort gives, by min and max only).
+float medianOfFew(float* v, int m) {
+  auto order = [&](int a, int b) {
+    const float lo = std::min(v[a], v[b]), hi = std::max(v[a], v[b]);
+    v[a] = lo;
+    v[b] = hi;
+  };
+  if (m == 3) {
+    order(0, 1), order(1, 2), order(0, 1);
+    return v[1];
+  }
+  order(0, 1), order(2, 3), order(0, 2), order(1, 3), order(1, 2);
+  return 0.5f * (v[1] + v[2]);
+}
+
 }  // namespace
 
 std::vector<int> rejectOutliers(RadiusGrid& grid, float thresholdMm) {
   std::vector<int> count(grid.rings(), 0);
+  std::vector<float> ring;  // the ring before this pass: reused, not copied anew per ring
   for (int i = 0; i < grid.rings(); ++i) {
-    const std::vector<float> ring = grid.r[i];
+    ring.assign(grid.r[i].begin(), grid.r[i].end());
     const int n = int(ring.size());
     for (int k = 0; k < n; ++k) {
       if (std::isnan(ring[k])) continue;
       float nb[4];
       int m = 0;
       for (int d : {-2, -1, 1, 2}) {
-        const float v = ring[wrap(k + d, n)];
+        // k + d within one turn of the ring when n >= 2: a compare, not a division.
+        const int j = n >= 2 ? k + d + (k + d < 0 ? n : 0) - (k + d >= n ? n : 0) : wrap(k + d, n);
+        const float v = ring[size_t(j)];
         if (!std::isnan(v)) nb[m++] = v;
       }
       if (m < 3) continue;  // too little context to call it an outlier
-      std::sort(nb, nb + m);
-      const float median = m % 2 ? nb[m / 2] : 0.5f * (nb[m / 2 - 1] + nb[m / 2]);
+      const float median = medianOfFew(nb, m);
       if (std::fabs(ring[k] - median) > std::max(thresholdMm, 0.15f * median)) {
         grid.r[i][k] = NAN;
         ++count[i];
