@@ -118,50 +118,87 @@ struct WindowSums {
   bool before = false, after = false;
 };
 
-// Every ray's window sums in one pass over the points: each point adds to the
-// rays within the window of it. Its weight for ray k + j (k: its own sector) is
-// exp(-(a - j S)^2 / 2 sigma^2) with a its angle from its sector's ray and S
-// the sector: exp(-a^2 / 2 sigma^2) (exp(a S / sigma^2))^j exp(-j^2 S^2 / 2 sigma^2),
-// two exponentials per point instead of one per point and ray.
+// The window in radians and how many sectors it reaches either side of a ray.
+struct WindowReach {
+  double sector, window;
+  int reach;
+};
+WindowReach windowReach(const ResampleOptions& o) {
+  WindowReach w;
+  w.sector = 2.0 * double(kPi) / double(o.rays);
+  w.window = double(o.windowDeg) * double(kPi) / 180.0;
+  w.reach = int(std::ceil(w.window / w.sector));
+  return w;
+}
+
+// One ray's sums from one sector's points (a: their angles from the
+// sector's ray, w: their weights for this ray, advanced by g to the next
+// ray's). The sums live in registers over the sector's points instead of
+// being read and written back for every point and ray.
+void addSector(WindowSums& ws, const std::vector<double>& a, std::vector<double>& w, const std::vector<double>& g,
+               const PolarPoint* points, double shift, double offset, double sector, double window) {
+  double s0 = ws.s[0], s1 = ws.s[1], s2 = ws.s[2], s3 = ws.s[3], s4 = ws.s[4];
+  double t0 = ws.t[0], t1 = ws.t[1], t2 = ws.t[2];
+  int count = ws.count;
+  bool before = ws.before, after = ws.after;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const double dphi = a[i] - offset;
+    if (std::fabs(dphi) <= window) {
+      before |= dphi <= 0.5 * sector;
+      after |= dphi >= -0.5 * sector;
+      const double x = dphi / window, r = points[i].radius;
+      double xk = w[i] * shift;
+      s0 += xk, t0 += xk * r, xk *= x;
+      s1 += xk, t1 += xk * r, xk *= x;
+      s2 += xk, t2 += xk * r, xk *= x;
+      s3 += xk, xk *= x;
+      s4 += xk;
+      ++count;
+    }
+    w[i] *= g[i];
+  }
+  ws.s[0] = s0, ws.s[1] = s1, ws.s[2] = s2, ws.s[3] = s3, ws.s[4] = s4;
+  ws.t[0] = t0, ws.t[1] = t1, ws.t[2] = t2;
+  ws.count = count;
+  ws.before = before, ws.after = after;
+}
+
+// Every ray's window sums: each point adds to the rays within the window of
+// it. Its weight for ray k + j (k: its own sector) is exp(-(a - j S)^2 / 2
+// sigma^2) with a its angle from its sector's ray and S the sector:
+// exp(-a^2 / 2 sigma^2) (exp(a S / sigma^2))^j exp(-j^2 S^2 / 2 sigma^2), two
+// exponentials per point instead of one per point and ray. Each ray gets its
+// sectors' points in the order of the sectors, then of the points (the
+// window reaches less than half a turn: checkOptions), as one pass over the
+// points did.
 std::vector<WindowSums> gatherWindows(const SectorSurface& surface, int rays, const ResampleOptions& o) {
-  const double sector = 2.0 * double(kPi) / double(rays);
-  const double window = double(o.windowDeg) * double(kPi) / 180.0;
+  const auto [sector, window, reach] = windowReach(o);
   const double sigma2 = 0.25 * window * window;  // sigma = half the window
-  const int reach = int(std::ceil(window / sector));
   std::vector<double> shiftWeight(size_t(2 * reach + 1));  // exp(-j^2 S^2 / 2 sigma^2)
   for (int j = -reach; j <= reach; ++j)
     shiftWeight[size_t(j + reach)] = std::exp(-0.5 * double(j * j) * sector * sector / sigma2);
   std::vector<WindowSums> sums(static_cast<size_t>(rays));
-  std::vector<WindowSums*> rayOf(shiftWeight.size());  // sector k's ray k + j, wrapped
+  std::vector<double> a, w, g;  // per point of the sector
   for (int k = 0; k < rays; ++k) {
-    for (int j = -reach; j <= reach; ++j) {
-      int ray = k + j;  // wrapped by additions: the reach may exceed a turn
-      while (ray < 0) ray += rays;
-      while (ray >= rays) ray -= rays;
-      rayOf[size_t(j + reach)] = &sums[size_t(ray)];
-    }
     const double theta = double(k) * sector;
-    for (const PolarPoint* it = surface.begin(k); it != surface.end(k); ++it) {
-      double a = double(it->angle) - theta;
+    const PolarPoint* points = surface.begin(k);
+    const size_t n = size_t(surface.end(k) - points);
+    a.resize(n), w.resize(n), g.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      double ai = double(points[i].angle) - theta;
       // Sector 0 holds angles near 2 pi; no other a is near +-pi, so this is
       // a -= 2 pi round(a / 2 pi) without the division and the call.
-      if (a > double(kPi)) a -= 2.0 * double(kPi);
-      const double g = std::exp(a * sector / sigma2);
-      double w = std::exp((-0.5 * a * a - double(reach) * a * sector) / sigma2);  // exp(-a^2/2s^2) g^-reach
-      for (int j = -reach; j <= reach; ++j, w *= g) {
-        const double dphi = a - double(j) * sector;
-        if (std::fabs(dphi) > window) continue;
-        WindowSums& ws = *rayOf[size_t(j + reach)];
-        ws.before |= dphi <= 0.5 * sector;
-        ws.after |= dphi >= -0.5 * sector;
-        const double x = dphi / window;
-        double xk = w * shiftWeight[size_t(j + reach)];
-        for (int p = 0; p < 5; ++p, xk *= x) {
-          ws.s[p] += xk;
-          if (p < 3) ws.t[p] += xk * it->radius;
-        }
-        ++ws.count;
-      }
+      if (ai > double(kPi)) ai -= 2.0 * double(kPi);
+      a[i] = ai;
+      g[i] = std::exp(ai * sector / sigma2);
+      w[i] = std::exp((-0.5 * ai * ai - double(reach) * ai * sector) / sigma2);  // exp(-a^2/2s^2) g^-reach
+    }
+    for (int j = -reach; j <= reach; ++j) {
+      int ray = k + j;
+      ray += ray < 0 ? rays : 0;
+      ray -= ray >= rays ? rays : 0;
+      addSector(sums[size_t(ray)], a, w, g, points, shiftWeight[size_t(j + reach)], double(j) * sector, sector,
+                window);
     }
   }
   return sums;
@@ -214,6 +251,10 @@ float rayRadius(const WindowSums& ws, const ResampleOptions& o) {
 void checkOptions(const ResampleOptions& o) {
   if (o.rays < 8) throwBadUsage("resample: at least 8 rays are needed, got " + std::to_string(o.rays));
   if (!(o.windowDeg > 0.f)) throwBadUsage("resample: the angular window must be > 0 degrees");
+  // A ray's window may not meet itself round the ring (gatherWindows).
+  if (2 * windowReach(o).reach + 1 > o.rays)
+    throwBadUsage("resample: an angular window of +-" + std::to_string(o.windowDeg) + " degrees reaches round the ring of " +
+                  std::to_string(o.rays) + " rays");
   if (o.minWindowPoints < 1) throwBadUsage("resample: minWindowPoints must be >= 1");
 }
 

@@ -161,6 +161,19 @@ TEST(Resample, RejectsBadOptionsAndIndices) {
   ResampleOptions o;
   o.rays = 4;
   EXPECT_THROW(ringsOf(pts, o), Error);
+  // 8 rays 45 degrees apart: a window of +-140 degrees reaches 4 rays either
+  // side, round to the ray itself; +-130 degrees (3 rays) is the widest.
+  o.rays = 8;
+  o.windowDeg = 140.f;
+  try {
+    ringsOf(pts, o);
+    FAIL() << "no error for a window round the ring";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BadUsage);
+    EXPECT_NE(std::string(e.what()).find("round the ring"), std::string::npos) << e.what();
+  }
+  o.windowDeg = 130.f;
+  EXPECT_EQ(ringsOf(pts, o).parts[int(Part::Torso)].rings.front().samples.size(), 8u);
   ContourStack c;
   c.parts[int(Part::Torso)].slabs.push_back(Slab{0.f, {0, 1, 999999}});
   try {
