@@ -131,17 +131,17 @@ WindowReach windowReach(const ResampleOptions& o) {
   return w;
 }
 
-// One ray's sums from one sector's points (a: their angles from the
+// One ray's sums from one sector's n points (a: their angles from the
 // sector's ray, w: their weights for this ray, advanced by g to the next
 // ray's). The sums live in registers over the sector's points instead of
 // being read and written back for every point and ray.
-void addSector(WindowSums& ws, const std::vector<double>& a, std::vector<double>& w, const std::vector<double>& g,
-               const PolarPoint* points, double shift, double offset, double sector, double window) {
+void addSector(WindowSums& ws, size_t n, const double* a, double* w, const double* g, const PolarPoint* points,
+               double shift, double offset, double sector, double window) {
   double s0 = ws.s[0], s1 = ws.s[1], s2 = ws.s[2], s3 = ws.s[3], s4 = ws.s[4];
   double t0 = ws.t[0], t1 = ws.t[1], t2 = ws.t[2];
   int count = ws.count;
   bool before = ws.before, after = ws.after;
-  for (size_t i = 0; i < a.size(); ++i) {
+  for (size_t i = 0; i < n; ++i) {
     const double dphi = a[i] - offset;
     if (std::fabs(dphi) <= window) {
       before |= dphi <= 0.5 * sector;
@@ -178,12 +178,13 @@ std::vector<WindowSums> gatherWindows(const SectorSurface& surface, int rays, co
   for (int j = -reach; j <= reach; ++j)
     shiftWeight[size_t(j + reach)] = std::exp(-0.5 * double(j * j) * sector * sector / sigma2);
   std::vector<WindowSums> sums(static_cast<size_t>(rays));
-  std::vector<double> a, w, g;  // per point of the sector
+  size_t largest = 0;
+  for (int k = 0; k < rays; ++k) largest = std::max(largest, size_t(surface.end(k) - surface.begin(k)));
+  std::vector<double> a(largest), w(largest), g(largest);  // per point of the sector, sized once
   for (int k = 0; k < rays; ++k) {
     const double theta = double(k) * sector;
     const PolarPoint* points = surface.begin(k);
     const size_t n = size_t(surface.end(k) - points);
-    a.resize(n), w.resize(n), g.resize(n);
     for (size_t i = 0; i < n; ++i) {
       double ai = double(points[i].angle) - theta;
       // Sector 0 holds angles near 2 pi; no other a is near +-pi, so this is
@@ -197,8 +198,8 @@ std::vector<WindowSums> gatherWindows(const SectorSurface& surface, int rays, co
       int ray = k + j;
       ray += ray < 0 ? rays : 0;
       ray -= ray >= rays ? rays : 0;
-      addSector(sums[size_t(ray)], a, w, g, points, shiftWeight[size_t(j + reach)], double(j) * sector, sector,
-                window);
+      addSector(sums[size_t(ray)], n, a.data(), w.data(), g.data(), points, shiftWeight[size_t(j + reach)],
+                double(j) * sector, sector, window);
     }
   }
   return sums;
@@ -253,8 +254,8 @@ void checkOptions(const ResampleOptions& o) {
   if (!(o.windowDeg > 0.f)) throwBadUsage("resample: the angular window must be > 0 degrees");
   // A ray's window may not meet itself round the ring (gatherWindows).
   if (2 * windowReach(o).reach + 1 > o.rays)
-    throwBadUsage("resample: an angular window of +-" + std::to_string(o.windowDeg) + " degrees reaches round the ring of " +
-                  std::to_string(o.rays) + " rays");
+    throwBadUsage("resample: an angular window of +-" + std::to_string(o.windowDeg) +
+                  " degrees reaches round the ring of " + std::to_string(o.rays) + " rays");
   if (o.minWindowPoints < 1) throwBadUsage("resample: minWindowPoints must be >= 1");
 }
 
@@ -298,7 +299,9 @@ inline void polarOfFour(const float* uv, const Vec2& centre, float* out) {
   poly = mad(poly, -0.33317369f);
   poly = _mm_add_ps(_mm_set1_ps(0.99999611f), _mm_mul_ps(t2, poly));
   __m128 a = _mm_mul_ps(t, poly);
-  auto select = [](__m128 mask, __m128 yes, __m128 no) { return _mm_or_ps(_mm_and_ps(mask, yes), _mm_andnot_ps(mask, no)); };
+  auto select = [](__m128 mask, __m128 yes, __m128 no) {
+    return _mm_or_ps(_mm_and_ps(mask, yes), _mm_andnot_ps(mask, no));
+  };
   a = select(_mm_cmpgt_ps(ay, ax), _mm_sub_ps(_mm_set1_ps(0.5f * kPi), a), a);
   a = select(_mm_cmplt_ps(x, _mm_setzero_ps()), _mm_sub_ps(_mm_set1_ps(kPi), a), a);
   a = select(_mm_cmplt_ps(y, _mm_setzero_ps()), _mm_sub_ps(_mm_set1_ps(2.f * kPi), a), a);
