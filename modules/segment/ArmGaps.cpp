@@ -45,6 +45,10 @@ std::optional<double> gapNear(const cv::Mat& open, int row, double from, int win
 
 }  // namespace
 
+ArmGaps::Band ArmGaps::band(const Landmarks& lm, const ArmGapOptions& o) {
+  return {lm.crotch.position.z() - 3.0 * o.pixelMm, std::max(lm.leftArmpit.position.z(), lm.rightArmpit.position.z())};
+}
+
 ArmGaps::ArmGaps(const std::vector<Vec3>& pts, const Landmarks& lm, const ArmGapOptions& o)
     : pixel_(o.pixelMm) {
   const double top = std::max(lm.leftArmpit.position.z(), lm.rightArmpit.position.z());
@@ -81,8 +85,10 @@ ArmGaps::ArmGaps(const std::vector<Vec3>& pts, const Landmarks& lm, const ArmGap
       track.centre.push_back(col ? sil.columnX(0) + (*col) * o.pixelMm : kClosed);
       if (col) from = *col, found = true;
     }
-    // One row of margin: the exact test stays the division in centreAt.
-    track.belowRows = track.topZ - double(track.centre.size() + 1) * pixel_;
+    // One row of margin: the exact test stays the division in centreAt. At
+    // most (armpit - crotch) / pixel + 1 rows, so never below band().low (the
+    // max only states it).
+    track.belowRows = std::max(track.topZ - double(track.centre.size() + 1) * pixel_, band(lm, o).low);
   }
 }
 

@@ -30,6 +30,17 @@ public:
   // The gaps below both armpits, down to the crotch's height.
   ArmGaps(const std::vector<Vec3>& bodyPoints, const Landmarks& landmarks,
           const ArmGapOptions& options = {});
+  // No gap open anywhere (centreAt is NaN at every height).
+  ArmGaps() = default;
+
+  // Heights outside which no gap is open, known before the gaps are found:
+  // from a little below the crotch (the rows end one or two pixels under it)
+  // to the higher armpit. The points outside can be cut without them.
+  struct Band {
+    double low, high;
+    bool contains(double z) const { return z >= low && z < high; }
+  };
+  static Band band(const Landmarks& landmarks, const ArmGapOptions& options = {});
 
   // The middle x of the gap beside the torso at height z on the left (side
   // +1) or right (-1); NaN where it is closed there. Inline and without
@@ -50,7 +61,7 @@ private:
     std::vector<double> centre;  // by row, from topZ down; kClosed where closed
     double belowRows = 0;  // a little below the last row: no row for z under it
   };
-  double pixel_;
+  double pixel_ = 1.0;
   Track left_, right_;
 };
 

@@ -76,16 +76,32 @@ PartLabels segmentBody(const std::vector<Vec3>& pts, const Landmarks& lm,
   if (!lm.valid)
     throw Error(ErrorKind::BadUsage, "segmentation needs landmarks", {}, "segment");
   const Borders borders{lm, opt};
-  const ArmGaps gaps(pts, lm);
   PartLabels labels;
   labels.labels.resize(pts.size());
-  // Each point's part depends on it alone: blocks of points on every core (a
-  // landmark drop in the Studio waits for this).
+  // Each point's part depends on it alone. The gaps (one core's serial work)
+  // matter only between the crotch and the armpits: the points above and
+  // below are cut meanwhile on the other core, the rest afterwards in blocks
+  // on every core (a landmark drop in the Studio waits for this).
+  const ArmGaps::Band band = ArmGaps::band(lm);
+  ArmGaps gaps;
+  std::vector<uint32_t> between;
+  parallelFor(2, [&](size_t task) {
+    if (task == 0) {
+      gaps = ArmGaps(pts, lm);
+      return;
+    }
+    const ArmGaps closed;
+    between.reserve(pts.size());
+    for (size_t i = 0; i < pts.size(); ++i) {
+      if (band.contains(double(pts[i].z()))) between.push_back(uint32_t(i));
+      else labels.labels[i] = static_cast<uint8_t>(classify(pts[i], borders, closed));
+    }
+  });
   constexpr size_t kBlock = 16384;
-  parallelFor((pts.size() + kBlock - 1) / kBlock, [&](size_t block) {
-    const size_t end = std::min(pts.size(), (block + 1) * kBlock);
-    for (size_t i = block * kBlock; i < end; ++i)
-      labels.labels[i] = static_cast<uint8_t>(classify(pts[i], borders, gaps));
+  parallelFor((between.size() + kBlock - 1) / kBlock, [&](size_t block) {
+    const size_t end = std::min(between.size(), (block + 1) * kBlock);
+    for (size_t k = block * kBlock; k < end; ++k)
+      labels.labels[between[k]] = static_cast<uint8_t>(classify(pts[between[k]], borders, gaps));
   });
   requireEveryPart(labels, opt.minPartPoints);
   return labels;

@@ -2,8 +2,10 @@
 #include "landmarks/LandmarkDetector.h"
 #include "phantom/PhantomScan.h"
 #include "phantom/PopulationSampler.h"
+#include "segment/ArmGaps.h"
 #include "segment/Segmenter.h"
 #include <gtest/gtest.h>
+#include <cmath>
 #include <cstdio>
 
 TEST(Segmenter, PhantomPartsMatchTheTruth) {
@@ -78,4 +80,27 @@ TEST(Segmenter, NarrowArmGapKeepsTheArmOffTheTorso) {
   // The border planes alone left 52 (0.8 %) there.
   EXPECT_LE(double(armOnTorso), 0.002 * double(armPoints));
   EXPECT_LE(double(torsoOnArm), 0.002 * double(torsoPoints));
+}
+
+// segmentBody cuts the points outside ArmGaps::band before the gaps are
+// found: no gap may be open there, while gaps are open inside it. (Below the
+// crotch the constructor also states it; above the armpits it is the tracks'
+// own start that keeps them closed.)
+TEST(ArmGaps, NoGapIsOpenOutsideTheBand) {
+  const std::vector<sf::PhantomSizes> population = sf::samplePopulation(8, 2009);
+  sf::ScanOptions o;
+  o.seed = 7;
+  const sf::PhantomScan s = sf::makePhantomScan(population[6], o);
+  const sf::Landmarks lm = sf::detectLandmarks(s.truth.bodyPoints, 1670);
+  const sf::ArmGaps gaps(s.truth.bodyPoints, lm);
+  const sf::ArmGaps::Band band = sf::ArmGaps::band(lm);
+  size_t openInside = 0, openOutside = 0;
+  for (double z = band.low - 200; z < band.high + 200; z += 0.05)
+    for (int side : {+1, -1}) {
+      const bool open = !std::isnan(gaps.centreAt(side, z));
+      (band.contains(z) ? openInside : openOutside) += open;
+    }
+  EXPECT_GT(openInside, 1000u);  // gaps over most of the armpit-crotch span on both sides
+  EXPECT_EQ(openOutside, 0u);
+  EXPECT_TRUE(std::isnan(sf::ArmGaps().centreAt(+1, band.low + 10)));  // none: closed everywhere
 }
