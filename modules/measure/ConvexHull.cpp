@@ -27,17 +27,44 @@ float fromOrderedBits(uint32_t u) {
   return f;
 }
 
+// Each distinct key of `in` once, in their first order, into `out`: an open
+// addressing table (0 = free; the key 0, a NaN pair, is kept apart).
+void distinctKeys(const std::vector<uint64_t>& in, std::vector<uint64_t>& out, std::vector<uint64_t>& table) {
+  size_t capacity = 16;
+  while (capacity < 2 * in.size()) capacity <<= 1;
+  table.assign(capacity, 0);
+  out.clear();
+  bool zero = false;
+  for (const uint64_t key : in) {
+    if (key == 0) {
+      if (!zero) out.push_back(0);
+      zero = true;
+      continue;
+    }
+    size_t slot = size_t((key * 0x9E3779B97F4A7C15ull) >> 32) & (capacity - 1);
+    while (table[slot] != 0 && table[slot] != key) slot = (slot + 1) & (capacity - 1);
+    if (table[slot] == 0) {
+      table[slot] = key;
+      out.push_back(key);
+    }
+  }
+}
+
 // The points sorted by x then y, without repeats. Through 64-bit keys: the
 // sort of every section's points is most of the measure step's time, and
 // integer keys sort about three times faster than float pairs
-// (docs/measurements.md "Speed").
+// (docs/measurements.md "Speed"). A mesh section holds every point twice
+// (the two faces of each cut edge), apart: the repeats are dropped before
+// the sort, which then sorts half as many (3.5 instead of 6.6 us for the
+// ~290 points of the dense scan's sections; docs/performance.md "resample
+// and measure, session 8").
 void sortDistinct(const std::vector<Vec2>& points, std::vector<Vec2>& out) {
-  thread_local std::vector<uint64_t> keys;  // reused: no allocation per section
-  keys.resize(points.size());
+  thread_local std::vector<uint64_t> all, keys, table;  // reused: no allocation per section
+  all.resize(points.size());
   for (size_t i = 0; i < points.size(); ++i)
-    keys[i] = uint64_t(orderedBits(points[i].x())) << 32 | orderedBits(points[i].y());
+    all[i] = uint64_t(orderedBits(points[i].x())) << 32 | orderedBits(points[i].y());
+  distinctKeys(all, keys, table);
   std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   out.resize(keys.size());
   for (size_t i = 0; i < keys.size(); ++i)
     out[i] = Vec2(fromOrderedBits(uint32_t(keys[i] >> 32)), fromOrderedBits(uint32_t(keys[i])));

@@ -83,6 +83,14 @@ void BM_LandmarkDragRerunDense320k(benchmark::State& s) {
   }
 }
 
+// Measure alone on the dense scan's body mesh (what process measures; the
+// sections of a real mesh sort unlike bench_measure's tubes).
+void BM_MeasureDense320k(benchmark::State& s) {
+  const auto& b = denseBody();
+  const BodyMesh mesh = buildMesh(resample(slice(b.points, b.labels, b.landmarks), b.points), b.landmarks);
+  for (auto _ : s) benchmark::DoNotOptimize(measureMesh(mesh.vertices, mesh.faces, mesh.part, &b.landmarks));
+}
+
 void runAll(benchmark::State& s, const testdata::Body& b) {
   for (auto _ : s) {
     const RingStack r = resample(slice(b.points, b.labels, b.landmarks), b.points);
@@ -101,6 +109,7 @@ BENCHMARK(BM_Resample)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ResampleDense320k)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Mesh)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SliceResampleMesh)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MeasureDense320k)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LandmarkDragRerunDense320k)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SliceResampleMeshDense320k)->Unit(benchmark::kMillisecond);
 
