@@ -71,6 +71,33 @@ struct SectorSurface {
   const PolarPoint* end(int k) const { return begin(k) + size[size_t(k)]; }
 };
 
+// A sector's points by ascending radius. Up to 16 points (nearly every
+// sector) by counting each one's rank, ties in their order: the order
+// std::sort gives there (an insertion sort, stable) without its branches,
+// which mispredicted on every other point; more by std::sort itself.
+void sortByRadius(PolarPoint* pts, size_t n) {
+  constexpr size_t kSmall = 16;
+  if (n > kSmall) {
+    std::sort(pts, pts + n, [](const PolarPoint& a, const PolarPoint& b) { return a.radius < b.radius; });
+    return;
+  }
+  // Keys (radius bits, position): a radius >= 0 orders as its bits do, and
+  // the position breaks ties as a stable sort does.
+  PolarPoint copy[kSmall];
+  uint64_t key[kSmall];
+  for (size_t i = 0; i < n; ++i) {
+    copy[i] = pts[i];
+    uint32_t bits;
+    std::memcpy(&bits, &pts[i].radius, sizeof bits);
+    key[i] = uint64_t(bits) << 4 | i;
+  }
+  for (size_t i = 0; i < n; ++i) {
+    size_t rank = 0;
+    for (size_t j = 0; j < n; ++j) rank += size_t(key[j] < key[i]);
+    pts[rank] = copy[i];
+  }
+}
+
 // lround(q) % rays for an angle in sectors q >= 0 (polarAngle's range), without
 // the libm call and the division: q + 0.5 is exact in double, so its floor is
 // lround's value; q <= rays, so the wrap is one subtraction.
@@ -99,7 +126,7 @@ SectorSurface outerLayers(const std::vector<PolarPoint>& polar, int rays, float 
     PolarPoint* pts = s.points.data() + s.first[size_t(k)];
     const size_t n = next[size_t(k)] - s.first[size_t(k)];
     if (n == 0) { ++s.emptyRays; continue; }
-    std::sort(pts, pts + n, [](const PolarPoint& a, const PolarPoint& b) { return a.radius < b.radius; });
+    sortByRadius(pts, n);
     size_t start = 0;
     for (size_t j = 1; j < n; ++j)
       if (pts[j].radius - pts[j - 1].radius > gapMm) start = j;
