@@ -54,13 +54,21 @@ TEST(Segmenter, RefusesLandmarksThatLeaveAPartEmpty) {
 }
 
 // A heavy torso beside close arms: below the armpits the gap narrows to about
-// 7 mm (the demo's phantom07). The arm's inner side is arm there, not torso:
-// on the torso it widens the bust by 12 mm.
+// 7 mm (the demo's phantom07).
+static const sf::PhantomScan& closeArmsScan() {
+  static const sf::PhantomScan scan = [] {
+    const std::vector<sf::PhantomSizes> population = sf::samplePopulation(8, 2009);
+    sf::ScanOptions o;
+    o.seed = 7;
+    return sf::makePhantomScan(population[6], o);
+  }();
+  return scan;
+}
+
+// The arm's inner side is arm beside the narrow gap, not torso: on the torso
+// it widens the bust by 12 mm.
 TEST(Segmenter, NarrowArmGapKeepsTheArmOffTheTorso) {
-  const std::vector<sf::PhantomSizes> population = sf::samplePopulation(8, 2009);
-  sf::ScanOptions o;
-  o.seed = 7;
-  const sf::PhantomScan s = sf::makePhantomScan(population[6], o);
+  const sf::PhantomScan& s = closeArmsScan();
   const sf::Landmarks lm = sf::detectLandmarks(s.truth.bodyPoints, 1670);
   const sf::PartLabels labels = sf::segmentBody(s.truth.bodyPoints, lm);
   const double armpitZ = s.truth.landmarksBody.leftArmpit.position.z();
@@ -87,10 +95,7 @@ TEST(Segmenter, NarrowArmGapKeepsTheArmOffTheTorso) {
 // crotch the constructor also states it; above the armpits it is the tracks'
 // own start that keeps them closed.)
 TEST(ArmGaps, NoGapIsOpenOutsideTheBand) {
-  const std::vector<sf::PhantomSizes> population = sf::samplePopulation(8, 2009);
-  sf::ScanOptions o;
-  o.seed = 7;
-  const sf::PhantomScan s = sf::makePhantomScan(population[6], o);
+  const sf::PhantomScan& s = closeArmsScan();
   const sf::Landmarks lm = sf::detectLandmarks(s.truth.bodyPoints, 1670);
   const sf::ArmGaps gaps(s.truth.bodyPoints, lm);
   const sf::ArmGaps::Band band = sf::ArmGaps::band(lm);
