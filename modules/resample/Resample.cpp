@@ -543,15 +543,36 @@ private:
   uint64_t h_ = 0xcbf29ce484222325ull;
 };
 
+// `bytes` of `data` into `d`, as 64-bit words dealt to four digests in turn
+// and then their values: one digest's multiply waits on its last, so four
+// side by side run about four times faster (a scan's positions took 0.8 ms
+// on one core before every resample).
+void addBytes(Digest& d, const void* data, size_t bytes) {
+  const unsigned char* p = static_cast<const unsigned char*>(data);
+  auto word = [p](size_t at) {
+    uint64_t w;
+    std::memcpy(&w, p + at, sizeof w);
+    return w;
+  };
+  std::array<Digest, 4> lane;
+  size_t i = 0;
+  for (; i + 32 <= bytes; i += 32)
+    for (size_t k = 0; k < 4; ++k) lane[k].add(word(i + 8 * k));
+  for (; i + 8 <= bytes; i += 8) lane[0].add(word(i));
+  uint64_t tail = 0;
+  if (i < bytes) std::memcpy(&tail, p + i, bytes - i);
+  lane[1].add(tail);
+  d.add(uint64_t(bytes));
+  for (const Digest& l : lane) d.add(l.value());
+}
+
 // Every position, in order: read once and in sequence (hashing each slab's
 // points where they lie in memory costs as much as resampling a part).
 uint64_t pointsDigest(const std::vector<Vec3>& pts) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(float), "positions are packed floats");
   Digest d;
   d.add(uint64_t(pts.size()));
-  const float* f = pts.empty() ? nullptr : pts.front().data();
-  const size_t n = 3 * pts.size();
-  for (size_t i = 0; i + 1 < n; i += 2) d.add(f[i], f[i + 1]);
-  if (n % 2) d.add(f[n - 1]);
+  if (!pts.empty()) addBytes(d, pts.data(), pts.size() * sizeof(Vec3));
   return d.value();
 }
 
@@ -575,10 +596,7 @@ uint64_t partSourceKey(const PartContours& pc, uint64_t positions, const Resampl
   for (const Slab& slab : pc.slabs) {
     d.add(slab.level);
     d.add(uint64_t(slab.points.size()));
-    const size_t n = slab.points.size();
-    for (size_t j = 0; j + 1 < n; j += 2)
-      d.add(uint64_t(uint32_t(slab.points[j])) << 32 | uint32_t(slab.points[j + 1]));
-    if (n % 2) d.add(uint64_t(uint32_t(slab.points[n - 1])));
+    if (!slab.points.empty()) addBytes(d, slab.points.data(), slab.points.size() * sizeof(int32_t));
   }
   return d.value();
 }
