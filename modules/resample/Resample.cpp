@@ -9,6 +9,9 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 namespace sf {
 namespace {
@@ -19,6 +22,7 @@ struct PolarPoint {
   float angle;   // radians in [0, 2 pi) from u towards v
   float radius;  // mm from the slab centre
 };
+static_assert(sizeof(PolarPoint) == 2 * sizeof(float), "polarOfFour writes angle, radius pairs");
 
 // One slab seen in its plane: 2D coordinates and the raw (unsmoothed) centre.
 struct PlanarSlab {
@@ -67,13 +71,49 @@ struct SectorSurface {
   const PolarPoint* end(int k) const { return begin(k) + size[size_t(k)]; }
 };
 
+// A sector's points by ascending radius. Up to 16 points (nearly every
+// sector) by counting each one's rank, ties in their order: the order
+// std::sort gives there (an insertion sort, stable) without its branches,
+// which mispredicted on every other point; more by std::sort itself.
+void sortByRadius(PolarPoint* pts, size_t n) {
+  constexpr size_t kSmall = 16;
+  if (n > kSmall) {
+    std::sort(pts, pts + n, [](const PolarPoint& a, const PolarPoint& b) { return a.radius < b.radius; });
+    return;
+  }
+  // Keys (radius bits, position): a radius >= 0 orders as its bits do, and
+  // the position breaks ties as a stable sort does.
+  PolarPoint copy[kSmall];
+  uint64_t key[kSmall];
+  for (size_t i = 0; i < n; ++i) {
+    copy[i] = pts[i];
+    uint32_t bits;
+    std::memcpy(&bits, &pts[i].radius, sizeof bits);
+    key[i] = uint64_t(bits) << 4 | i;
+  }
+  for (size_t i = 0; i < n; ++i) {
+    size_t rank = 0;
+    for (size_t j = 0; j < n; ++j) rank += size_t(key[j] < key[i]);
+    pts[rank] = copy[i];
+  }
+}
+
+// lround(q) % rays for an angle in sectors q >= 0 (polarAngle's range), without
+// the libm call and the division: q + 0.5 is exact in double, so its floor is
+// lround's value; q <= rays, so the wrap is one subtraction.
+inline int nearestSector(float q, int rays) {
+  int s = int(double(q) + 0.5);
+  if (s >= rays) s = s < 2 * rays ? s - rays : s % rays;
+  return s;
+}
+
 SectorSurface outerLayers(const std::vector<PolarPoint>& polar, int rays, float gapMm) {
   SectorSurface s;
   const float sector = 2.f * kPi / float(rays);
   std::vector<int> sectorOf(polar.size());
   s.first.assign(size_t(rays) + 1, 0);
   for (size_t i = 0; i < polar.size(); ++i) {
-    sectorOf[i] = int(std::lround(polar[i].angle / sector)) % rays;
+    sectorOf[i] = nearestSector(polar[i].angle / sector, rays);
     ++s.first[size_t(sectorOf[i]) + 1];
   }
   for (int k = 0; k < rays; ++k) s.first[size_t(k) + 1] += s.first[size_t(k)];
@@ -86,7 +126,7 @@ SectorSurface outerLayers(const std::vector<PolarPoint>& polar, int rays, float 
     PolarPoint* pts = s.points.data() + s.first[size_t(k)];
     const size_t n = next[size_t(k)] - s.first[size_t(k)];
     if (n == 0) { ++s.emptyRays; continue; }
-    std::sort(pts, pts + n, [](const PolarPoint& a, const PolarPoint& b) { return a.radius < b.radius; });
+    sortByRadius(pts, n);
     size_t start = 0;
     for (size_t j = 1; j < n; ++j)
       if (pts[j].radius - pts[j - 1].radius > gapMm) start = j;
@@ -105,43 +145,88 @@ struct WindowSums {
   bool before = false, after = false;
 };
 
-// Every ray's window sums in one pass over the points: each point adds to the
-// rays within the window of it. Its weight for ray k + j (k: its own sector) is
-// exp(-(a - j S)^2 / 2 sigma^2) with a its angle from its sector's ray and S
-// the sector: exp(-a^2 / 2 sigma^2) (exp(a S / sigma^2))^j exp(-j^2 S^2 / 2 sigma^2),
-// two exponentials per point instead of one per point and ray.
+// The window in radians and how many sectors it reaches either side of a ray.
+struct WindowReach {
+  double sector, window;
+  int reach;
+};
+WindowReach windowReach(const ResampleOptions& o) {
+  WindowReach w;
+  w.sector = 2.0 * double(kPi) / double(o.rays);
+  w.window = double(o.windowDeg) * double(kPi) / 180.0;
+  w.reach = int(std::ceil(w.window / w.sector));
+  return w;
+}
+
+// One ray's sums from one sector's n points (a: their angles from the
+// sector's ray, w: their weights for this ray, advanced by g to the next
+// ray's). The sums live in registers over the sector's points instead of
+// being read and written back for every point and ray.
+void addSector(WindowSums& ws, size_t n, const double* a, double* w, const double* g, const PolarPoint* points,
+               double shift, double offset, double sector, double window) {
+  double s0 = ws.s[0], s1 = ws.s[1], s2 = ws.s[2], s3 = ws.s[3], s4 = ws.s[4];
+  double t0 = ws.t[0], t1 = ws.t[1], t2 = ws.t[2];
+  int count = ws.count;
+  bool before = ws.before, after = ws.after;
+  for (size_t i = 0; i < n; ++i) {
+    const double dphi = a[i] - offset;
+    if (std::fabs(dphi) <= window) {
+      before |= dphi <= 0.5 * sector;
+      after |= dphi >= -0.5 * sector;
+      const double x = dphi / window, r = points[i].radius;
+      double xk = w[i] * shift;
+      s0 += xk, t0 += xk * r, xk *= x;
+      s1 += xk, t1 += xk * r, xk *= x;
+      s2 += xk, t2 += xk * r, xk *= x;
+      s3 += xk, xk *= x;
+      s4 += xk;
+      ++count;
+    }
+    w[i] *= g[i];
+  }
+  ws.s[0] = s0, ws.s[1] = s1, ws.s[2] = s2, ws.s[3] = s3, ws.s[4] = s4;
+  ws.t[0] = t0, ws.t[1] = t1, ws.t[2] = t2;
+  ws.count = count;
+  ws.before = before, ws.after = after;
+}
+
+// Every ray's window sums: each point adds to the rays within the window of
+// it. Its weight for ray k + j (k: its own sector) is exp(-(a - j S)^2 / 2
+// sigma^2) with a its angle from its sector's ray and S the sector:
+// exp(-a^2 / 2 sigma^2) (exp(a S / sigma^2))^j exp(-j^2 S^2 / 2 sigma^2), two
+// exponentials per point instead of one per point and ray. Each ray gets its
+// sectors' points in the order of the sectors, then of the points (the
+// window reaches less than half a turn: checkOptions), as one pass over the
+// points did.
 std::vector<WindowSums> gatherWindows(const SectorSurface& surface, int rays, const ResampleOptions& o) {
-  const double sector = 2.0 * double(kPi) / double(rays);
-  const double window = double(o.windowDeg) * double(kPi) / 180.0;
+  const auto [sector, window, reach] = windowReach(o);
   const double sigma2 = 0.25 * window * window;  // sigma = half the window
-  const int reach = int(std::ceil(window / sector));
   std::vector<double> shiftWeight(size_t(2 * reach + 1));  // exp(-j^2 S^2 / 2 sigma^2)
   for (int j = -reach; j <= reach; ++j)
     shiftWeight[size_t(j + reach)] = std::exp(-0.5 * double(j * j) * sector * sector / sigma2);
   std::vector<WindowSums> sums(static_cast<size_t>(rays));
+  size_t largest = 0;
+  for (int k = 0; k < rays; ++k) largest = std::max(largest, size_t(surface.end(k) - surface.begin(k)));
+  std::vector<double> a(largest), w(largest), g(largest);  // per point of the sector, sized once
   for (int k = 0; k < rays; ++k) {
     const double theta = double(k) * sector;
-    for (const PolarPoint* it = surface.begin(k); it != surface.end(k); ++it) {
-      double a = double(it->angle) - theta;
+    const PolarPoint* points = surface.begin(k);
+    const size_t n = size_t(surface.end(k) - points);
+    for (size_t i = 0; i < n; ++i) {
+      double ai = double(points[i].angle) - theta;
       // Sector 0 holds angles near 2 pi; no other a is near +-pi, so this is
       // a -= 2 pi round(a / 2 pi) without the division and the call.
-      if (a > double(kPi)) a -= 2.0 * double(kPi);
-      const double g = std::exp(a * sector / sigma2);
-      double w = std::exp((-0.5 * a * a - double(reach) * a * sector) / sigma2);  // exp(-a^2/2s^2) g^-reach
-      for (int j = -reach; j <= reach; ++j, w *= g) {
-        const double dphi = a - double(j) * sector;
-        if (std::fabs(dphi) > window) continue;
-        WindowSums& ws = sums[size_t(((k + j) % rays + rays) % rays)];
-        ws.before |= dphi <= 0.5 * sector;
-        ws.after |= dphi >= -0.5 * sector;
-        const double x = dphi / window;
-        double xk = w * shiftWeight[size_t(j + reach)];
-        for (int p = 0; p < 5; ++p, xk *= x) {
-          ws.s[p] += xk;
-          if (p < 3) ws.t[p] += xk * it->radius;
-        }
-        ++ws.count;
-      }
+      if (ai > double(kPi)) ai -= 2.0 * double(kPi);
+      a[i] = ai;
+      g[i] = std::exp(ai * sector / sigma2);
+      w[i] = std::exp((-0.5 * ai * ai - double(reach) * ai * sector) / sigma2);  // exp(-a^2/2s^2) g^-reach
+    }
+    for (int j = -reach; j <= reach; ++j) {
+      int ray = k + j;
+      ray += ray < 0 ? rays : 0;
+      ray -= ray >= rays ? rays : 0;
+      addSector(sums[size_t(ray)], n, a.data(), w.data(), g.data(), points, shiftWeight[size_t(j + reach)],
+                double(j) * sector, sector, window);
     }
   }
   return sums;
@@ -194,8 +279,65 @@ float rayRadius(const WindowSums& ws, const ResampleOptions& o) {
 void checkOptions(const ResampleOptions& o) {
   if (o.rays < 8) throwBadUsage("resample: at least 8 rays are needed, got " + std::to_string(o.rays));
   if (!(o.windowDeg > 0.f)) throwBadUsage("resample: the angular window must be > 0 degrees");
+  // A ray's window may not meet itself round the ring (gatherWindows).
+  if (2 * windowReach(o).reach + 1 > o.rays)
+    throwBadUsage("resample: an angular window of +-" + std::to_string(o.windowDeg) +
+                  " degrees reaches round the ring of " + std::to_string(o.rays) + " rays");
   if (o.minWindowPoints < 1) throwBadUsage("resample: minWindowPoints must be >= 1");
 }
+
+// polarAngle: the first octant's atan by an odd minimax polynomial, folded
+// out (libm's atanf was a sixth of the resampling time). Selects instead of
+// branches and inline, so that a loop over points runs on whole vectors; the
+// same float operations in the same order as the branching form.
+inline float angleOf(float y, float x) {
+  const float ax = std::fabs(x), ay = std::fabs(y);
+  const float hi = std::max(ax, ay), lo = std::min(ax, ay);
+  const float t = lo / hi, t2 = t * t;  // NaN for the origin, not used
+  float a = t * (0.99999611f +
+                 t2 * (-0.33317369f +
+                       t2 * (0.19807818f + t2 * (-0.13233333f + t2 * (0.07962333f + t2 * (-0.03360383f + t2 * 0.00681165f))))));
+  a = ay > ax ? 0.5f * kPi - a : a;
+  a = x < 0.f ? kPi - a : a;
+  a = y < 0.f ? 2.f * kPi - a : a;
+  return hi == 0.f ? 0.f : a;
+}
+
+#ifdef __SSE2__
+// angleOf and the radius (Eigen's norm: sqrt(x * x + y * y)) of four points
+// at once, the same float operations in the same order (so the same bits):
+// the scalar loop was a quarter of the resampling time, one latency chain
+// of the polynomial per point. `uv`: x0 y0 .. x3 y3; `out`: angle, radius x 4.
+inline void polarOfFour(const float* uv, const Vec2& centre, float* out) {
+  const __m128 c = _mm_setr_ps(centre.x(), centre.y(), centre.x(), centre.y());
+  const __m128 p01 = _mm_sub_ps(_mm_loadu_ps(uv), c), p23 = _mm_sub_ps(_mm_loadu_ps(uv + 4), c);
+  const __m128 x = _mm_shuffle_ps(p01, p23, _MM_SHUFFLE(2, 0, 2, 0));
+  const __m128 y = _mm_shuffle_ps(p01, p23, _MM_SHUFFLE(3, 1, 3, 1));
+  const __m128 signless = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+  const __m128 ax = _mm_and_ps(x, signless), ay = _mm_and_ps(y, signless);
+  const __m128 hi = _mm_max_ps(ax, ay), lo = _mm_min_ps(ax, ay);
+  const __m128 t = _mm_div_ps(lo, hi), t2 = _mm_mul_ps(t, t);
+  auto mad = [&](__m128 acc, float coefficient) { return _mm_add_ps(_mm_set1_ps(coefficient), _mm_mul_ps(t2, acc)); };
+  __m128 poly = _mm_set1_ps(0.00681165f);
+  poly = mad(poly, -0.03360383f);
+  poly = mad(poly, 0.07962333f);
+  poly = mad(poly, -0.13233333f);
+  poly = mad(poly, 0.19807818f);
+  poly = mad(poly, -0.33317369f);
+  poly = _mm_add_ps(_mm_set1_ps(0.99999611f), _mm_mul_ps(t2, poly));
+  __m128 a = _mm_mul_ps(t, poly);
+  auto select = [](__m128 mask, __m128 yes, __m128 no) {
+    return _mm_or_ps(_mm_and_ps(mask, yes), _mm_andnot_ps(mask, no));
+  };
+  a = select(_mm_cmpgt_ps(ay, ax), _mm_sub_ps(_mm_set1_ps(0.5f * kPi), a), a);
+  a = select(_mm_cmplt_ps(x, _mm_setzero_ps()), _mm_sub_ps(_mm_set1_ps(kPi), a), a);
+  a = select(_mm_cmplt_ps(y, _mm_setzero_ps()), _mm_sub_ps(_mm_set1_ps(2.f * kPi), a), a);
+  a = _mm_andnot_ps(_mm_cmpeq_ps(hi, _mm_setzero_ps()), a);
+  const __m128 r = _mm_sqrt_ps(_mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y)));
+  _mm_storeu_ps(out, _mm_unpacklo_ps(a, r));
+  _mm_storeu_ps(out + 4, _mm_unpackhi_ps(a, r));
+}
+#endif
 
 // One slab in its plane, or an empty slab when it has no finite point.
 PlanarSlab slabInPlane(const Slab& slab, const PartContours& pc, const RayFrame& f,
@@ -226,13 +368,22 @@ struct SlabRays {
   int valid = 0, emptyRays = 0, multiHitRays = 0;
 };
 
-SlabRays raysOfSlab(const PlanarSlab& slab, const Vec2& centre, const ResampleOptions& o) {
-  std::vector<PolarPoint> polar;
-  polar.reserve(slab.uv.size());
-  for (const Vec2& p : slab.uv) {
-    const Vec2 d = p - centre;
-    polar.push_back({polarAngle(d.y(), d.x()), d.norm()});
+// Every point's angle and radius round the centre.
+std::vector<PolarPoint> polarPoints(const std::vector<Vec2>& uv, const Vec2& centre) {
+  std::vector<PolarPoint> polar(uv.size());
+  size_t i = 0;
+#ifdef __SSE2__
+  for (; i + 4 <= uv.size(); i += 4) polarOfFour(uv[i].data(), centre, &polar[i].angle);
+#endif
+  for (; i < uv.size(); ++i) {
+    const Vec2 d = uv[i] - centre;
+    polar[i] = {angleOf(d.y(), d.x()), d.norm()};
   }
+  return polar;
+}
+
+SlabRays raysOfSlab(const PlanarSlab& slab, const Vec2& centre, const ResampleOptions& o) {
+  const std::vector<PolarPoint> polar = polarPoints(slab.uv, centre);
   const SectorSurface surface = outerLayers(polar, o.rays, o.starGapMm);
   SlabRays out;
   out.radii.resize(size_t(o.rays));
@@ -351,21 +502,7 @@ std::vector<PartRings> resampleParts(std::vector<PartWork>& work, const std::vec
 
 }  // namespace
 
-// The first octant's atan by an odd minimax polynomial, folded out: libm's
-// atanf was a sixth of the resampling time.
-float polarAngle(float y, float x) {
-  const float ax = std::fabs(x), ay = std::fabs(y);
-  const float hi = std::max(ax, ay), lo = std::min(ax, ay);
-  if (hi == 0.f) return 0.f;
-  const float t = lo / hi, t2 = t * t;
-  float a = t * (0.99999611f +
-                 t2 * (-0.33317369f +
-                       t2 * (0.19807818f + t2 * (-0.13233333f + t2 * (0.07962333f + t2 * (-0.03360383f + t2 * 0.00681165f))))));
-  if (ay > ax) a = 0.5f * kPi - a;
-  if (x < 0.f) a = kPi - a;
-  if (y < 0.f) a = 2.f * kPi - a;
-  return a;
-}
+float polarAngle(float y, float x) { return angleOf(y, x); }
 
 RayFrame rayFrame(const Vec3& axis, const Vec3& reference) {
   RayFrame f;
@@ -406,15 +543,36 @@ private:
   uint64_t h_ = 0xcbf29ce484222325ull;
 };
 
+// `bytes` of `data` into `d`, as 64-bit words dealt to four digests in turn
+// and then their values: one digest's multiply waits on its last, so four
+// side by side run about four times faster (a scan's positions took 0.8 ms
+// on one core before every resample).
+void addBytes(Digest& d, const void* data, size_t bytes) {
+  const unsigned char* p = static_cast<const unsigned char*>(data);
+  auto word = [p](size_t at) {
+    uint64_t w;
+    std::memcpy(&w, p + at, sizeof w);
+    return w;
+  };
+  std::array<Digest, 4> lane;
+  size_t i = 0;
+  for (; i + 32 <= bytes; i += 32)
+    for (size_t k = 0; k < 4; ++k) lane[k].add(word(i + 8 * k));
+  for (; i + 8 <= bytes; i += 8) lane[0].add(word(i));
+  uint64_t tail = 0;
+  if (i < bytes) std::memcpy(&tail, p + i, bytes - i);
+  lane[1].add(tail);
+  d.add(uint64_t(bytes));
+  for (const Digest& l : lane) d.add(l.value());
+}
+
 // Every position, in order: read once and in sequence (hashing each slab's
 // points where they lie in memory costs as much as resampling a part).
 uint64_t pointsDigest(const std::vector<Vec3>& pts) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(float), "positions are packed floats");
   Digest d;
   d.add(uint64_t(pts.size()));
-  const float* f = pts.empty() ? nullptr : pts.front().data();
-  const size_t n = 3 * pts.size();
-  for (size_t i = 0; i + 1 < n; i += 2) d.add(f[i], f[i + 1]);
-  if (n % 2) d.add(f[n - 1]);
+  if (!pts.empty()) addBytes(d, pts.data(), pts.size() * sizeof(Vec3));
   return d.value();
 }
 
@@ -438,10 +596,7 @@ uint64_t partSourceKey(const PartContours& pc, uint64_t positions, const Resampl
   for (const Slab& slab : pc.slabs) {
     d.add(slab.level);
     d.add(uint64_t(slab.points.size()));
-    const size_t n = slab.points.size();
-    for (size_t j = 0; j + 1 < n; j += 2)
-      d.add(uint64_t(uint32_t(slab.points[j])) << 32 | uint32_t(slab.points[j + 1]));
-    if (n % 2) d.add(uint64_t(uint32_t(slab.points[n - 1])));
+    if (!slab.points.empty()) addBytes(d, slab.points.data(), slab.points.size() * sizeof(int32_t));
   }
   return d.value();
 }
