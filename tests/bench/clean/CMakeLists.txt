@@ -5,7 +5,7 @@
 if(EXISTS "${SF_SHARED_DATA_DIR}/bench")
   sf_add_benchmark(bench_clean SOURCES BenchClean.cpp DEPS sf::clean sf::phantom sf::io sf_test_support)
   add_executable(clean_eval CleanEval.cpp)
-  target_link_libraries(clean_eval PRIVATE sf::clean sf::phantom sf_test_support)
+  target_link_libraries(clean_eval PRIVATE sf::clean sf::phantom sf::io sf_test_support)
   target_compile_definitions(clean_eval PRIVATE SF_SHARED_DATA_DIR="${SF_SHARED_DATA_DIR}")
   set_target_properties(clean_eval PROPERTIES AUTOMOC OFF)
   sf_set_warnings(clean_eval)

@@ -3,16 +3,21 @@
 // added (phantom/ScanDegrader), and saves every result or compares them with
 // a saved run: point causes, floor plane, noise, spacing and the noise-reduced
 // body points. A change made for speed must keep them (docs/performance.md).
+// Also every public scan as it is (f001..f030) and the scans of
+// scripts/degraded-scans.sh found in /tmp/sf-degraded (or $SF_DEGRADED_DIR).
 //   clean_eval save DIR       results of this build to DIR
 //   clean_eval compare DIR    this build's results against DIR's
 #include "DegradedVariants.h"
 #include "GroundTruth.h"
 #include "clean/ScanCleaner.h"
+#include "io/ScanReader.h"
 #include "phantom/ScanDegrader.h"
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -110,30 +115,44 @@ int main(int argc, char** argv) {
   const bool saving = std::string(argv[1]) == "save";
   const std::filesystem::path dir = argv[2];
   std::filesystem::create_directories(dir);
+  // Cleans one cloud, then saves or compares its results under the name.
+  auto evaluate = [&](std::string name, const std::vector<sf::Vec3>& points) {
+    const auto start = std::chrono::steady_clock::now();
+    const Saved now = fromCleaning(sf::cleanScan(points));
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    for (char& ch : name)  // a file name
+      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '-') ch = '_';
+    if (saving) {
+      save(dir / (name + ".clean"), now);
+      std::printf("%-22s %7.1f ms saved\n", name.c_str(), ms);
+    } else {
+      compare(name, load(dir / (name + ".clean")), now, ms);
+    }
+    std::fflush(stdout);
+  };
   try {
     for (const std::string id : {"dense", "f001", "f007", "f013", "f022", "f030"}) {
       const sf::test::GroundTruth gt =
           id == "dense" ? sf::test::loadGroundTruth(id, std::string(SF_SHARED_DATA_DIR) + "/bench")
                         : sf::test::loadGroundTruth(id);
       const sf::Vec3d floorPoint = sf::test::canonicalToScan(gt, sf::Vec3::Zero()).cast<double>();
-      for (const sf::test::DegradedVariant& variant : sf::test::degradedVariants()) {
-        const std::vector<sf::Vec3> points =
-            sf::degradeScan(gt.scan, gt.upInScan.cast<double>(), floorPoint, variant.options).cloud.points;
-        const auto start = std::chrono::steady_clock::now();
-        const Saved now = fromCleaning(sf::cleanScan(points));
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        std::string name = id + "-" + variant.name;
-        for (char& ch : name)  // a file name
-          if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '-') ch = '_';
-        if (saving) {
-          save(dir / (name + ".clean"), now);
-          std::printf("%-22s %7.1f ms saved\n", name.c_str(), ms);
-        } else {
-          compare(name, load(dir / (name + ".clean")), now, ms);
-        }
-        std::fflush(stdout);
-      }
+      for (const sf::test::DegradedVariant& variant : sf::test::degradedVariants())
+        evaluate(id + "-" + variant.name,
+                 sf::degradeScan(gt.scan, gt.upInScan.cast<double>(), floorPoint, variant.options).cloud.points);
     }
+    for (const std::string& id : sf::test::populationIds())
+      evaluate(id + "-scan", sf::test::loadGroundTruth(id).scan.points);
+    const char* degraded = std::getenv("SF_DEGRADED_DIR");
+    const std::filesystem::path files = degraded ? degraded : "/tmp/sf-degraded";
+    std::vector<std::filesystem::path> plys;
+    if (std::filesystem::is_directory(files))
+      for (const auto& entry : std::filesystem::directory_iterator(files))
+        if (const std::string f = entry.path().filename().string();
+            f.size() > 9 && f.compare(f.size() - 9, 9, ".scan.ply") == 0)
+          plys.push_back(entry.path());
+    std::sort(plys.begin(), plys.end());
+    for (const std::filesystem::path& ply : plys)
+      evaluate("file-" + ply.filename().string(), sf::io::readScan(ply.string()).points);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "clean_eval: %s\n", e.what());
     return 3;
