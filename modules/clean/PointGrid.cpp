@@ -185,6 +185,7 @@ void PointGrid::build(size_t candidates, ForEachIndex&& forEachInserted) {
       }
     }
   });
+  cellKey_.insert(cellKey_.end(), kKeyPadding, kEmpty);  // for forEachCell's walk
 }
 
 int64_t PointGrid::findCell(uint64_t key) const {
@@ -200,8 +201,8 @@ int64_t PointGrid::findCell(uint64_t key) const {
 // neighbours in the key order too.
 CellList PointGrid::cellsAround(const Coord& c) const {
   CellList out;
-  if (cellKey_.empty()) return out;
-  const int64_t last = int64_t(cellKey_.size()) - 1;
+  if (cellCount() == 0) return out;
+  const int64_t last = int64_t(cellCount()) - 1;
   for (int64_t dx = -1; dx <= 1; ++dx)
     for (int64_t dy = -1; dy <= 1; ++dy) {
       const Coord m{c.x + dx, c.y + dy, c.z};

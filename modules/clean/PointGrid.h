@@ -89,7 +89,8 @@ private:
   std::vector<uint32_t> order_;        // point indices, grouped by cell
   std::vector<Vec3> position_;         // points[order_[k]]
   std::vector<uint32_t> cellStart_;    // cell c holds order_[cellStart_[c] .. cellStart_[c+1])
-  std::vector<uint64_t> cellKey_;      // ascending
+  std::vector<uint64_t> cellKey_;      // ascending, then kKeyPadding keys above all
+  static constexpr size_t kKeyPadding = 3;
   std::vector<int32_t> pointCell_;
   // Open addressing (linear probing, power-of-two size, key and cell side by
   // side): a node-based map made the neighbour look-ups the cleaning's largest cost.
@@ -110,9 +111,11 @@ void PointGrid::forEachCell(size_t first, size_t last, bool forwardOnly, F&& f) 
   for (int64_t dx = -1; dx <= 1; ++dx)
     for (int64_t dy = -1; dy <= 1; ++dy)
       if (!forwardOnly || dx > 0 || (dx == 0 && dy >= 0)) offset[columns++] = (dx * ny_ + dy) * nz_;
-  const size_t n = cellKey_.size();
+  const size_t n = cellCount();
   if (first >= last || last > n) return;
-  const uint64_t* keys = cellKey_.data();  // locals: the cursors stay in registers
+  // Locals: the cursors stay in registers. The keys end in kKeyPadding keys
+  // above every cell's, so the walk needs no bounds checks.
+  const uint64_t* keys = cellKey_.data();
   size_t cursor[9];
   for (int k = 0; k < columns; ++k)
     cursor[k] = size_t(std::lower_bound(keys, keys + n, uint64_t(int64_t(keys[first]) + offset[k]) - 1) - keys);
@@ -122,11 +125,19 @@ void PointGrid::forEachCell(size_t first, size_t last, bool forwardOnly, F&& f) 
     for (int k = 0; k < columns; ++k) {
       const uint64_t centre = uint64_t(key + offset[k]);
       // own column, forward: only the cell above
-      const uint64_t lo = forwardOnly && offset[k] == 0 ? centre + 1 : centre - 1;
+      const uint64_t lo = forwardOnly && offset[k] == 0 ? centre + 1 : centre - 1, hi = centre + 1;
+      // The cursor mostly moves by 0 to 2 cells (the next cell of a column):
+      // counted without branches, whose misses were most of the walk's time.
       size_t j = cursor[k];
-      while (j < n && keys[j] < lo) ++j;
+      j += keys[j] < lo;
+      j += keys[j] < lo;
+      if (keys[j] < lo) j = size_t(std::lower_bound(keys + j, keys + n, lo) - keys);
       cursor[k] = j;
-      for (size_t i = j; i < n && keys[i] <= centre + 1; ++i) list.cell[list.count++] = uint32_t(i);
+      // The (up to 3) cells from j with keys up to hi: each written, and counted when in.
+      for (size_t i = j; i < j + 3; ++i) {
+        list.cell[list.count] = uint32_t(i);
+        list.count += keys[i] <= hi;
+      }
     }
     f(c, list);
   }
