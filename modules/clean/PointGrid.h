@@ -131,7 +131,7 @@ void PointGrid::forEachCell(size_t first, size_t last, bool forwardOnly, F&& f) 
       size_t j = cursor[k];
       j += keys[j] < lo;
       j += keys[j] < lo;
-      if (keys[j] < lo) j = size_t(std::lower_bound(keys + j, keys + n, lo) - keys);
+      while (keys[j] < lo) ++j;  // a gap in the column: each cursor passes every key once in all
       cursor[k] = j;
       // The (up to 3) cells from j with keys up to hi: each written, and counted when in.
       for (size_t i = j; i < j + 3; ++i) {
