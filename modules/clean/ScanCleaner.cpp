@@ -94,8 +94,8 @@ struct UnionFind {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
   }
-  // The later root under the earlier: the cells are united in order, so the
-  // roots stay at the parts' first cells and the paths short.
+  // The later root under the earlier: a set's root is its first cell, and
+  // the paths stay short when the cells are united in order.
   void unite(uint32_t a, uint32_t b) {
     a = find(a), b = find(b);
     if (a != b) parent[std::max(a, b)] = std::min(a, b);
@@ -144,16 +144,36 @@ std::vector<CellBody> bodyPerCell(const std::vector<uint8_t>& cause, const Point
   return out;
 }
 
+// Unites the touching cells that hold body points (each touching pair once).
+// A set's root is its first cell whatever the order of the unions, so the
+// cell ranges unite their own pairs side by side (each writes only its own
+// cells' links: the roots of pairs within a range lie in it), and the pairs
+// that reach past their range's end are united afterwards.
+void uniteTouchingCells(const PointGrid& grid, const std::vector<CellBody>& body, UnionFind& uf) {
+  constexpr size_t kRanges = 8;
+  const size_t n = grid.cellCount();
+  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> across(kRanges);
+  parallelFor(kRanges, [&](size_t r) {
+    const size_t first = n * r / kRanges, last = n * (r + 1) / kRanges;
+    grid.forEachCell(first, last, true, [&](size_t c, const CellList& after) {
+      if (!body[c].count) return;
+      for (uint32_t m : after)
+        if (body[m].count) {
+          if (m < last) uf.unite(uint32_t(c), m);
+          else across[r].emplace_back(uint32_t(c), m);
+        }
+    });
+  });
+  for (const auto& pairs : across)
+    for (const auto& [a, b] : pairs) uf.unite(a, b);
+}
+
 // Connected components of the body points: grid cells that touch (26-neighbours),
 // in the order of their first cell.
 std::vector<Component> components(const std::vector<uint8_t>& cause, const PointGrid& grid) {
   const std::vector<CellBody> body = bodyPerCell(cause, grid);
   UnionFind uf(grid.cellCount());
-  grid.forEachCell(true, [&](size_t c, const CellList& after) {  // each touching pair once
-    if (body[c].count)
-      for (uint32_t n : after)
-        if (body[n].count) uf.unite(uint32_t(c), n);
-  });
+  uniteTouchingCells(grid, body, uf);
   std::vector<int> slot(grid.cellCount(), -1);
   std::vector<Component> out;
   for (size_t c = 0; c < grid.cellCount(); ++c) {
