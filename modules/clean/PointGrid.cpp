@@ -26,29 +26,32 @@ size_t rangeStart(size_t n, size_t r) { return n * r / kRanges; }
 // equal in those bits keep their order. Each pass on both cores: every range
 // counts its digits, then moves its values to where the ranges before it (for
 // the same digit) end, which is where the one-core pass put them.
+// Digits of up to 12 bits, as few passes as that allows (a 5 mm grid of a
+// body has 24-bit keys: two passes, not three of 11 bits).
 void radixSort(std::vector<uint64_t>& values, int lo, int hi) {
-  constexpr int kDigit = 11;
-  constexpr size_t kBuckets = size_t(1) << kDigit;
-  const int passes = std::max(0, (hi - lo + kDigit - 1) / kDigit);
+  constexpr int kMaxDigit = 12;
+  const int passes = std::max(0, (hi - lo + kMaxDigit - 1) / kMaxDigit);
   if (passes == 0) return;
+  const int digit = (hi - lo + passes - 1) / passes;
+  const size_t buckets = size_t(1) << digit;
   const size_t n = values.size();
-  std::vector<size_t> start(kRanges * kBuckets);  // range r's next slot for digit b: [r * kBuckets + b]
+  std::vector<size_t> start(kRanges * buckets);  // range r's next slot for digit b: [r * buckets + b]
   std::vector<uint64_t> tmp(n);
   for (int p = 0; p < passes; ++p) {
-    const int shift = lo + p * kDigit;
+    const int shift = lo + p * digit;
     const uint64_t* in = values.data();
     std::fill(start.begin(), start.end(), 0);
     parallelFor(kRanges, [&](size_t r) {
-      size_t* count = start.data() + r * kBuckets;
-      for (size_t k = rangeStart(n, r); k < rangeStart(n, r + 1); ++k) ++count[(in[k] >> shift) & (kBuckets - 1)];
+      size_t* count = start.data() + r * buckets;
+      for (size_t k = rangeStart(n, r); k < rangeStart(n, r + 1); ++k) ++count[(in[k] >> shift) & (buckets - 1)];
     });
     size_t sum = 0;
-    for (size_t b = 0; b < kBuckets; ++b)
-      for (size_t r = 0; r < kRanges; ++r) sum += std::exchange(start[r * kBuckets + b], sum);
+    for (size_t b = 0; b < buckets; ++b)
+      for (size_t r = 0; r < kRanges; ++r) sum += std::exchange(start[r * buckets + b], sum);
     uint64_t* out = tmp.data();
     parallelFor(kRanges, [&](size_t r) {
-      size_t* next = start.data() + r * kBuckets;
-      for (size_t k = rangeStart(n, r); k < rangeStart(n, r + 1); ++k) out[next[(in[k] >> shift) & (kBuckets - 1)]++] = in[k];
+      size_t* next = start.data() + r * buckets;
+      for (size_t k = rangeStart(n, r); k < rangeStart(n, r + 1); ++k) out[next[(in[k] >> shift) & (buckets - 1)]++] = in[k];
     });
     values.swap(tmp);
   }
@@ -96,6 +99,42 @@ PointGrid::PointGrid(const std::vector<Vec3>& points, float cellMm, const std::v
   });
 }
 
+// The cells from the points sorted by cell key (keyAt(k), indexAt(k) for the
+// k-th), in kRanges ranges on both cores: each range counts the cells that
+// start in it, then writes their keys and starts and its points' indices,
+// positions and cells, where the one-core pass put them.
+template <class KeyAt, class IndexAt>
+void PointGrid::fillCells(size_t count, KeyAt&& keyAt, IndexAt&& indexAt) {
+  auto startsCell = [&](size_t k) { return k == 0 || keyAt(k) != keyAt(k - 1); };
+  std::vector<size_t> cellsBefore(kRanges + 1, 0);
+  parallelFor(kRanges, [&](size_t r) {
+    size_t starts = 0;
+    for (size_t k = rangeStart(count, r); k < rangeStart(count, r + 1); ++k) starts += startsCell(k);
+    cellsBefore[r + 1] = starts;
+  });
+  for (size_t r = 0; r < kRanges; ++r) cellsBefore[r + 1] += cellsBefore[r];
+  const size_t cells = cellsBefore[kRanges];
+  cellKey_.resize(cells);
+  cellStart_.resize(cells + 1);
+  cellStart_[cells] = uint32_t(count);
+  order_.resize(count);
+  position_.resize(count);
+  const std::vector<Vec3>& points = points_;
+  parallelFor(kRanges, [&](size_t r) {
+    size_t cell = cellsBefore[r];  // the next cell to start
+    for (size_t k = rangeStart(count, r); k < rangeStart(count, r + 1); ++k) {
+      if (startsCell(k)) {
+        cellKey_[cell] = keyAt(k);
+        cellStart_[cell++] = uint32_t(k);
+      }
+      const uint32_t i = indexAt(k);
+      order_[k] = i;
+      position_[k] = points[i];
+      pointCell_[i] = int32_t(cell - 1);
+    }
+  });
+}
+
 // forEachInserted(begin, end, f) calls f(i) for the points to insert among
 // candidates begin .. end - 1, ascending (candidate k is point k, or the k-th
 // of an index list). The box and the packed keys are made range by range on
@@ -136,15 +175,6 @@ void PointGrid::build(size_t candidates, ForEachIndex&& forEachInserted) {
   // key keeps the points of a cell in ascending index.
   const int indexBits = bitsFor(points.size());
   const int keyBits = bitsFor(keyOf({hi.x, hi.y, hi.z}));
-  order_.reserve(count);
-  cellStart_.reserve(count / 4 + 1);
-  auto append = [&](uint64_t key, uint32_t i) {  // the points in key order
-    if (cellKey_.empty() || cellKey_.back() != key) {
-      cellKey_.push_back(key);
-      cellStart_.push_back(uint32_t(order_.size()));
-    }
-    order_.push_back(i);
-  };
   if (indexBits + keyBits <= 64) {
     std::vector<uint64_t> packed(count);
     parallelFor(kRanges, [&](size_t r) {
@@ -154,37 +184,24 @@ void PointGrid::build(size_t candidates, ForEachIndex&& forEachInserted) {
     });
     radixSort(packed, indexBits, indexBits + keyBits);
     const uint64_t indexMask = (uint64_t(1) << indexBits) - 1;
-    for (uint64_t v : packed) append(v >> indexBits, uint32_t(v & indexMask));
+    fillCells(count, [&](size_t k) { return packed[k] >> indexBits; },
+              [&](size_t k) { return uint32_t(packed[k] & indexMask); });
   } else {  // a cloud spread over billions of cells
     std::vector<std::pair<uint64_t, uint32_t>> keyed;
     keyed.reserve(count);
     forEachInserted(0, candidates, [&](size_t i) { keyed.emplace_back(keyOf(coordOf(points[i])), uint32_t(i)); });
     std::sort(keyed.begin(), keyed.end());
-    for (const auto& [key, i] : keyed) append(key, i);
+    fillCells(count, [&](size_t k) { return keyed[k].first; }, [&](size_t k) { return keyed[k].second; });
   }
-  cellStart_.push_back(uint32_t(order_.size()));
-  position_.resize(order_.size());
   slotBits_ = 4;
   while ((size_t(1) << slotBits_) < 2 * cellKey_.size()) ++slotBits_;
-  // The rest is random memory access, four independent parts on both cores:
-  // the positions (two halves), each point's cell, the hash table.
-  const size_t n = order_.size();
-  parallelFor(4, [&](size_t part) {
-    if (part < 2) {
-      for (size_t k = n * part / 2; k < n * (part + 1) / 2; ++k) position_[k] = points[order_[k]];
-    } else if (part == 2) {
-      for (size_t c = 0; c < cellKey_.size(); ++c)
-        for (uint32_t k = cellStart_[c]; k < cellStart_[c + 1]; ++k) pointCell_[order_[k]] = int32_t(c);
-    } else {
-      slots_.assign(size_t(1) << slotBits_, Slot{kEmpty, 0});
-      const size_t mask = slots_.size() - 1;
-      for (size_t c = 0; c < cellKey_.size(); ++c) {
-        size_t s = hashSlot(cellKey_[c], slotBits_);
-        while (slots_[s].key != kEmpty) s = (s + 1) & mask;
-        slots_[s] = {cellKey_[c], uint32_t(c)};
-      }
-    }
-  });
+  slots_.assign(size_t(1) << slotBits_, Slot{kEmpty, 0});
+  const size_t mask = slots_.size() - 1;
+  for (size_t c = 0; c < cellKey_.size(); ++c) {
+    size_t s = hashSlot(cellKey_[c], slotBits_);
+    while (slots_[s].key != kEmpty) s = (s + 1) & mask;
+    slots_[s] = {cellKey_[c], uint32_t(c)};
+  }
   cellKey_.insert(cellKey_.end(), kKeyPadding, kEmpty);  // for forEachCell's walk
 }
 

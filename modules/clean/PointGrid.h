@@ -76,6 +76,8 @@ private:
   };
   template <class ForEachIndex>
   void build(size_t candidates, ForEachIndex&& forEachInserted);
+  template <class KeyAt, class IndexAt>
+  void fillCells(size_t count, KeyAt&& keyAt, IndexAt&& indexAt);
   Coord coordOf(const Vec3& p) const;
   uint64_t keyOf(const Coord& c) const;
   CellList cellsAround(const Coord& c) const;
