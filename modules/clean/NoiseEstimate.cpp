@@ -35,13 +35,14 @@ void inRanges(size_t count, F&& f) {
   });
 }
 
-SurfacePlane fitLocalPlane(const std::vector<Vec3>& points, const std::vector<uint32_t>& near) {
+// The plane through the neighbours' positions (sums in their order).
+SurfacePlane fitLocalPlane(const std::vector<Vec3>& near) {
   Vec3d mean = Vec3d::Zero();
-  for (uint32_t j : near) mean += points[j].cast<double>();
+  for (const Vec3& p : near) mean += p.cast<double>();
   mean /= double(near.size());
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (uint32_t j : near) {
-    const Vec3d d = points[j].cast<double>() - mean;
+  for (const Vec3& p : near) {
+    const Vec3d d = p.cast<double>() - mean;
     cov.noalias() += d * d.transpose();
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
@@ -49,11 +50,15 @@ SurfacePlane fitLocalPlane(const std::vector<Vec3>& points, const std::vector<ui
           near.size()};
 }
 
-std::vector<uint32_t> neighboursOf(const PointGrid& grid, const Vec3& q, uint32_t self, float radius,
-                                   const std::vector<uint8_t>& mask, NearCells& last) {
-  std::vector<uint32_t> near = grid.within(q, radius, mask, last);
-  near.erase(std::remove(near.begin(), near.end(), self), near.end());
-  return near;
+// The positions of the mask's points within radius of q but self, in the
+// grid's order (taken from the grid's cells: no look-up of each point).
+void neighboursOf(const PointGrid& grid, const Vec3& q, uint32_t self, float radius,
+                  const std::vector<uint8_t>& mask, NearCells& last, std::vector<Vec3>& near) {
+  near.clear();
+  const uint8_t* use = mask.empty() ? nullptr : mask.data();
+  grid.forEachWithin(q, radius, last, [&](uint32_t j, const Vec3& at) {
+    if ((!use || use[j]) && j != self) near.push_back(at);
+  });
 }
 
 double median(std::vector<double> v) {
@@ -83,14 +88,16 @@ std::optional<SurfacePlane> surfacePlaneAt(const std::vector<Vec3>& points, cons
 std::optional<SurfacePlane> surfacePlaneAt(const std::vector<Vec3>& points, const PointGrid& grid,
                                            uint32_t i, float radiusMm, const std::vector<uint8_t>& mask,
                                            NearCells& last) {
-  std::vector<uint32_t> near = neighboursOf(grid, points[i], i, radiusMm, mask, last);
+  std::vector<Vec3> near;
+  near.reserve(128);
+  neighboursOf(grid, points[i], i, radiusMm, mask, last, near);
   if (near.size() < 6) return std::nullopt;
-  const SurfacePlane first = fitLocalPlane(points, near);
+  const SurfacePlane first = fitLocalPlane(near);
   const Vec3d p = points[i].cast<double>();
   const Vec3 foot = (p - first.normal * first.normal.dot(p - first.centre)).cast<float>();
-  near = neighboursOf(grid, foot, i, radiusMm, mask, last);
+  neighboursOf(grid, foot, i, radiusMm, mask, last, near);
   if (near.size() < 6) return std::nullopt;
-  return fitLocalPlane(points, near);
+  return fitLocalPlane(near);
 }
 
 double estimateNoise(const std::vector<Vec3>& points, const PointGrid& grid, float radiusMm,

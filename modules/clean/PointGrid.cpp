@@ -258,10 +258,15 @@ std::vector<uint32_t> PointGrid::within(const Vec3& q, float radiusMm,
   return within(q, radiusMm, mask, none);
 }
 
-std::vector<uint32_t> PointGrid::within(const Vec3& q, float radiusMm, const std::vector<uint8_t>& mask,
-                                        NearCells& last) const {
+const NearCells& PointGrid::nearCells(const Vec3& q, NearCells& last) const {
   const Coord at = coordOf(q);
   if (at.x != last.x || at.y != last.y || at.z != last.z) last = {at.x, at.y, at.z, cellsAround(at)};
+  return last;
+}
+
+std::vector<uint32_t> PointGrid::within(const Vec3& q, float radiusMm, const std::vector<uint8_t>& mask,
+                                        NearCells& last) const {
+  nearCells(q, last);
   const float r2 = radiusMm * radiusMm;
   std::vector<uint32_t> out;
   const uint8_t* use = mask.empty() ? nullptr : mask.data();

@@ -63,6 +63,17 @@ public:
   // The same, the cells looked up only when q lies in another cell than the last query's.
   std::vector<uint32_t> within(const Vec3& q, float radiusMm, const std::vector<uint8_t>& mask,
                                NearCells& last) const;
+  // f(i, position) for every inserted point within radiusMm (<= the cell
+  // size) of q, in within()'s order; the cells looked up as there.
+  template <class F>
+  void forEachWithin(const Vec3& q, float radiusMm, NearCells& last, F&& f) const {
+    const float r2 = radiusMm * radiusMm;
+    for (uint32_t c : nearCells(q, last).cells) {
+      const Vec3* at = cellPositions(c);
+      for (const uint32_t *p = cellBegin(c), *end = cellEnd(c); p != end; ++p, ++at)
+        if ((*at - q).squaredNorm() <= r2) f(*p, *at);
+    }
+  }
   // The squared distance from inserted point i to the nearest other point in
   // its cell and the 26 around it; infinity when there is none.
   float nearestOtherSquared(uint32_t i) const;
@@ -81,6 +92,8 @@ private:
   Coord coordOf(const Vec3& p) const;
   uint64_t keyOf(const Coord& c) const;
   CellList cellsAround(const Coord& c) const;
+  // last, holding the cells round q (looked up when q lies in another cell).
+  const NearCells& nearCells(const Vec3& q, NearCells& last) const;
   int64_t findCell(uint64_t key) const;
 
   const std::vector<Vec3>& points_;
