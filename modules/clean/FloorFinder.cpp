@@ -137,14 +137,36 @@ std::vector<Vec3d> candidateUps(const Coords& c) {
   return ups;
 }
 
+// The (q + 1)-th smallest value (what nth_element puts at q): the q + 1
+// smallest kept in a max-heap, as most values fail one comparison with its
+// top (a selection over all values cost more than the slab itself).
+double smallest(const std::vector<double>& values, size_t q) {
+  std::vector<double> heap;
+  heap.reserve(q + 1);
+  for (double v : values) {
+    if (std::isnan(v)) {  // no order: as nth_element leaves it
+      std::vector<double> all = values;
+      std::nth_element(all.begin(), all.begin() + long(q), all.end());
+      return all[q];
+    }
+    if (heap.size() <= q) {
+      heap.push_back(v);
+      std::push_heap(heap.begin(), heap.end());
+    } else if (v < heap.front()) {
+      std::pop_heap(heap.begin(), heap.end());
+      heap.back() = v;
+      std::push_heap(heap.begin(), heap.end());
+    }
+  }
+  return heap.front();
+}
+
 // Points whose height along up lies within [lo, lo + slab], lo a robust minimum.
 std::vector<uint32_t> lowestSlab(const Coords& c, const Vec3d& up, double slabMm) {
   std::vector<double> sample;  // every 8th point is plenty for a robust minimum
   sample.reserve(c.size() / 8 + 1);
   for (size_t k = 0; k < c.size(); k += 8) sample.push_back(up.dot(c.at(k)));
-  const size_t q = sample.size() / 2000;
-  std::nth_element(sample.begin(), sample.begin() + long(q), sample.end());
-  const double top = sample[q] + slabMm;
+  const double top = smallest(sample, sample.size() / 2000) + slabMm;
   return where(c, up, 0.0, [top](double v) { return v <= top; });
 }
 
