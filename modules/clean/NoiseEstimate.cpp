@@ -25,13 +25,17 @@ std::vector<uint32_t> spreadSample(const std::vector<Vec3>& points, const PointG
   return out;
 }
 
-// f(k) for k in [0, count), in a few contiguous ranges side by side (the
-// sorted samples' locality stays within a thread).
+// f(k, cells) for each sample k (sorted by cell), cells those round its
+// cell, in a few contiguous ranges side by side (the sorted samples' locality
+// stays within a thread; each range walks the grid's cells once).
 template <class F>
-void inRanges(size_t count, F&& f) {
+void inRanges(const PointGrid& grid, const std::vector<uint32_t>& sample, F&& f) {
   constexpr size_t kRanges = 8;
+  const size_t count = sample.size();
   parallelFor(kRanges, [&](size_t r) {
-    for (size_t k = count * r / kRanges; k < count * (r + 1) / kRanges; ++k) f(k);
+    const size_t first = count * r / kRanges;
+    grid.walkCells(count * (r + 1) / kRanges - first, [&](size_t k) { return size_t(grid.cellOf(sample[first + k])); },
+                   false, [&](size_t k, size_t, const CellList& cells) { f(first + k, cells); });
   });
 }
 
@@ -72,7 +76,7 @@ double median(std::vector<double> v) {
 double medianSpacing(const std::vector<Vec3>& points, const PointGrid& grid, size_t samples) {
   const std::vector<uint32_t> sample = spreadSample(points, grid, {}, samples);
   std::vector<float> best(sample.size());
-  inRanges(sample.size(), [&](size_t k) { best[k] = grid.nearestOtherSquared(sample[k]); });
+  inRanges(grid, sample, [&](size_t k, const CellList& around) { best[k] = grid.nearestOtherSquared(sample[k], around); });
   std::vector<double> nearest;
   for (float b : best)
     if (std::isfinite(b)) nearest.push_back(std::sqrt(double(b)));
@@ -104,8 +108,9 @@ double estimateNoise(const std::vector<Vec3>& points, const PointGrid& grid, flo
                      const std::vector<uint8_t>& mask, size_t samples) {
   const std::vector<uint32_t> sample = spreadSample(points, grid, mask, samples);
   std::vector<std::optional<std::pair<double, size_t>>> found(sample.size());
-  inRanges(sample.size(), [&](size_t k) {
-    const auto plane = surfacePlaneAt(points, grid, sample[k], radiusMm, mask);
+  inRanges(grid, sample, [&](size_t k, const CellList& around) {
+    NearCells last = grid.nearCellsOf(sample[k], around);
+    const auto plane = surfacePlaneAt(points, grid, sample[k], radiusMm, mask, last);
     if (plane) found[k] = std::make_pair(std::abs(plane->distance(points[sample[k]])), plane->neighbours);
   });
   std::vector<double> dist;

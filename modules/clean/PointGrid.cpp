@@ -241,10 +241,12 @@ CellList PointGrid::cellsAround(const Coord& c) const {
   return out;
 }
 
-float PointGrid::nearestOtherSquared(uint32_t i) const {
+float PointGrid::nearestOtherSquared(uint32_t i) const { return nearestOtherSquared(i, cellsAround(coordOf(points_[i]))); }
+
+float PointGrid::nearestOtherSquared(uint32_t i, const CellList& around) const {
   float best = std::numeric_limits<float>::infinity();
   const Vec3 q = points_[i];
-  for (uint32_t c : cellsAround(coordOf(q))) {
+  for (uint32_t c : around) {
     const Vec3* at = cellPositions(c);
     for (const uint32_t *p = cellBegin(c), *end = cellEnd(c); p != end; ++p, ++at)
       if (*p != i) best = std::min(best, (*at - q).squaredNorm());
@@ -256,6 +258,11 @@ std::vector<uint32_t> PointGrid::within(const Vec3& q, float radiusMm,
                                         const std::vector<uint8_t>& mask) const {
   NearCells none;
   return within(q, radiusMm, mask, none);
+}
+
+NearCells PointGrid::nearCellsOf(uint32_t i, const CellList& around) const {
+  const Coord at = coordOf(points_[i]);
+  return {at.x, at.y, at.z, around};
 }
 
 const NearCells& PointGrid::nearCells(const Vec3& q, NearCells& last) const {

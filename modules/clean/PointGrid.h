@@ -53,7 +53,20 @@ public:
   void forEachCell(bool forwardOnly, F&& f) const { forEachCell(0, cellCount(), forwardOnly, f); }
   // The same for the cells first .. last - 1 (ranges can run on threads of their own).
   template <class F>
-  void forEachCell(size_t first, size_t last, bool forwardOnly, F&& f) const;
+  void forEachCell(size_t first, size_t last, bool forwardOnly, F&& f) const {
+    if (first >= last || last > cellCount()) return;
+    walkCells(last - first, [first](size_t k) { return first + k; }, forwardOnly,
+              [&](size_t, size_t c, const CellList& cells) { f(c, cells); });
+  }
+  // f(k, cells) for k in [0, count), cells the occupied ones among cellAt(k)
+  // and its 26 neighbours as forEachCell lists them (the same as the
+  // look-ups of within() find, in the same order); cellAt ascending (repeats
+  // allowed). Samples sorted by cell: their neighbourhoods without hash look-ups.
+  template <class CellAt, class F>
+  void walkCells(size_t count, CellAt&& cellAt, bool forwardOnly, F&& f) const;
+  // The cells round point i (inserted) as a query's cache, around being
+  // its cell's list from walkCells.
+  NearCells nearCellsOf(uint32_t i, const CellList& around) const;
   // The cell that holds point i, or -1 when it was not inserted.
   int64_t cellOf(size_t i) const { return pointCell_[i]; }
   // Every inserted point within radiusMm (<= the cell size) of q, in the
@@ -77,6 +90,8 @@ public:
   // The squared distance from inserted point i to the nearest other point in
   // its cell and the 26 around it; infinity when there is none.
   float nearestOtherSquared(uint32_t i) const;
+  // The same, around being the cells round i's (from walkCells).
+  float nearestOtherSquared(uint32_t i, const CellList& around) const;
   // Whether any inserted point lies within radiusMm (<= the cell size) of q.
   bool anyWithin(const Vec3& q, float radiusMm) const;
   float cellSize() const { return cell_; }
@@ -117,8 +132,8 @@ private:
   int slotBits_ = 0;                   // slots_.size() == 1 << slotBits_
 };
 
-template <class F>
-void PointGrid::forEachCell(size_t first, size_t last, bool forwardOnly, F&& f) const {
+template <class CellAt, class F>
+void PointGrid::walkCells(size_t count, CellAt&& cellAt, bool forwardOnly, F&& f) const {
   // Column (dx, dy) of cell c holds the keys key(c) + dx ny nz + dy nz + (-1, 0, 1);
   // the free border keeps z - 1 and z + 1 in the column.
   int64_t offset[9];
@@ -127,14 +142,15 @@ void PointGrid::forEachCell(size_t first, size_t last, bool forwardOnly, F&& f) 
     for (int64_t dy = -1; dy <= 1; ++dy)
       if (!forwardOnly || dx > 0 || (dx == 0 && dy >= 0)) offset[columns++] = (dx * ny_ + dy) * nz_;
   const size_t n = cellCount();
-  if (first >= last || last > n) return;
+  if (count == 0 || n == 0) return;
   // Locals: the cursors stay in registers. The keys end in kKeyPadding keys
   // above every cell's, so the walk needs no bounds checks.
   const uint64_t* keys = cellKey_.data();
   size_t cursor[9];
   for (int k = 0; k < columns; ++k)
-    cursor[k] = size_t(std::lower_bound(keys, keys + n, uint64_t(int64_t(keys[first]) + offset[k]) - 1) - keys);
-  for (size_t c = first; c < last; ++c) {
+    cursor[k] = size_t(std::lower_bound(keys, keys + n, uint64_t(int64_t(keys[cellAt(0)]) + offset[k]) - 1) - keys);
+  for (size_t at = 0; at < count; ++at) {
+    const size_t c = cellAt(at);
     CellList list;
     const int64_t key = int64_t(keys[c]);
     for (int k = 0; k < columns; ++k) {
@@ -154,7 +170,7 @@ void PointGrid::forEachCell(size_t first, size_t last, bool forwardOnly, F&& f) 
         list.count += keys[i] <= hi;
       }
     }
-    f(c, list);
+    f(at, c, list);
   }
 }
 
