@@ -64,8 +64,8 @@ std::vector<std::vector<cv::Point>> holes(const cv::Mat& mask) {
 // belly), the gap narrows to less than the closing fills and the silhouette
 // shows it as a pinch with a hole above: the gap goes on through the hole, and
 // its apex is the hole's top. Climbs through every such pinch.
-Gap climbThroughPinches(const FrontalSilhouette& sil, Gap gap, double maxPinchMm) {
-  const std::vector<std::vector<cv::Point>> all = holes(sil.mask());
+Gap climbThroughPinches(const FrontalSilhouette& sil, const std::vector<std::vector<cv::Point>>& all, Gap gap,
+                        double maxPinchMm) {
   const int reach = std::max(1, int(std::lround(maxPinchMm / sil.pixelMm())));
   for (bool climbed = true; climbed;) {
     climbed = false;
@@ -91,11 +91,11 @@ Gap climbThroughPinches(const FrontalSilhouette& sil, Gap gap, double maxPinchMm
 // between the legs at the bottom: it is then a hole in the silhouette, not
 // a concavity of its outline. The crotch is the top of the highest such hole
 // (tall enough to be the legs' gap, not a sampling hole) in the crotch band.
-std::optional<Gap> crotchHole(const FrontalSilhouette& sil, double cx, double stature,
-                              const LandmarkOptions& opt) {
+std::optional<Gap> crotchHole(const FrontalSilhouette& sil, const std::vector<std::vector<cv::Point>>& all,
+                              double cx, double stature, const LandmarkOptions& opt) {
   const double zLo = opt.crotchMin * stature, zHi = opt.crotchMax * stature;
   std::optional<Gap> best;
-  for (const auto& hole : holes(sil.mask())) {
+  for (const auto& hole : all) {
     const cv::Rect box = cv::boundingRect(hole);
     const double height = box.height * sil.pixelMm();
     const cv::Point top = *std::min_element(hole.begin(), hole.end(),
@@ -109,6 +109,7 @@ std::optional<Gap> crotchHole(const FrontalSilhouette& sil, double cx, double st
 }
 
 double medianX(const std::vector<Vec3>& pts) {
+  if (pts.empty()) return 0.0;  // (the silhouette says what is wrong)
   std::vector<float> xs(pts.size());
   for (size_t i = 0; i < pts.size(); ++i) xs[i] = pts[i].x();
   std::nth_element(xs.begin(), xs.begin() + long(xs.size() / 2), xs.end());
@@ -177,9 +178,22 @@ Landmark neckLandmark(const std::vector<Vec3>& pts, const Landmarks& lm, double 
 Landmarks detectLandmarks(const std::vector<Vec3>& pts, double stature,
                           const LandmarkOptions& opt) {
   runOpenCvOnThisThread();
-  const FrontalSilhouette sil(pts, opt.pixelMm, opt.closeKernelPx);
-  const std::vector<Gap> gaps = findGaps(sil, opt.minGapDepthMm);
-  const double cx = medianX(pts);
+  // The silhouette's image work and the median of the points' x (a
+  // selection over all of them) are independent: side by side.
+  std::optional<FrontalSilhouette> silhouette;
+  std::vector<Gap> gaps;
+  std::vector<std::vector<cv::Point>> silHoles;
+  double cx = 0;
+  parallelFor(2, [&](size_t k) {
+    if (k == 1) {
+      cx = medianX(pts);
+      return;
+    }
+    silhouette.emplace(pts, opt.pixelMm, opt.closeKernelPx);
+    gaps = findGaps(*silhouette, opt.minGapDepthMm);
+    silHoles = holes(silhouette->mask());  // asked for by both armpits (and a closed crotch): found once
+  });
+  const FrontalSilhouette& sil = *silhouette;
   auto inBand = [&](const Gap& g, double lo, double hi) {
     return g.z > lo * stature && g.z < hi * stature;
   };
@@ -187,7 +201,7 @@ Landmarks detectLandmarks(const std::vector<Vec3>& pts, double stature,
     return inBand(g, opt.crotchMin, opt.crotchMax) && std::abs(g.x - cx) < 0.1 * stature;
   });
   if (!crotch)
-    crotch = crotchHole(sil, cx, stature, opt);
+    crotch = crotchHole(sil, silHoles, cx, stature, opt);
   const auto left = deepest(gaps, [&](const Gap& g) {
     return inBand(g, opt.armpitMin, opt.armpitMax) && g.x > cx;
   });
@@ -205,8 +219,8 @@ Landmarks detectLandmarks(const std::vector<Vec3>& pts, double stature,
 
   Landmarks lm;
   // Three independent searches, each over all points: on both cores.
-  const std::array<Gap, 3> apexGaps = {*crotch, climbThroughPinches(sil, *left, opt.maxPinchMm),
-                                       climbThroughPinches(sil, *right, opt.maxPinchMm)};
+  const std::array<Gap, 3> apexGaps = {*crotch, climbThroughPinches(sil, silHoles, *left, opt.maxPinchMm),
+                                       climbThroughPinches(sil, silHoles, *right, opt.maxPinchMm)};
   const std::array<const ApexBlend*, 3> blends = {&opt.crotchBlend, &opt.armpitBlend, &opt.armpitBlend};
   std::array<Landmark*, 3> found = {&lm.crotch, &lm.leftArmpit, &lm.rightArmpit};
   parallelFor(3, [&](size_t k) { *found[k] = toLandmark(pts, apexGaps[k], *blends[k]); });
