@@ -1,5 +1,6 @@
 #include "align/Align.h"
 #include "core/Error.h"
+#include "core/ParallelFor.h"
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -37,18 +38,21 @@ Eigen::Vector3d snapToScannerAxis(const Eigen::Vector3d& up, double maxDeg) {
   return snapped;
 }
 
-// Extent along `width` of the points within `band` of the top or bottom along `up`.
-double bandWidth(const std::vector<Vec3>& pts, const Eigen::Vector3d& up,
-                 const Eigen::Vector3d& width, double lo, double hi) {
-  double minW = 1e30, maxW = -1e30;
+// Extents along `width` of the points with heights in [lo1, hi1] and in
+// [lo2, hi2] (the head's band and the feet's), in one pass.
+std::pair<double, double> bandWidths(const std::vector<Vec3>& pts, const Eigen::Vector3d& up,
+                                     const Eigen::Vector3d& width, double lo1, double hi1, double lo2,
+                                     double hi2) {
+  double min1 = 1e30, max1 = -1e30, min2 = 1e30, max2 = -1e30;
   for (const Vec3& p : pts) {
     const double h = up.dot(p.cast<double>());
-    if (h < lo || h > hi) continue;
+    const bool in1 = !(h < lo1 || h > hi1), in2 = !(h < lo2 || h > hi2);  // (a NaN in both, as before)
+    if (!in1 && !in2) continue;
     const double w = width.dot(p.cast<double>());
-    minW = std::min(minW, w);
-    maxW = std::max(maxW, w);
+    if (in1) min1 = std::min(min1, w), max1 = std::max(max1, w);
+    if (in2) min2 = std::min(min2, w), max2 = std::max(max2, w);
   }
-  return maxW > minW ? maxW - minW : 0.0;
+  return {max1 > min1 ? max1 - min1 : 0.0, max2 > min2 ? max2 - min2 : 0.0};
 }
 
 std::pair<double, double> heightRange(const std::vector<Vec3>& pts, const Eigen::Vector3d& up) {
@@ -61,18 +65,22 @@ std::pair<double, double> heightRange(const std::vector<Vec3>& pts, const Eigen:
   return {lo, hi};
 }
 
-// Mean depth coordinate of the points with height in [lo, hi].
-double meanDepth(const std::vector<Vec3>& pts, const Eigen::Vector3d& up,
-                 const Eigen::Vector3d& depth, double lo, double hi) {
-  double sum = 0;
-  size_t n = 0;
+// Mean depth coordinates of the points with heights in [lo1, hi1] and in
+// [lo2, hi2], in one pass (each sum in the points' order).
+std::pair<double, double> meanDepths(const std::vector<Vec3>& pts, const Eigen::Vector3d& up,
+                                     const Eigen::Vector3d& depth, double lo1, double hi1, double lo2,
+                                     double hi2) {
+  double sum1 = 0, sum2 = 0;
+  size_t n1 = 0, n2 = 0;
   for (const Vec3& p : pts) {
     const double h = up.dot(p.cast<double>());
-    if (h < lo || h > hi) continue;
-    sum += depth.dot(p.cast<double>());
-    ++n;
+    const bool in1 = !(h < lo1 || h > hi1), in2 = !(h < lo2 || h > hi2);  // (a NaN in both, as before)
+    if (!in1 && !in2) continue;
+    const double d = depth.dot(p.cast<double>());
+    if (in1) sum1 += d, ++n1;
+    if (in2) sum2 += d, ++n2;
   }
-  return n ? sum / double(n) : 0.0;
+  return {n1 ? sum1 / double(n1) : 0.0, n2 ? sum2 / double(n2) : 0.0};
 }
 
 // Height of the head top: the apex of a paraboloid fitted to the top band,
@@ -107,11 +115,34 @@ double headTop(const std::vector<Vec3>& body, double bandMm) {
   return std::clamp(apex, double(top), double(top) + 6.0);
 }
 
-double floorHeight(std::vector<float> heights, int count) {
-  const size_t k = std::min<size_t>(std::max(count, 1), heights.size());
-  std::partial_sort(heights.begin(), heights.begin() + long(k), heights.end());
+// The mean of the count lowest heights, summed from the lowest up: they are
+// kept in a max-heap (what partial_sort of a copy of all heights gave).
+double floorHeight(const std::vector<Vec3>& body, int count) {
+  const size_t k = std::min<size_t>(std::max(count, 1), body.size());
+  std::vector<float> lowest;
+  lowest.reserve(k);
+  for (const Vec3& p : body) {
+    const float h = p.z();
+    if (std::isnan(h)) {  // no order: as partial_sort leaves it
+      std::vector<float> heights(body.size());
+      for (size_t i = 0; i < body.size(); ++i) heights[i] = body[i].z();
+      std::partial_sort(heights.begin(), heights.begin() + long(k), heights.end());
+      double sum = 0;
+      for (size_t i = 0; i < k; ++i) sum += heights[i];
+      return sum / double(k);
+    }
+    if (lowest.size() < k) {
+      lowest.push_back(h);
+      std::push_heap(lowest.begin(), lowest.end());
+    } else if (h < lowest.front()) {
+      std::pop_heap(lowest.begin(), lowest.end());
+      lowest.back() = h;
+      std::push_heap(lowest.begin(), lowest.end());
+    }
+  }
+  std::sort(lowest.begin(), lowest.end());
   double sum = 0;
-  for (size_t i = 0; i < k; ++i) sum += heights[i];
+  for (float h : lowest) sum += h;
   return sum / double(k);
 }
 
@@ -121,7 +152,11 @@ std::vector<Vec3> toBodyFrame(const BodyFrame& frame, const std::vector<Vec3>& s
   const Eigen::Matrix3f r = frame.scanToBody.topLeftCorner<3, 3>().cast<float>();
   const Eigen::Vector3f t = frame.scanToBody.topRightCorner<3, 1>().cast<float>();
   std::vector<Vec3> out(scanMm.size());
-  for (size_t i = 0; i < scanMm.size(); ++i) out[i] = r * scanMm[i] + t;
+  constexpr size_t kRanges = 8;  // each point on its own: ranges side by side
+  const size_t n = scanMm.size();
+  parallelFor(kRanges, [&](size_t k) {
+    for (size_t i = n * k / kRanges; i < n * (k + 1) / kRanges; ++i) out[i] = r * scanMm[i] + t;
+  });
   return out;
 }
 
@@ -154,8 +189,12 @@ BodyFrame alignBody(const std::vector<Vec3>& pts, const AlignOptions& opt) {
                   "check the units (--units mm|m)");
   // The head (top) is much narrower than the two feet apart (bottom).
   const double band = 0.08 * height;
-  if (!opt.floor &&
-      bandWidth(pts, up, width, hi - band, hi) > bandWidth(pts, up, width, lo, lo + band)) {
+  bool flip = false;
+  if (!opt.floor) {
+    const auto [head, feet] = bandWidths(pts, up, width, hi - band, hi, lo, lo + band);
+    if (head > feet) flip = true;
+  }
+  if (flip) {
     up = -up;
     width = -width;
     std::swap(lo, hi);
@@ -163,8 +202,7 @@ BodyFrame alignBody(const std::vector<Vec3>& pts, const AlignOptions& opt) {
     hi = -hi;
   }
   // The toes point forward: the foot slab's centroid lies in front of the shins'.
-  const double feet = meanDepth(pts, up, depth, lo, lo + opt.footSlabMm);
-  const double shins = meanDepth(pts, up, depth, lo + 0.09 * height, lo + 0.2 * height);
+  const auto [feet, shins] = meanDepths(pts, up, depth, lo, lo + opt.footSlabMm, lo + 0.09 * height, lo + 0.2 * height);
   const Eigen::Vector3d front = feet < shins ? Eigen::Vector3d(-depth) : depth;
   // Body frame: Z = up, Y = backwards (subject faces -Y), X = Y x Z = subject's left.
   const Eigen::Vector3d yAxis = -front;
@@ -179,10 +217,8 @@ BodyFrame alignBody(const std::vector<Vec3>& pts, const AlignOptions& opt) {
   frame.scanToBody.topLeftCorner<3, 3>() = r;
   frame.scanToBody.topRightCorner<3, 1>() = -r * pca.centre;
   std::vector<Vec3> body = toBodyFrame(frame, pts);
-  std::vector<float> heights(body.size());
-  for (size_t i = 0; i < body.size(); ++i) heights[i] = body[i].z();
   const double floor = opt.floor ? opt.floor->offset / opt.floor->normal.norm() - up.dot(pca.centre)
-                                 : floorHeight(std::move(heights), opt.floorPoints);
+                                 : floorHeight(body, opt.floorPoints);
   frame.scanToBody(2, 3) -= floor;
   for (Vec3& p : body) p.z() -= float(floor);
   frame.stature = headTop(body, opt.headCapMm);
