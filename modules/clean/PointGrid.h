@@ -64,6 +64,16 @@ public:
   // allowed). Samples sorted by cell: their neighbourhoods without hash look-ups.
   template <class CellAt, class F>
   void walkCells(size_t count, CellAt&& cellAt, bool forwardOnly, F&& f) const;
+  // The same, f(k, c, around) asking around(c) for the list only when it
+  // needs it (most cells' points find their neighbours in their own cell).
+  template <class CellAt, class F>
+  void walkCellsLazy(size_t count, CellAt&& cellAt, bool forwardOnly, F&& f) const;
+  template <class F>
+  void forEachCellLazy(size_t first, size_t last, bool forwardOnly, F&& f) const {
+    if (first >= last || last > cellCount()) return;
+    walkCellsLazy(last - first, [first](size_t k) { return first + k; }, forwardOnly,
+                  [&](size_t, size_t c, auto&& around) { f(c, around); });
+  }
   // The cells round point i (inserted) as a query's cache, around being
   // its cell's list from walkCells.
   NearCells nearCellsOf(uint32_t i, const CellList& around) const;
@@ -134,6 +144,11 @@ private:
 
 template <class CellAt, class F>
 void PointGrid::walkCells(size_t count, CellAt&& cellAt, bool forwardOnly, F&& f) const {
+  walkCellsLazy(count, cellAt, forwardOnly, [&](size_t at, size_t c, auto&& around) { f(at, c, around(c)); });
+}
+
+template <class CellAt, class F>
+void PointGrid::walkCellsLazy(size_t count, CellAt&& cellAt, bool forwardOnly, F&& f) const {
   // Column (dx, dy) of cell c holds the keys key(c) + dx ny nz + dy nz + (-1, 0, 1);
   // the free border keeps z - 1 and z + 1 in the column.
   int64_t offset[9];
@@ -149,8 +164,9 @@ void PointGrid::walkCells(size_t count, CellAt&& cellAt, bool forwardOnly, F&& f
   size_t cursor[9];
   for (int k = 0; k < columns; ++k)
     cursor[k] = size_t(std::lower_bound(keys, keys + n, uint64_t(int64_t(keys[cellAt(0)]) + offset[k]) - 1) - keys);
-  for (size_t at = 0; at < count; ++at) {
-    const size_t c = cellAt(at);
+  // The list of cell c (c ascending from call to call; the cursors catch up
+  // over the cells passed without a list).
+  auto around = [&](size_t c) {
     CellList list;
     const int64_t key = int64_t(keys[c]);
     for (int k = 0; k < columns; ++k) {
@@ -170,8 +186,9 @@ void PointGrid::walkCells(size_t count, CellAt&& cellAt, bool forwardOnly, F&& f
         list.count += keys[i] <= hi;
       }
     }
-    f(at, c, list);
-  }
+    return list;
+  };
+  for (size_t at = 0; at < count; ++at) f(at, cellAt(at), around);
 }
 
 }  // namespace sf

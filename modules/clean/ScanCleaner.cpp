@@ -69,14 +69,14 @@ void markStrayPoints(const std::vector<Vec3>& pts, const PointGrid& grid, float 
   const float r2 = radius * radius;
   for (size_t i = 0; i < pts.size(); ++i)
     if (grid.cellOf(i) < 0) cause[i] = uint8_t(PointCause::Outlier);  // not finite
-  auto markCell = [&](size_t c, const CellList& around) {
+  auto markCell = [&](size_t c, auto&& around) {
     const uint32_t own = uint32_t(c);
     const Vec3* at = grid.cellPositions(c);
     CellList others;  // built when a point needs them
     for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p, ++at) {
       int count = -1;  // the point finds itself
       if (hasNeighbours(grid, *at, r2, minNeighbours, &own, &own + 1, count)) continue;
-      if (others.count == 0) others = othersNearFirst(around, own);
+      if (others.count == 0) others = othersNearFirst(around(c), own);
       if (!hasNeighbours(grid, *at, r2, minNeighbours, others.begin(), others.end(), count))
         cause[*p] = uint8_t(PointCause::Outlier);
     }
@@ -84,7 +84,7 @@ void markStrayPoints(const std::vector<Vec3>& pts, const PointGrid& grid, float 
   // Cells mark only their own points: ranges of cells run side by side.
   constexpr size_t kRanges = 8;
   const size_t n = grid.cellCount();
-  parallelFor(kRanges, [&](size_t r) { grid.forEachCell(n * r / kRanges, n * (r + 1) / kRanges, false, markCell); });
+  parallelFor(kRanges, [&](size_t r) { grid.forEachCellLazy(n * r / kRanges, n * (r + 1) / kRanges, false, markCell); });
 }
 
 struct UnionFind {
