@@ -212,6 +212,24 @@ bool attachedToBody(const PointGrid& grid, const std::vector<uint8_t>& cause, co
   return attached;
 }
 
+// f(c, out) for the cells in 8 ranges side by side, each range's out
+// appended in order: the list one pass over the cells makes.
+template <class F>
+std::vector<uint32_t> inCellRanges(const std::vector<uint32_t>& cells, F&& f) {
+  constexpr size_t kRanges = 8;
+  std::vector<std::vector<uint32_t>> parts(kRanges);
+  const size_t n = cells.size();
+  parallelFor(kRanges, [&](size_t r) {
+    for (size_t k = n * r / kRanges; k < n * (r + 1) / kRanges; ++k) f(cells[k], parts[r]);
+  });
+  std::vector<uint32_t> out;
+  size_t total = 0;
+  for (const auto& part : parts) total += part.size();
+  out.reserve(total);
+  for (const auto& part : parts) out.insert(out.end(), part.begin(), part.end());
+  return out;
+}
+
 bool mayAttach(const Component& part, const Component& body, const CleanOptions& opt) {
   return &part != &body && part.pointCount <= size_t(opt.maxAttachedPoints);
 }
@@ -231,17 +249,24 @@ std::vector<uint32_t> bodyNearSmallParts(const PointGrid& grid, const std::vecto
   const Vec3 grow = Vec3::Constant(float(opt.attachDistanceMm));
   for (const Component& c : comps)
     if (mayAttach(c, body, opt)) boxes.emplace_back(c.lo - grow, c.hi + grow);
-  std::vector<uint32_t> near;
-  for (uint32_t c : body.cells) {
+  // A cell's points lie within one cell size of its first point on every
+  // axis (half a cell more: the cells' rounding, with room to spare).
+  const Vec3 cellReach = Vec3::Constant(1.5f * grid.cellSize());
+  std::vector<uint32_t> near = inCellRanges(body.cells, [&](uint32_t c, std::vector<uint32_t>& out) {
     const Vec3* at = grid.cellPositions(c);
+    const Vec3 cellLo = *at - cellReach, cellHi = *at + cellReach;
+    if (std::none_of(boxes.begin(), boxes.end(), [&](const auto& box) {
+          return (cellHi.array() >= box.first.array()).all() && (cellLo.array() <= box.second.array()).all();
+        }))
+      return;
     for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p, ++at)
       if (cause[*p] == kBody)
         for (const auto& [lo, hi] : boxes)
           if (inBox(*at, lo, hi)) {
-            near.push_back(*p);
+            out.push_back(*p);
             break;
           }
-  }
+  });
   std::sort(near.begin(), near.end());
   return near;
 }
@@ -270,9 +295,10 @@ void markObjects(const std::vector<Vec3>& pts, const PointGrid& grid,
     c.forEachPoint(grid, cause, [&](uint32_t i, const Vec3&) { cause[i] = uint8_t(why); });
   }
   // A column the subject touches (a hand on it) is in the body's component.
-  std::vector<uint32_t> bodyPoints;
-  bodyPoints.reserve(body->pointCount);
-  body->forEachPoint(grid, cause, [&](uint32_t i, const Vec3&) { bodyPoints.push_back(i); });
+  const std::vector<uint32_t> bodyPoints = inCellRanges(body->cells, [&](uint32_t c, std::vector<uint32_t>& out) {
+    for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p)
+      if (cause[*p] == kBody) out.push_back(*p);
+  });
   for (uint32_t i : polePoints(pts, bodyPoints, opt.pole)) cause[i] = uint8_t(PointCause::Object);
 }
 
