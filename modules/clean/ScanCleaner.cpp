@@ -295,10 +295,9 @@ void markObjects(const std::vector<Vec3>& pts, const PointGrid& grid,
     c.forEachPoint(grid, cause, [&](uint32_t i, const Vec3&) { cause[i] = uint8_t(why); });
   }
   // A column the subject touches (a hand on it) is in the body's component.
-  const std::vector<uint32_t> bodyPoints = inCellRanges(body->cells, [&](uint32_t c, std::vector<uint32_t>& out) {
-    for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p)
-      if (cause[*p] == kBody) out.push_back(*p);
-  });
+  std::vector<uint32_t> bodyPoints;  // (gathered in ranges, it cost more: the lists' copy)
+  bodyPoints.reserve(body->pointCount);
+  body->forEachPoint(grid, cause, [&](uint32_t i, const Vec3&) { bodyPoints.push_back(i); });
   for (uint32_t i : polePoints(pts, bodyPoints, opt.pole)) cause[i] = uint8_t(PointCause::Object);
 }
 
