@@ -21,13 +21,18 @@ struct AxisCoordinates {
 AxisCoordinates alongLongAxis(const std::vector<Vec3>& points, const std::vector<uint32_t>& candidates,
                               size_t stride) {
   AxisCoordinates c;
+  // The sample's positions gathered once (the candidates are scattered over
+  // the cloud: three passes of look-ups cost more than the sums).
+  std::vector<Vec3> sample;
+  sample.reserve(candidates.size() / stride + 1);
+  for (size_t k = 0; k < candidates.size(); k += stride) sample.push_back(points[candidates[k]]);
+  const size_t n = sample.size();
   c.mean = Eigen::Vector3d::Zero();
-  size_t n = 0;
-  for (size_t k = 0; k < candidates.size(); k += stride, ++n) c.mean += points[candidates[k]].cast<double>();
+  for (const Vec3& p : sample) c.mean += p.cast<double>();
   c.mean /= double(n);
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (size_t k = 0; k < candidates.size(); k += stride) {
-    const Eigen::Vector3d d = points[candidates[k]].cast<double>() - c.mean;
+  for (const Vec3& p : sample) {
+    const Eigen::Vector3d d = p.cast<double>() - c.mean;
     cov += d * d.transpose();
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(cov);
@@ -35,9 +40,9 @@ AxisCoordinates alongLongAxis(const std::vector<Vec3>& points, const std::vector
   c.u = c.axis.unitOrthogonal();
   c.v = c.axis.cross(c.u);
   c.t.reserve(n), c.x.reserve(n), c.y.reserve(n);
-  for (size_t k = 0; k < candidates.size(); k += stride) {
+  for (const Vec3& p : sample) {
     double t, x, y;
-    c.at(points[candidates[k]], t, x, y);
+    c.at(p, t, x, y);
     c.t.push_back(t), c.x.push_back(x), c.y.push_back(y);
   }
   const auto range = [](const std::vector<double>& values, double& lo, double& hi) {
