@@ -59,13 +59,24 @@ void forEachHeight(const Coords& c, const Vec3d& n, double offset, F&& f) {
   }
 }
 
-// The points k whose height passes keep, ascending.
+// The points k whose height passes keep, ascending. Each chunk's kept
+// indices are written without branches (a kept point is as likely as not
+// next to one that is not), then appended.
 template <class Keep>
 std::vector<uint32_t> where(const Coords& c, const Vec3d& n, double offset, Keep keep) {
   std::vector<uint32_t> out;
-  forEachHeight(c, n, offset, [&](size_t k, double h) {
-    if (keep(h)) out.push_back(uint32_t(k));
-  });
+  double h[kChunk];
+  uint32_t kept[kChunk];
+  for (size_t first = 0, size = c.size(); first < size; first += kChunk) {
+    const size_t m = std::min(kChunk, size - first);
+    heights(c, n, offset, first, m, h);
+    size_t count = 0;
+    for (size_t j = 0; j < m; ++j) {
+      kept[count] = uint32_t(first + j);
+      count += keep(h[j]);
+    }
+    out.insert(out.end(), kept, kept + count);
+  }
   return out;
 }
 
@@ -81,11 +92,22 @@ size_t countNear(const Coords& c, const Vec3d& n, double offset, double tol) {
   return size_t(count);
 }
 
+// Written without branches (every slot, the used ones counted), then cut.
 Coords usedCoords(const std::vector<Vec3>& pts, const std::vector<uint8_t>& use) {
   Coords out;
-  out.reserve(pts.size());
-  for (size_t i = 0; i < pts.size(); ++i)
-    if (use.empty() || use[i]) out.push(pts[i].x(), pts[i].y(), pts[i].z());
+  out.x.resize(pts.size());
+  out.y.resize(pts.size());
+  out.z.resize(pts.size());
+  size_t n = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    out.x[n] = pts[i].x();
+    out.y[n] = pts[i].y();
+    out.z[n] = pts[i].z();
+    n += use.empty() || use[i];
+  }
+  out.x.resize(n);
+  out.y.resize(n);
+  out.z.resize(n);
   return out;
 }
 
