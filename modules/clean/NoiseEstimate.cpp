@@ -56,13 +56,23 @@ SurfacePlane fitLocalPlane(const std::vector<Vec3>& near) {
 
 // The positions of the mask's points within radius of q but self, in the
 // grid's order (taken from the grid's cells: no look-up of each point).
+// Each position is written and counted when it qualifies (no branch: about
+// half of the cells' points do).
 void neighboursOf(const PointGrid& grid, const Vec3& q, uint32_t self, float radius,
                   const std::vector<uint8_t>& mask, NearCells& last, std::vector<Vec3>& near) {
-  near.clear();
+  const CellList& cells = grid.cellsNear(q, last);
+  near.resize(grid.pointsIn(cells));
+  const float r2 = radius * radius;
   const uint8_t* use = mask.empty() ? nullptr : mask.data();
-  grid.forEachWithin(q, radius, last, [&](uint32_t j, const Vec3& at) {
-    if ((!use || use[j]) && j != self) near.push_back(at);
-  });
+  size_t n = 0;
+  for (uint32_t c : cells) {
+    const Vec3* at = grid.cellPositions(c);
+    for (const uint32_t *p = grid.cellBegin(c), *end = grid.cellEnd(c); p != end; ++p, ++at) {
+      near[n] = *at;
+      n += ((*at - q).squaredNorm() <= r2) & (!use || use[*p]) & (*p != self);
+    }
+  }
+  near.resize(n);
 }
 
 double median(std::vector<double> v) {

@@ -97,6 +97,15 @@ public:
         if ((*at - q).squaredNorm() <= r2) f(*p, *at);
     }
   }
+  // The cells round q as within() finds them (last: as there), for a caller
+  // that scans their points itself.
+  const CellList& cellsNear(const Vec3& q, NearCells& last) const { return nearCells(q, last).cells; }
+  // The number of points in the cells.
+  size_t pointsIn(const CellList& cells) const {
+    size_t n = 0;
+    for (uint32_t c : cells) n += cellStart_[c + 1] - cellStart_[c];
+    return n;
+  }
   // The squared distance from inserted point i to the nearest other point in
   // its cell and the 26 around it; infinity when there is none.
   float nearestOtherSquared(uint32_t i) const;
