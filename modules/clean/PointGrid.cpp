@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <utility>
 
 namespace sf {
@@ -28,18 +29,21 @@ size_t rangeStart(size_t n, size_t r) { return n * r / kRanges; }
 // the same digit) end, which is where the one-core pass put them.
 // Digits of up to 12 bits, as few passes as that allows (a 5 mm grid of a
 // body has 24-bit keys: two passes, not three of 11 bits).
-void radixSort(std::vector<uint64_t>& values, int lo, int hi) {
+// The buffers are left unset (each pass writes every slot): zeroing them
+// was a serial memset of 5 MB per grid of a dense scan.
+using Values = std::unique_ptr<uint64_t[]>;
+
+void radixSort(Values& values, size_t n, int lo, int hi) {
   constexpr int kMaxDigit = 12;
   const int passes = std::max(0, (hi - lo + kMaxDigit - 1) / kMaxDigit);
   if (passes == 0) return;
   const int digit = (hi - lo + passes - 1) / passes;
   const size_t buckets = size_t(1) << digit;
-  const size_t n = values.size();
   std::vector<size_t> start(kRanges * buckets);  // range r's next slot for digit b: [r * buckets + b]
-  std::vector<uint64_t> tmp(n);
+  Values tmp(new uint64_t[n]);
   for (int p = 0; p < passes; ++p) {
     const int shift = lo + p * digit;
-    const uint64_t* in = values.data();
+    const uint64_t* in = values.get();
     std::fill(start.begin(), start.end(), 0);
     parallelFor(kRanges, [&](size_t r) {
       size_t* count = start.data() + r * buckets;
@@ -48,7 +52,7 @@ void radixSort(std::vector<uint64_t>& values, int lo, int hi) {
     size_t sum = 0;
     for (size_t b = 0; b < buckets; ++b)
       for (size_t r = 0; r < kRanges; ++r) sum += std::exchange(start[r * buckets + b], sum);
-    uint64_t* out = tmp.data();
+    uint64_t* out = tmp.get();
     parallelFor(kRanges, [&](size_t r) {
       size_t* next = start.data() + r * buckets;
       for (size_t k = rangeStart(n, r); k < rangeStart(n, r + 1); ++k) out[next[(in[k] >> shift) & (buckets - 1)]++] = in[k];
@@ -176,13 +180,13 @@ void PointGrid::build(size_t candidates, ForEachIndex&& forEachInserted) {
   const int indexBits = bitsFor(points.size());
   const int keyBits = bitsFor(keyOf({hi.x, hi.y, hi.z}));
   if (indexBits + keyBits <= 64) {
-    std::vector<uint64_t> packed(count);
+    Values packed(new uint64_t[count]);
     parallelFor(kRanges, [&](size_t r) {
-      uint64_t* out = packed.data() + firstOfRange[r];
+      uint64_t* out = packed.get() + firstOfRange[r];
       forEachInserted(rangeStart(candidates, r), rangeStart(candidates, r + 1),
                       [&](size_t i) { *out++ = keyOf(coordOf(points[i])) << indexBits | i; });
     });
-    radixSort(packed, indexBits, indexBits + keyBits);
+    radixSort(packed, count, indexBits, indexBits + keyBits);
     const uint64_t indexMask = (uint64_t(1) << indexBits) - 1;
     fillCells(count, [&](size_t k) { return packed[k] >> indexBits; },
               [&](size_t k) { return uint32_t(packed[k] & indexMask); });
