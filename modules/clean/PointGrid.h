@@ -86,17 +86,6 @@ public:
   // The same, the cells looked up only when q lies in another cell than the last query's.
   std::vector<uint32_t> within(const Vec3& q, float radiusMm, const std::vector<uint8_t>& mask,
                                NearCells& last) const;
-  // f(i, position) for every inserted point within radiusMm (<= the cell
-  // size) of q, in within()'s order; the cells looked up as there.
-  template <class F>
-  void forEachWithin(const Vec3& q, float radiusMm, NearCells& last, F&& f) const {
-    const float r2 = radiusMm * radiusMm;
-    for (uint32_t c : nearCells(q, last).cells) {
-      const Vec3* at = cellPositions(c);
-      for (const uint32_t *p = cellBegin(c), *end = cellEnd(c); p != end; ++p, ++at)
-        if ((*at - q).squaredNorm() <= r2) f(*p, *at);
-    }
-  }
   // The cells round q as within() finds them (last: as there), for a caller
   // that scans their points itself.
   const CellList& cellsNear(const Vec3& q, NearCells& last) const { return nearCells(q, last).cells; }

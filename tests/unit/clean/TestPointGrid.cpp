@@ -3,6 +3,7 @@
 // cursor per column, no hashing), radius queries and nearest neighbours.
 #include "clean/PointGrid.h"
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -92,6 +93,45 @@ TEST_P(PointGridTest, RadiusQueriesAndNearestNeighbourMatchBruteForce) {
     }
   }
   EXPECT_FALSE(grid.anyWithin(Vec3(-9000.f, 0.f, 0.f), cell));  // outside the grid
+}
+
+// The spacing and noise samples (points sorted by cell) take their cells'
+// neighbourhoods from one walk: the same cells, in the same order, as the
+// look-ups of a query at the point (the order sets the plane fits' sums),
+// and so the same radius queries and nearest neighbours. Lazily (a list
+// only for some cells, the cursors passing the others) the same again.
+TEST_P(PointGridTest, AWalkOverSortedSamplesFindsTheQueriesCells) {
+  const float cell = GetParam();
+  const std::vector<Vec3> pts = testCloud();
+  const sf::PointGrid grid(pts, cell);
+  std::vector<uint32_t> sample;  // every 5th point and a repeat, by cell
+  for (uint32_t i = 0; i < pts.size(); i += 5) sample.push_back(i);
+  sample.push_back(sample[3]);
+  std::sort(sample.begin(), sample.end(), [&](uint32_t a, uint32_t b) {
+    return std::make_pair(grid.cellOf(a), a) < std::make_pair(grid.cellOf(b), b);
+  });
+  size_t walked = 0;
+  grid.walkCells(sample.size(), [&](size_t k) { return size_t(grid.cellOf(sample[k])); }, false,
+                 [&](size_t k, size_t c, const sf::CellList& around) {
+                   ASSERT_EQ(k, walked++);
+                   ASSERT_EQ(int64_t(c), grid.cellOf(sample[k]));
+                   sf::NearCells fresh, given = grid.nearCellsOf(sample[k], around);
+                   EXPECT_EQ(grid.within(pts[sample[k]], cell, {}, given), grid.within(pts[sample[k]], cell, {}, fresh));
+                   EXPECT_EQ(std::vector<uint32_t>(given.cells.begin(), given.cells.end()),
+                             std::vector<uint32_t>(fresh.cells.begin(), fresh.cells.end()));
+                   EXPECT_EQ(grid.nearestOtherSquared(sample[k], around), grid.nearestOtherSquared(sample[k]));
+                 });
+  EXPECT_EQ(walked, sample.size());
+  std::vector<std::vector<uint32_t>> all(grid.cellCount());
+  grid.forEachCell(false, [&](size_t c, const sf::CellList& list) { all[c].assign(list.begin(), list.end()); });
+  size_t asked = 0;
+  grid.forEachCellLazy(0, grid.cellCount(), false, [&](size_t c, auto&& around) {
+    if (c % 3 != 1) return;  // most cells pass without a list
+    const sf::CellList list = around(c);
+    EXPECT_EQ(std::vector<uint32_t>(list.begin(), list.end()), all[c]) << "cell " << c;
+    ++asked;
+  });
+  EXPECT_GT(asked, 10u);
 }
 
 INSTANTIATE_TEST_SUITE_P(CellSizes, PointGridTest, ::testing::Values(2.f, 5.15f, 25.f));
