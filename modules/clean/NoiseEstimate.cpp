@@ -25,23 +25,28 @@ std::vector<uint32_t> spreadSample(const std::vector<Vec3>& points, const PointG
   return out;
 }
 
-// f(k) for k in [0, count), in a few contiguous ranges side by side (the
-// sorted samples' locality stays within a thread).
+// f(k, cells) for each sample k (sorted by cell), cells those round its
+// cell, in a few contiguous ranges side by side (the sorted samples' locality
+// stays within a thread; each range walks the grid's cells once).
 template <class F>
-void inRanges(size_t count, F&& f) {
+void inRanges(const PointGrid& grid, const std::vector<uint32_t>& sample, F&& f) {
   constexpr size_t kRanges = 8;
+  const size_t count = sample.size();
   parallelFor(kRanges, [&](size_t r) {
-    for (size_t k = count * r / kRanges; k < count * (r + 1) / kRanges; ++k) f(k);
+    const size_t first = count * r / kRanges;
+    grid.walkCells(count * (r + 1) / kRanges - first, [&](size_t k) { return size_t(grid.cellOf(sample[first + k])); },
+                   false, [&](size_t k, size_t, const CellList& cells) { f(first + k, cells); });
   });
 }
 
-SurfacePlane fitLocalPlane(const std::vector<Vec3>& points, const std::vector<uint32_t>& near) {
+// The plane through the neighbours' positions (sums in their order).
+SurfacePlane fitLocalPlane(const std::vector<Vec3>& near) {
   Vec3d mean = Vec3d::Zero();
-  for (uint32_t j : near) mean += points[j].cast<double>();
+  for (const Vec3& p : near) mean += p.cast<double>();
   mean /= double(near.size());
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (uint32_t j : near) {
-    const Vec3d d = points[j].cast<double>() - mean;
+  for (const Vec3& p : near) {
+    const Vec3d d = p.cast<double>() - mean;
     cov.noalias() += d * d.transpose();
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
@@ -49,11 +54,25 @@ SurfacePlane fitLocalPlane(const std::vector<Vec3>& points, const std::vector<ui
           near.size()};
 }
 
-std::vector<uint32_t> neighboursOf(const PointGrid& grid, const Vec3& q, uint32_t self, float radius,
-                                   const std::vector<uint8_t>& mask, NearCells& last) {
-  std::vector<uint32_t> near = grid.within(q, radius, mask, last);
-  near.erase(std::remove(near.begin(), near.end(), self), near.end());
-  return near;
+// The positions of the mask's points within radius of q but self, in the
+// grid's order (taken from the grid's cells: no look-up of each point).
+// Each position is written and counted when it qualifies (no branch: about
+// half of the cells' points do).
+void neighboursOf(const PointGrid& grid, const Vec3& q, uint32_t self, float radius,
+                  const std::vector<uint8_t>& mask, NearCells& last, std::vector<Vec3>& near) {
+  const CellList& cells = grid.cellsNear(q, last);
+  near.resize(grid.pointsIn(cells));
+  const float r2 = radius * radius;
+  const uint8_t* use = mask.empty() ? nullptr : mask.data();
+  size_t n = 0;
+  for (uint32_t c : cells) {
+    const Vec3* at = grid.cellPositions(c);
+    for (const uint32_t *p = grid.cellBegin(c), *end = grid.cellEnd(c); p != end; ++p, ++at) {
+      near[n] = *at;
+      n += ((*at - q).squaredNorm() <= r2) & (!use || use[*p]) & (*p != self);
+    }
+  }
+  near.resize(n);
 }
 
 double median(std::vector<double> v) {
@@ -67,7 +86,7 @@ double median(std::vector<double> v) {
 double medianSpacing(const std::vector<Vec3>& points, const PointGrid& grid, size_t samples) {
   const std::vector<uint32_t> sample = spreadSample(points, grid, {}, samples);
   std::vector<float> best(sample.size());
-  inRanges(sample.size(), [&](size_t k) { best[k] = grid.nearestOtherSquared(sample[k]); });
+  inRanges(grid, sample, [&](size_t k, const CellList& around) { best[k] = grid.nearestOtherSquared(sample[k], around); });
   std::vector<double> nearest;
   for (float b : best)
     if (std::isfinite(b)) nearest.push_back(std::sqrt(double(b)));
@@ -83,22 +102,25 @@ std::optional<SurfacePlane> surfacePlaneAt(const std::vector<Vec3>& points, cons
 std::optional<SurfacePlane> surfacePlaneAt(const std::vector<Vec3>& points, const PointGrid& grid,
                                            uint32_t i, float radiusMm, const std::vector<uint8_t>& mask,
                                            NearCells& last) {
-  std::vector<uint32_t> near = neighboursOf(grid, points[i], i, radiusMm, mask, last);
+  std::vector<Vec3> near;
+  near.reserve(128);
+  neighboursOf(grid, points[i], i, radiusMm, mask, last, near);
   if (near.size() < 6) return std::nullopt;
-  const SurfacePlane first = fitLocalPlane(points, near);
+  const SurfacePlane first = fitLocalPlane(near);
   const Vec3d p = points[i].cast<double>();
   const Vec3 foot = (p - first.normal * first.normal.dot(p - first.centre)).cast<float>();
-  near = neighboursOf(grid, foot, i, radiusMm, mask, last);
+  neighboursOf(grid, foot, i, radiusMm, mask, last, near);
   if (near.size() < 6) return std::nullopt;
-  return fitLocalPlane(points, near);
+  return fitLocalPlane(near);
 }
 
 double estimateNoise(const std::vector<Vec3>& points, const PointGrid& grid, float radiusMm,
                      const std::vector<uint8_t>& mask, size_t samples) {
   const std::vector<uint32_t> sample = spreadSample(points, grid, mask, samples);
   std::vector<std::optional<std::pair<double, size_t>>> found(sample.size());
-  inRanges(sample.size(), [&](size_t k) {
-    const auto plane = surfacePlaneAt(points, grid, sample[k], radiusMm, mask);
+  inRanges(grid, sample, [&](size_t k, const CellList& around) {
+    NearCells last = grid.nearCellsOf(sample[k], around);
+    const auto plane = surfacePlaneAt(points, grid, sample[k], radiusMm, mask, last);
     if (plane) found[k] = std::make_pair(std::abs(plane->distance(points[sample[k]])), plane->neighbours);
   });
   std::vector<double> dist;

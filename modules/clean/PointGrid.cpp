@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <utility>
 
 namespace sf {
@@ -26,29 +27,35 @@ size_t rangeStart(size_t n, size_t r) { return n * r / kRanges; }
 // equal in those bits keep their order. Each pass on both cores: every range
 // counts its digits, then moves its values to where the ranges before it (for
 // the same digit) end, which is where the one-core pass put them.
-void radixSort(std::vector<uint64_t>& values, int lo, int hi) {
-  constexpr int kDigit = 11;
-  constexpr size_t kBuckets = size_t(1) << kDigit;
-  const int passes = std::max(0, (hi - lo + kDigit - 1) / kDigit);
+// Digits of up to 12 bits, as few passes as that allows (a 5 mm grid of a
+// body has 24-bit keys: two passes, not three of 11 bits).
+// The buffers are left unset (each pass writes every slot): zeroing them
+// was a serial memset of 5 MB per grid of a dense scan.
+using Values = std::unique_ptr<uint64_t[]>;
+
+void radixSort(Values& values, size_t n, int lo, int hi) {
+  constexpr int kMaxDigit = 12;
+  const int passes = std::max(0, (hi - lo + kMaxDigit - 1) / kMaxDigit);
   if (passes == 0) return;
-  const size_t n = values.size();
-  std::vector<size_t> start(kRanges * kBuckets);  // range r's next slot for digit b: [r * kBuckets + b]
-  std::vector<uint64_t> tmp(n);
+  const int digit = (hi - lo + passes - 1) / passes;
+  const size_t buckets = size_t(1) << digit;
+  std::vector<size_t> start(kRanges * buckets);  // range r's next slot for digit b: [r * buckets + b]
+  Values tmp(new uint64_t[n]);
   for (int p = 0; p < passes; ++p) {
-    const int shift = lo + p * kDigit;
-    const uint64_t* in = values.data();
+    const int shift = lo + p * digit;
+    const uint64_t* in = values.get();
     std::fill(start.begin(), start.end(), 0);
     parallelFor(kRanges, [&](size_t r) {
-      size_t* count = start.data() + r * kBuckets;
-      for (size_t k = rangeStart(n, r); k < rangeStart(n, r + 1); ++k) ++count[(in[k] >> shift) & (kBuckets - 1)];
+      size_t* count = start.data() + r * buckets;
+      for (size_t k = rangeStart(n, r); k < rangeStart(n, r + 1); ++k) ++count[(in[k] >> shift) & (buckets - 1)];
     });
     size_t sum = 0;
-    for (size_t b = 0; b < kBuckets; ++b)
-      for (size_t r = 0; r < kRanges; ++r) sum += std::exchange(start[r * kBuckets + b], sum);
-    uint64_t* out = tmp.data();
+    for (size_t b = 0; b < buckets; ++b)
+      for (size_t r = 0; r < kRanges; ++r) sum += std::exchange(start[r * buckets + b], sum);
+    uint64_t* out = tmp.get();
     parallelFor(kRanges, [&](size_t r) {
-      size_t* next = start.data() + r * kBuckets;
-      for (size_t k = rangeStart(n, r); k < rangeStart(n, r + 1); ++k) out[next[(in[k] >> shift) & (kBuckets - 1)]++] = in[k];
+      size_t* next = start.data() + r * buckets;
+      for (size_t k = rangeStart(n, r); k < rangeStart(n, r + 1); ++k) out[next[(in[k] >> shift) & (buckets - 1)]++] = in[k];
     });
     values.swap(tmp);
   }
@@ -96,6 +103,42 @@ PointGrid::PointGrid(const std::vector<Vec3>& points, float cellMm, const std::v
   });
 }
 
+// The cells from the points sorted by cell key (keyAt(k), indexAt(k) for the
+// k-th), in kRanges ranges on both cores: each range counts the cells that
+// start in it, then writes their keys and starts and its points' indices,
+// positions and cells, where the one-core pass put them.
+template <class KeyAt, class IndexAt>
+void PointGrid::fillCells(size_t count, KeyAt&& keyAt, IndexAt&& indexAt) {
+  auto startsCell = [&](size_t k) { return k == 0 || keyAt(k) != keyAt(k - 1); };
+  std::vector<size_t> cellsBefore(kRanges + 1, 0);
+  parallelFor(kRanges, [&](size_t r) {
+    size_t starts = 0;
+    for (size_t k = rangeStart(count, r); k < rangeStart(count, r + 1); ++k) starts += startsCell(k);
+    cellsBefore[r + 1] = starts;
+  });
+  for (size_t r = 0; r < kRanges; ++r) cellsBefore[r + 1] += cellsBefore[r];
+  const size_t cells = cellsBefore[kRanges];
+  cellKey_.resize(cells);
+  cellStart_.resize(cells + 1);
+  cellStart_[cells] = uint32_t(count);
+  order_.resize(count);
+  position_.resize(count);
+  const std::vector<Vec3>& points = points_;
+  parallelFor(kRanges, [&](size_t r) {
+    size_t cell = cellsBefore[r];  // the next cell to start
+    for (size_t k = rangeStart(count, r); k < rangeStart(count, r + 1); ++k) {
+      if (startsCell(k)) {
+        cellKey_[cell] = keyAt(k);
+        cellStart_[cell++] = uint32_t(k);
+      }
+      const uint32_t i = indexAt(k);
+      order_[k] = i;
+      position_[k] = points[i];
+      pointCell_[i] = int32_t(cell - 1);
+    }
+  });
+}
+
 // forEachInserted(begin, end, f) calls f(i) for the points to insert among
 // candidates begin .. end - 1, ascending (candidate k is point k, or the k-th
 // of an index list). The box and the packed keys are made range by range on
@@ -136,55 +179,34 @@ void PointGrid::build(size_t candidates, ForEachIndex&& forEachInserted) {
   // key keeps the points of a cell in ascending index.
   const int indexBits = bitsFor(points.size());
   const int keyBits = bitsFor(keyOf({hi.x, hi.y, hi.z}));
-  order_.reserve(count);
-  cellStart_.reserve(count / 4 + 1);
-  auto append = [&](uint64_t key, uint32_t i) {  // the points in key order
-    if (cellKey_.empty() || cellKey_.back() != key) {
-      cellKey_.push_back(key);
-      cellStart_.push_back(uint32_t(order_.size()));
-    }
-    order_.push_back(i);
-  };
   if (indexBits + keyBits <= 64) {
-    std::vector<uint64_t> packed(count);
+    Values packed(new uint64_t[count]);
     parallelFor(kRanges, [&](size_t r) {
-      uint64_t* out = packed.data() + firstOfRange[r];
+      uint64_t* out = packed.get() + firstOfRange[r];
       forEachInserted(rangeStart(candidates, r), rangeStart(candidates, r + 1),
                       [&](size_t i) { *out++ = keyOf(coordOf(points[i])) << indexBits | i; });
     });
-    radixSort(packed, indexBits, indexBits + keyBits);
+    radixSort(packed, count, indexBits, indexBits + keyBits);
     const uint64_t indexMask = (uint64_t(1) << indexBits) - 1;
-    for (uint64_t v : packed) append(v >> indexBits, uint32_t(v & indexMask));
+    fillCells(count, [&](size_t k) { return packed[k] >> indexBits; },
+              [&](size_t k) { return uint32_t(packed[k] & indexMask); });
   } else {  // a cloud spread over billions of cells
     std::vector<std::pair<uint64_t, uint32_t>> keyed;
     keyed.reserve(count);
     forEachInserted(0, candidates, [&](size_t i) { keyed.emplace_back(keyOf(coordOf(points[i])), uint32_t(i)); });
     std::sort(keyed.begin(), keyed.end());
-    for (const auto& [key, i] : keyed) append(key, i);
+    fillCells(count, [&](size_t k) { return keyed[k].first; }, [&](size_t k) { return keyed[k].second; });
   }
-  cellStart_.push_back(uint32_t(order_.size()));
-  position_.resize(order_.size());
   slotBits_ = 4;
   while ((size_t(1) << slotBits_) < 2 * cellKey_.size()) ++slotBits_;
-  // The rest is random memory access, four independent parts on both cores:
-  // the positions (two halves), each point's cell, the hash table.
-  const size_t n = order_.size();
-  parallelFor(4, [&](size_t part) {
-    if (part < 2) {
-      for (size_t k = n * part / 2; k < n * (part + 1) / 2; ++k) position_[k] = points[order_[k]];
-    } else if (part == 2) {
-      for (size_t c = 0; c < cellKey_.size(); ++c)
-        for (uint32_t k = cellStart_[c]; k < cellStart_[c + 1]; ++k) pointCell_[order_[k]] = int32_t(c);
-    } else {
-      slots_.assign(size_t(1) << slotBits_, Slot{kEmpty, 0});
-      const size_t mask = slots_.size() - 1;
-      for (size_t c = 0; c < cellKey_.size(); ++c) {
-        size_t s = hashSlot(cellKey_[c], slotBits_);
-        while (slots_[s].key != kEmpty) s = (s + 1) & mask;
-        slots_[s] = {cellKey_[c], uint32_t(c)};
-      }
-    }
-  });
+  slots_.assign(size_t(1) << slotBits_, Slot{kEmpty, 0});
+  const size_t mask = slots_.size() - 1;
+  for (size_t c = 0; c < cellKey_.size(); ++c) {
+    size_t s = hashSlot(cellKey_[c], slotBits_);
+    while (slots_[s].key != kEmpty) s = (s + 1) & mask;
+    slots_[s] = {cellKey_[c], uint32_t(c)};
+  }
+  cellKey_.insert(cellKey_.end(), kKeyPadding, kEmpty);  // for forEachCell's walk
 }
 
 int64_t PointGrid::findCell(uint64_t key) const {
@@ -200,8 +222,8 @@ int64_t PointGrid::findCell(uint64_t key) const {
 // neighbours in the key order too.
 CellList PointGrid::cellsAround(const Coord& c) const {
   CellList out;
-  if (cellKey_.empty()) return out;
-  const int64_t last = int64_t(cellKey_.size()) - 1;
+  if (cellCount() == 0) return out;
+  const int64_t last = int64_t(cellCount()) - 1;
   for (int64_t dx = -1; dx <= 1; ++dx)
     for (int64_t dy = -1; dy <= 1; ++dy) {
       const Coord m{c.x + dx, c.y + dy, c.z};
@@ -223,10 +245,12 @@ CellList PointGrid::cellsAround(const Coord& c) const {
   return out;
 }
 
-float PointGrid::nearestOtherSquared(uint32_t i) const {
+float PointGrid::nearestOtherSquared(uint32_t i) const { return nearestOtherSquared(i, cellsAround(coordOf(points_[i]))); }
+
+float PointGrid::nearestOtherSquared(uint32_t i, const CellList& around) const {
   float best = std::numeric_limits<float>::infinity();
   const Vec3 q = points_[i];
-  for (uint32_t c : cellsAround(coordOf(q))) {
+  for (uint32_t c : around) {
     const Vec3* at = cellPositions(c);
     for (const uint32_t *p = cellBegin(c), *end = cellEnd(c); p != end; ++p, ++at)
       if (*p != i) best = std::min(best, (*at - q).squaredNorm());
@@ -240,10 +264,20 @@ std::vector<uint32_t> PointGrid::within(const Vec3& q, float radiusMm,
   return within(q, radiusMm, mask, none);
 }
 
-std::vector<uint32_t> PointGrid::within(const Vec3& q, float radiusMm, const std::vector<uint8_t>& mask,
-                                        NearCells& last) const {
+NearCells PointGrid::nearCellsOf(uint32_t i, const CellList& around) const {
+  const Coord at = coordOf(points_[i]);
+  return {at.x, at.y, at.z, around};
+}
+
+const NearCells& PointGrid::nearCells(const Vec3& q, NearCells& last) const {
   const Coord at = coordOf(q);
   if (at.x != last.x || at.y != last.y || at.z != last.z) last = {at.x, at.y, at.z, cellsAround(at)};
+  return last;
+}
+
+std::vector<uint32_t> PointGrid::within(const Vec3& q, float radiusMm, const std::vector<uint8_t>& mask,
+                                        NearCells& last) const {
+  nearCells(q, last);
   const float r2 = radiusMm * radiusMm;
   std::vector<uint32_t> out;
   const uint8_t* use = mask.empty() ? nullptr : mask.data();

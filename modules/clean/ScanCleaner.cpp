@@ -69,14 +69,14 @@ void markStrayPoints(const std::vector<Vec3>& pts, const PointGrid& grid, float 
   const float r2 = radius * radius;
   for (size_t i = 0; i < pts.size(); ++i)
     if (grid.cellOf(i) < 0) cause[i] = uint8_t(PointCause::Outlier);  // not finite
-  auto markCell = [&](size_t c, const CellList& around) {
+  auto markCell = [&](size_t c, auto&& around) {
     const uint32_t own = uint32_t(c);
     const Vec3* at = grid.cellPositions(c);
     CellList others;  // built when a point needs them
     for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p, ++at) {
       int count = -1;  // the point finds itself
       if (hasNeighbours(grid, *at, r2, minNeighbours, &own, &own + 1, count)) continue;
-      if (others.count == 0) others = othersNearFirst(around, own);
+      if (others.count == 0) others = othersNearFirst(around(c), own);
       if (!hasNeighbours(grid, *at, r2, minNeighbours, others.begin(), others.end(), count))
         cause[*p] = uint8_t(PointCause::Outlier);
     }
@@ -84,7 +84,7 @@ void markStrayPoints(const std::vector<Vec3>& pts, const PointGrid& grid, float 
   // Cells mark only their own points: ranges of cells run side by side.
   constexpr size_t kRanges = 8;
   const size_t n = grid.cellCount();
-  parallelFor(kRanges, [&](size_t r) { grid.forEachCell(n * r / kRanges, n * (r + 1) / kRanges, false, markCell); });
+  parallelFor(kRanges, [&](size_t r) { grid.forEachCellLazy(n * r / kRanges, n * (r + 1) / kRanges, false, markCell); });
 }
 
 struct UnionFind {
@@ -94,8 +94,8 @@ struct UnionFind {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
   }
-  // The later root under the earlier: the cells are united in order, so the
-  // roots stay at the parts' first cells and the paths short.
+  // The later root under the earlier: a set's root is its first cell, and
+  // the paths stay short when the cells are united in order.
   void unite(uint32_t a, uint32_t b) {
     a = find(a), b = find(b);
     if (a != b) parent[std::max(a, b)] = std::min(a, b);
@@ -144,16 +144,36 @@ std::vector<CellBody> bodyPerCell(const std::vector<uint8_t>& cause, const Point
   return out;
 }
 
+// Unites the touching cells that hold body points (each touching pair once).
+// A set's root is its first cell whatever the order of the unions, so the
+// cell ranges unite their own pairs side by side (each writes only its own
+// cells' links: the roots of pairs within a range lie in it), and the pairs
+// that reach past their range's end are united afterwards.
+void uniteTouchingCells(const PointGrid& grid, const std::vector<CellBody>& body, UnionFind& uf) {
+  constexpr size_t kRanges = 8;
+  const size_t n = grid.cellCount();
+  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> across(kRanges);
+  parallelFor(kRanges, [&](size_t r) {
+    const size_t first = n * r / kRanges, last = n * (r + 1) / kRanges;
+    grid.forEachCell(first, last, true, [&](size_t c, const CellList& after) {
+      if (!body[c].count) return;
+      for (uint32_t m : after)
+        if (body[m].count) {
+          if (m < last) uf.unite(uint32_t(c), m);
+          else across[r].emplace_back(uint32_t(c), m);
+        }
+    });
+  });
+  for (const auto& pairs : across)
+    for (const auto& [a, b] : pairs) uf.unite(a, b);
+}
+
 // Connected components of the body points: grid cells that touch (26-neighbours),
 // in the order of their first cell.
 std::vector<Component> components(const std::vector<uint8_t>& cause, const PointGrid& grid) {
   const std::vector<CellBody> body = bodyPerCell(cause, grid);
   UnionFind uf(grid.cellCount());
-  grid.forEachCell(true, [&](size_t c, const CellList& after) {  // each touching pair once
-    if (body[c].count)
-      for (uint32_t n : after)
-        if (body[n].count) uf.unite(uint32_t(c), n);
-  });
+  uniteTouchingCells(grid, body, uf);
   std::vector<int> slot(grid.cellCount(), -1);
   std::vector<Component> out;
   for (size_t c = 0; c < grid.cellCount(); ++c) {
@@ -192,6 +212,24 @@ bool attachedToBody(const PointGrid& grid, const std::vector<uint8_t>& cause, co
   return attached;
 }
 
+// f(c, out) for the cells in 8 ranges side by side, each range's out
+// appended in order: the list one pass over the cells makes.
+template <class F>
+std::vector<uint32_t> inCellRanges(const std::vector<uint32_t>& cells, F&& f) {
+  constexpr size_t kRanges = 8;
+  std::vector<std::vector<uint32_t>> parts(kRanges);
+  const size_t n = cells.size();
+  parallelFor(kRanges, [&](size_t r) {
+    for (size_t k = n * r / kRanges; k < n * (r + 1) / kRanges; ++k) f(cells[k], parts[r]);
+  });
+  std::vector<uint32_t> out;
+  size_t total = 0;
+  for (const auto& part : parts) total += part.size();
+  out.reserve(total);
+  for (const auto& part : parts) out.insert(out.end(), part.begin(), part.end());
+  return out;
+}
+
 bool mayAttach(const Component& part, const Component& body, const CleanOptions& opt) {
   return &part != &body && part.pointCount <= size_t(opt.maxAttachedPoints);
 }
@@ -211,17 +249,24 @@ std::vector<uint32_t> bodyNearSmallParts(const PointGrid& grid, const std::vecto
   const Vec3 grow = Vec3::Constant(float(opt.attachDistanceMm));
   for (const Component& c : comps)
     if (mayAttach(c, body, opt)) boxes.emplace_back(c.lo - grow, c.hi + grow);
-  std::vector<uint32_t> near;
-  for (uint32_t c : body.cells) {
+  // A cell's points lie within one cell size of its first point on every
+  // axis (half a cell more: the cells' rounding, with room to spare).
+  const Vec3 cellReach = Vec3::Constant(1.5f * grid.cellSize());
+  std::vector<uint32_t> near = inCellRanges(body.cells, [&](uint32_t c, std::vector<uint32_t>& out) {
     const Vec3* at = grid.cellPositions(c);
+    const Vec3 cellLo = *at - cellReach, cellHi = *at + cellReach;
+    if (std::none_of(boxes.begin(), boxes.end(), [&](const auto& box) {
+          return (cellHi.array() >= box.first.array()).all() && (cellLo.array() <= box.second.array()).all();
+        }))
+      return;
     for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p, ++at)
       if (cause[*p] == kBody)
         for (const auto& [lo, hi] : boxes)
           if (inBox(*at, lo, hi)) {
-            near.push_back(*p);
+            out.push_back(*p);
             break;
           }
-  }
+  });
   std::sort(near.begin(), near.end());
   return near;
 }
@@ -250,7 +295,7 @@ void markObjects(const std::vector<Vec3>& pts, const PointGrid& grid,
     c.forEachPoint(grid, cause, [&](uint32_t i, const Vec3&) { cause[i] = uint8_t(why); });
   }
   // A column the subject touches (a hand on it) is in the body's component.
-  std::vector<uint32_t> bodyPoints;
+  std::vector<uint32_t> bodyPoints;  // (gathered in ranges, it cost more: the lists' copy)
   bodyPoints.reserve(body->pointCount);
   body->forEachPoint(grid, cause, [&](uint32_t i, const Vec3&) { bodyPoints.push_back(i); });
   for (uint32_t i : polePoints(pts, bodyPoints, opt.pole)) cause[i] = uint8_t(PointCause::Object);
