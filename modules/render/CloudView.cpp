@@ -405,7 +405,7 @@ struct CloudViewCache::Impl {
   // `build` adds to the renderer); returns the first.
   template <class Build>
   vtkProp* add(vtkRenderer* r, const InputBytes& inputs, Build build) {
-    if (Entry* e = find([&](const Entry& c) { return inputs.equals(c.inputs); })) return putBack(r, *e);
+    if (vtkProp* same = putBackSame(r, inputs)) return same;
     vtkPropCollection* props = r->GetViewProps();
     const int before = props->GetNumberOfItems();
     build();
@@ -414,6 +414,12 @@ struct CloudViewCache::Impl {
       e.props.emplace_back(vtkProp::SafeDownCast(props->GetItemAsObject(i)));
     used.push_back(std::move(e));
     return used.back().props.empty() ? nullptr : used.back().props.front();
+  }
+
+  // The cached props of the same inputs, put back; nullptr if none.
+  vtkProp* putBackSame(vtkRenderer* r, const InputBytes& inputs) {
+    Entry* e = find([&](const Entry& c) { return inputs.equals(c.inputs); });
+    return e ? putBack(r, *e) : nullptr;
   }
 
   // The cached props whose inputs equal these up to `bytes`, put back after
@@ -477,12 +483,13 @@ vtkActor* addCloudView(vtkRenderer* renderer, const CloudViewInput& input,
   // A rerun that relabels points (segment, after a landmark drop) keeps the
   // cloud's actor and mapper, with the new colours: a new mapper allocated and
   // cleared its splat buffers and textures afresh (docs/performance.md).
-  const bool recoloured = options.coloring == CloudColoring::Part &&
-                          parts.update(renderer, pointInputs, shapeBytes, [&](const auto& props) {
-                            for (vtkProp* p : props)
-                              if (auto* a = vtkActor::SafeDownCast(p)) setPartColours(a, input);
-                          });
-  if (!recoloured) parts.add(renderer, pointInputs, [&] { addPointActor(renderer, input, options); });
+  const bool reused = parts.putBackSame(renderer, pointInputs) ||
+                      (options.coloring == CloudColoring::Part &&
+                       parts.update(renderer, pointInputs, shapeBytes, [&](const auto& props) {
+                         for (vtkProp* p : props)
+                           if (auto* a = vtkActor::SafeDownCast(p)) setPartColours(a, input);
+                       }));
+  if (!reused) parts.add(renderer, pointInputs, [&] { addPointActor(renderer, input, options); });
   // The cloud's actor (a Height or Distance colouring adds its scalar bar too, maybe first).
   vtkActor* actor = nullptr;
   for (vtkProp* p : parts.used.back().props)
