@@ -1,5 +1,6 @@
 #include "align/Align.h"
 #include "core/Error.h"
+#include "core/LowestValues.h"
 #include "core/ParallelFor.h"
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -119,8 +120,7 @@ double headTop(const std::vector<Vec3>& body, double bandMm) {
 // kept in a max-heap (what partial_sort of a copy of all heights gave).
 double floorHeight(const std::vector<Vec3>& body, int count) {
   const size_t k = std::min<size_t>(std::max(count, 1), body.size());
-  std::vector<float> lowest;
-  lowest.reserve(k);
+  LowestValues<float> lowest(k);
   for (const Vec3& p : body) {
     const float h = p.z();
     if (std::isnan(h)) {  // no order: as partial_sort leaves it
@@ -131,18 +131,10 @@ double floorHeight(const std::vector<Vec3>& body, int count) {
       for (size_t i = 0; i < k; ++i) sum += heights[i];
       return sum / double(k);
     }
-    if (lowest.size() < k) {
-      lowest.push_back(h);
-      std::push_heap(lowest.begin(), lowest.end());
-    } else if (h < lowest.front()) {
-      std::pop_heap(lowest.begin(), lowest.end());
-      lowest.back() = h;
-      std::push_heap(lowest.begin(), lowest.end());
-    }
+    lowest.offer(h);
   }
-  std::sort(lowest.begin(), lowest.end());
   double sum = 0;
-  for (float h : lowest) sum += h;
+  for (float h : lowest.ascending()) sum += h;
   return sum / double(k);
 }
 

@@ -1,4 +1,5 @@
 #include "clean/FloorFinder.h"
+#include "core/LowestValues.h"
 #include "core/ParallelFor.h"
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -163,24 +164,16 @@ std::vector<Vec3d> candidateUps(const Coords& c) {
 // smallest kept in a max-heap, as most values fail one comparison with its
 // top (a selection over all values cost more than the slab itself).
 double smallest(const std::vector<double>& values, size_t q) {
-  std::vector<double> heap;
-  heap.reserve(q + 1);
+  LowestValues<double> lowest(q + 1);
   for (double v : values) {
     if (std::isnan(v)) {  // no order: as nth_element leaves it
       std::vector<double> all = values;
       std::nth_element(all.begin(), all.begin() + long(q), all.end());
       return all[q];
     }
-    if (heap.size() <= q) {
-      heap.push_back(v);
-      std::push_heap(heap.begin(), heap.end());
-    } else if (v < heap.front()) {
-      std::pop_heap(heap.begin(), heap.end());
-      heap.back() = v;
-      std::push_heap(heap.begin(), heap.end());
-    }
+    lowest.offer(v);
   }
-  return heap.front();
+  return lowest.largest();
 }
 
 // Points whose height along up lies within [lo, lo + slab], lo a robust minimum.
