@@ -144,10 +144,8 @@ std::vector<Vec3> toBodyFrame(const BodyFrame& frame, const std::vector<Vec3>& s
   const Eigen::Matrix3f r = frame.scanToBody.topLeftCorner<3, 3>().cast<float>();
   const Eigen::Vector3f t = frame.scanToBody.topRightCorner<3, 1>().cast<float>();
   std::vector<Vec3> out(scanMm.size());
-  constexpr size_t kRanges = 8;  // each point on its own: ranges side by side
-  const size_t n = scanMm.size();
-  parallelFor(kRanges, [&](size_t k) {
-    for (size_t i = n * k / kRanges; i < n * (k + 1) / kRanges; ++i) out[i] = r * scanMm[i] + t;
+  parallelRanges(scanMm.size(), 8, [&](size_t, size_t first, size_t last) {  // each point on its own
+    for (size_t i = first; i < last; ++i) out[i] = r * scanMm[i] + t;
   });
   return out;
 }

@@ -30,11 +30,8 @@ std::vector<uint32_t> spreadSample(const std::vector<Vec3>& points, const PointG
 // stays within a thread; each range walks the grid's cells once).
 template <class F>
 void inRanges(const PointGrid& grid, const std::vector<uint32_t>& sample, F&& f) {
-  constexpr size_t kRanges = 8;
-  const size_t count = sample.size();
-  parallelFor(kRanges, [&](size_t r) {
-    const size_t first = count * r / kRanges;
-    grid.walkCells(count * (r + 1) / kRanges - first, [&](size_t k) { return size_t(grid.cellOf(sample[first + k])); },
+  parallelRanges(sample.size(), 8, [&](size_t, size_t first, size_t last) {
+    grid.walkCells(last - first, [&](size_t k) { return size_t(grid.cellOf(sample[first + k])); },
                    false, [&](size_t k, size_t, const CellList& cells) { f(first + k, cells); });
   });
 }

@@ -82,9 +82,8 @@ void markStrayPoints(const std::vector<Vec3>& pts, const PointGrid& grid, float 
     }
   };
   // Cells mark only their own points: ranges of cells run side by side.
-  constexpr size_t kRanges = 8;
-  const size_t n = grid.cellCount();
-  parallelFor(kRanges, [&](size_t r) { grid.forEachCellLazy(n * r / kRanges, n * (r + 1) / kRanges, false, markCell); });
+  parallelRanges(grid.cellCount(), 8,
+                 [&](size_t, size_t first, size_t last) { grid.forEachCellLazy(first, last, false, markCell); });
 }
 
 struct UnionFind {
@@ -128,9 +127,8 @@ struct CellBody {
 
 std::vector<CellBody> bodyPerCell(const std::vector<uint8_t>& cause, const PointGrid& grid) {
   std::vector<CellBody> out(grid.cellCount());
-  parallelFor(8, [&](size_t r) {  // cells write only their own slot
-    const size_t n = grid.cellCount();
-    for (size_t c = n * r / 8; c < n * (r + 1) / 8; ++c) {
+  parallelRanges(grid.cellCount(), 8, [&](size_t, size_t first, size_t last) {  // cells write only their own slot
+    for (size_t c = first; c < last; ++c) {
       CellBody& b = out[c];
       const Vec3* at = grid.cellPositions(c);
       for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p, ++at)
@@ -151,10 +149,8 @@ std::vector<CellBody> bodyPerCell(const std::vector<uint8_t>& cause, const Point
 // that reach past their range's end are united afterwards.
 void uniteTouchingCells(const PointGrid& grid, const std::vector<CellBody>& body, UnionFind& uf) {
   constexpr size_t kRanges = 8;
-  const size_t n = grid.cellCount();
   std::vector<std::vector<std::pair<uint32_t, uint32_t>>> across(kRanges);
-  parallelFor(kRanges, [&](size_t r) {
-    const size_t first = n * r / kRanges, last = n * (r + 1) / kRanges;
+  parallelRanges(grid.cellCount(), kRanges, [&](size_t r, size_t first, size_t last) {
     grid.forEachCell(first, last, true, [&](size_t c, const CellList& after) {
       if (!body[c].count) return;
       for (uint32_t m : after)
@@ -218,9 +214,8 @@ template <class F>
 std::vector<uint32_t> inCellRanges(const std::vector<uint32_t>& cells, F&& f) {
   constexpr size_t kRanges = 8;
   std::vector<std::vector<uint32_t>> parts(kRanges);
-  const size_t n = cells.size();
-  parallelFor(kRanges, [&](size_t r) {
-    for (size_t k = n * r / kRanges; k < n * (r + 1) / kRanges; ++k) f(cells[k], parts[r]);
+  parallelRanges(cells.size(), kRanges, [&](size_t r, size_t first, size_t last) {
+    for (size_t k = first; k < last; ++k) f(cells[k], parts[r]);
   });
   std::vector<uint32_t> out;
   size_t total = 0;

@@ -131,11 +131,9 @@ std::vector<Vec3> bringNoiseTo(const std::vector<Vec3>& points, const PointGrid&
   // Cell by cell (the points not in the grid are not finite, and stay): the
   // queries of neighbouring points read the same memory. Ranges of cells run
   // side by side; each point is written once, by its own cell's range.
-  constexpr size_t kRanges = 64;
-  const size_t cells = grid.cellCount();
-  parallelFor(kRanges, [&](size_t r) {
+  parallelRanges(grid.cellCount(), 64, [&](size_t, size_t first, size_t end) {
     NearCells last;  // a point's three queries, and its cell's next point's, mostly share their cell
-    for (size_t c = cells * r / kRanges; c < cells * (r + 1) / kRanges; ++c)
+    for (size_t c = first; c < end; ++c)
       for (const uint32_t* p = grid.cellBegin(c); p != grid.cellEnd(c); ++p) bring(*p, last);
   });
   return out;

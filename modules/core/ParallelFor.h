@@ -63,4 +63,12 @@ void parallelFor(size_t count, F&& f) {
     if (failure) std::rethrow_exception(failure);
 }
 
+// f(range, first, last) for `ranges` contiguous ranges [first, last) of
+// [0, count), side by side: a thread keeps its range's locality, and results
+// gathered per range come out in order when joined range by range.
+template <class F>
+void parallelRanges(size_t count, size_t ranges, F&& f) {
+  parallelFor(ranges, [&](size_t r) { f(r, count * r / ranges, count * (r + 1) / ranges); });
+}
+
 }  // namespace sf
