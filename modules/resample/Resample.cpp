@@ -290,13 +290,17 @@ void checkOptions(const ResampleOptions& o) {
 // out (libm's atanf was a sixth of the resampling time). Selects instead of
 // branches and inline, so that a loop over points runs on whole vectors; the
 // same float operations in the same order as the branching form.
+// Its coefficients, of t, t^3, ... t^13.
+constexpr float kAtan[7] = {0.99999611f, -0.33317369f, 0.19807818f, -0.13233333f,
+                            0.07962333f, -0.03360383f, 0.00681165f};
+
 inline float angleOf(float y, float x) {
   const float ax = std::fabs(x), ay = std::fabs(y);
   const float hi = std::max(ax, ay), lo = std::min(ax, ay);
   const float t = lo / hi, t2 = t * t;  // NaN for the origin, not used
-  float a = t * (0.99999611f +
-                 t2 * (-0.33317369f +
-                       t2 * (0.19807818f + t2 * (-0.13233333f + t2 * (0.07962333f + t2 * (-0.03360383f + t2 * 0.00681165f))))));
+  float poly = kAtan[6];  // Horner's rule from the highest power
+  for (int k = 5; k >= 0; --k) poly = kAtan[k] + t2 * poly;
+  float a = t * poly;
   a = ay > ax ? 0.5f * kPi - a : a;
   a = x < 0.f ? kPi - a : a;
   a = y < 0.f ? 2.f * kPi - a : a;
@@ -317,14 +321,8 @@ inline void polarOfFour(const float* uv, const Vec2& centre, float* out) {
   const __m128 ax = _mm_and_ps(x, signless), ay = _mm_and_ps(y, signless);
   const __m128 hi = _mm_max_ps(ax, ay), lo = _mm_min_ps(ax, ay);
   const __m128 t = _mm_div_ps(lo, hi), t2 = _mm_mul_ps(t, t);
-  auto mad = [&](__m128 acc, float coefficient) { return _mm_add_ps(_mm_set1_ps(coefficient), _mm_mul_ps(t2, acc)); };
-  __m128 poly = _mm_set1_ps(0.00681165f);
-  poly = mad(poly, -0.03360383f);
-  poly = mad(poly, 0.07962333f);
-  poly = mad(poly, -0.13233333f);
-  poly = mad(poly, 0.19807818f);
-  poly = mad(poly, -0.33317369f);
-  poly = _mm_add_ps(_mm_set1_ps(0.99999611f), _mm_mul_ps(t2, poly));
+  __m128 poly = _mm_set1_ps(kAtan[6]);
+  for (int k = 5; k >= 0; --k) poly = _mm_add_ps(_mm_set1_ps(kAtan[k]), _mm_mul_ps(t2, poly));
   __m128 a = _mm_mul_ps(t, poly);
   auto select = [](__m128 mask, __m128 yes, __m128 no) {
     return _mm_or_ps(_mm_and_ps(mask, yes), _mm_andnot_ps(mask, no));
