@@ -116,15 +116,17 @@ void HeatmapTab::fillFields() {
 
 bool HeatmapTab::showsFitError() const { return field_->currentData().toString() == kFitError; }
 
+bool HeatmapTab::needsFitError() const {
+  return showsFitError() && scan() && scan()->state.mesh && !scan()->knownVertexFitError();
+}
+
 bool HeatmapTab::computingFitError() const {
-  return showsFitError() && scan() && !scan()->knownVertexFitError() && fitErrorPending_ &&
-         fitErrorStamp_ == scan()->stateStamp();
+  return needsFitError() && fitErrorPending_ && fitErrorStamp_ == scan()->stateStamp();
 }
 
 void HeatmapTab::startFitError() {
+  if (!needsFitError() || computingFitError()) return;
   const ScanEntry* s = scan();
-  if (!showsFitError() || !s || !s->state.mesh || s->knownVertexFitError()) return;
-  if (fitErrorPending_ && fitErrorStamp_ == s->stateStamp()) return;
   fitErrorStamp_ = s->stateStamp();
   fitErrorPending_ = true;  // a job queued behind a stale one is not running yet
   BodyState input;  // what it is computed from, copied: the scan may rerun meanwhile
@@ -144,7 +146,7 @@ void HeatmapTab::fitErrorDone() {
 }
 
 void HeatmapTab::completeContent() {
-  if (!showsFitError() || !scan() || !scan()->state.mesh || scan()->knownVertexFitError()) return;
+  if (!needsFitError()) return;
   scan()->vertexFitError();
   refresh();
 }

@@ -63,6 +63,8 @@ private:
   bool showsModel() const;
   std::string plottedSize() const;
   bool showsFitError() const;
+  // The fit error is shown but not known yet for the current body.
+  bool needsFitError() const;
   // Starts the fit error of the current body in the background, once per state.
   void startFitError();
   void fitErrorDone();

@@ -4,7 +4,6 @@
 #include "core/Error.h"
 #include "shapefactor/ModelFile.h"
 #include <QApplication>
-#include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QFutureWatcher>
 #include <QStringList>
